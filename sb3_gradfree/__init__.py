@@ -1,0 +1,14 @@
+"""Gradient-free reinforcement learning as a Stable-Baselines3 plugin."""
+
+import os
+
+from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
+from sb3_gradfree.common.evaluation import NonFiniteError
+from sb3_gradfree.common.policies import MlpPolicy
+from sb3_gradfree.population_es import PopulationES
+from sb3_gradfree.zeroth_order import ZerothOrder
+
+with open(os.path.join(os.path.dirname(__file__), "version.txt")) as file_handler:
+    __version__ = file_handler.read().strip()
+
+__all__ = ["MlpPolicy", "NonFiniteError", "PopulationES", "SigmaAnnealingCallback", "ZerothOrder", "__version__"]

@@ -1,0 +1,123 @@
+"""Command line: ``sb3-gradfree train ...`` and ``sb3-gradfree evaluate ...`` (also ``python -m sb3_gradfree``)."""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import inspect
+import sys
+import time
+from collections.abc import Sequence
+from typing import Any
+
+import gymnasium as gym
+from stable_baselines3.common.evaluation import evaluate_policy
+from stable_baselines3.common.monitor import Monitor
+
+from sb3_gradfree.common.base import PopulationBasedAlgorithm
+from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
+from sb3_gradfree.population_es import PopulationES
+from sb3_gradfree.zeroth_order import ZerothOrder
+
+ALGORITHMS: dict[str, type[PopulationBasedAlgorithm]] = {"population_es": PopulationES, "zeroth_order": ZerothOrder}
+#: seed offset of the final evaluation envs, so they never replay a training seed's episodes
+EVAL_SEED_OFFSET = 1_000_000
+
+
+def algorithm_class(name: str) -> type[PopulationBasedAlgorithm]:
+    key = {"populationes": "population_es", "zerothorder": "zeroth_order"}.get(name.lower(), name.lower())
+    if key not in ALGORITHMS:
+        raise argparse.ArgumentTypeError(f"unknown algorithm {name!r}; accepted: {', '.join(ALGORITHMS)}")
+    return ALGORITHMS[key]
+
+
+def parse_hyperparameters(pairs: Sequence[str], algo: type[PopulationBasedAlgorithm]) -> dict[str, Any]:
+    """``["sigma=0.1", "policy_kwargs={'net_arch': [64]}"]`` -> keyword arguments of the algorithm, checked by name."""
+    accepted = [name for name in inspect.signature(algo.__init__).parameters if name not in ("self", "policy", "env")]
+    accepted = [name for name in accepted if not name.startswith("_") and name not in ("seed", "tensorboard_log", "verbose")]
+    hyperparameters = {}
+    for pair in pairs:
+        name, sep, text = pair.partition("=")
+        if not sep or name not in accepted:
+            raise SystemExit(f"--hp {pair!r}: expected NAME=VALUE with NAME one of {', '.join(accepted)}")
+        try:
+            hyperparameters[name] = ast.literal_eval(text)
+        except (ValueError, SyntaxError):
+            raise SystemExit(f"--hp {pair!r}: VALUE must be a Python literal (number, list, dict, string)") from None
+    return hyperparameters
+
+
+def evaluate(model: PopulationBasedAlgorithm, env_id: str, n_episodes: int, seed: int) -> tuple[float, float]:
+    env = Monitor(gym.make(env_id))
+    env.reset(seed=seed)
+    mean, std = evaluate_policy(model, env, n_eval_episodes=n_episodes, deterministic=True)
+    env.close()
+    return float(mean), float(std)
+
+
+def train(args: argparse.Namespace) -> None:
+    algo = args.algo
+    hyperparameters = parse_hyperparameters(args.hp, algo)
+    callbacks = []
+    if args.anneal:
+        window, decay, target = args.anneal
+        callbacks.append(SigmaAnnealingCallback(window=int(window), decay=decay, target=target))
+    model = algo(
+        "MlpPolicy", args.env, seed=args.seed, tensorboard_log=args.tensorboard_log, verbose=args.verbose, **hyperparameters
+    )
+    start = time.perf_counter()
+    model.learn(args.timesteps, callback=callbacks, progress_bar=args.progress_bar, log_interval=args.log_interval)
+    seconds = time.perf_counter() - start
+    print(f"trained {algo.__name__} on {args.env} for {model.num_timesteps} env steps in {seconds:.1f} s (seed {args.seed})")
+    if args.output:
+        model.save(args.output)
+        print(f"saved the model to {args.output}")
+    if args.eval_episodes:
+        mean, std = evaluate(model, args.env, args.eval_episodes, EVAL_SEED_OFFSET + (args.seed or 0))
+        print(f"evaluation over {args.eval_episodes} episodes: mean return {mean:.1f} +/- {std:.1f}")
+
+
+def evaluate_command(args: argparse.Namespace) -> None:
+    model = args.algo.load(args.path, device="cpu")
+    mean, std = evaluate(model, args.env, args.episodes, args.seed)
+    print(f"evaluation over {args.episodes} episodes: mean return {mean:.1f} +/- {std:.1f}")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="sb3-gradfree", description=__doc__)
+    commands = parser.add_subparsers(dest="command", required=True)
+
+    train_parser = commands.add_parser("train", help="train a model, save it, and print a final evaluation")
+    train_parser.add_argument("--algo", type=algorithm_class, default=PopulationES, help="population_es or zeroth_order")
+    train_parser.add_argument("--env", default="LunarLanderContinuous-v3", help="gymnasium env id")
+    train_parser.add_argument("--timesteps", type=int, default=1_000_000, help="training budget in env steps")
+    train_parser.add_argument("--seed", type=int, default=0)
+    train_parser.add_argument("--hp", nargs="*", default=[], metavar="NAME=VALUE", help="hyperparameters, e.g. sigma=0.1")
+    train_parser.add_argument(
+        "--anneal", nargs=3, type=float, metavar=("WINDOW", "DECAY", "TARGET"), help="add SigmaAnnealingCallback"
+    )
+    train_parser.add_argument("--tensorboard-log", default=None, help="TensorBoard log directory")
+    train_parser.add_argument("--output", default=None, help="path of the saved model (.zip)")
+    train_parser.add_argument("--eval-episodes", type=int, default=100, help="episodes of the final evaluation (0: none)")
+    train_parser.add_argument("--log-interval", type=int, default=10, help="iterations between log dumps")
+    train_parser.add_argument("--no-progress-bar", dest="progress_bar", action="store_false")
+    train_parser.add_argument("--verbose", type=int, default=1, help="0: silent, 1: log table every --log-interval iterations")
+    train_parser.set_defaults(func=train)
+
+    eval_parser = commands.add_parser("evaluate", help="load a saved model and print mean +/- std of its return")
+    eval_parser.add_argument("path", help="saved model (.zip)")
+    eval_parser.add_argument("--algo", type=algorithm_class, default=PopulationES, help="population_es or zeroth_order")
+    eval_parser.add_argument("--env", default="LunarLanderContinuous-v3")
+    eval_parser.add_argument("--episodes", type=int, default=100)
+    eval_parser.add_argument("--seed", type=int, default=EVAL_SEED_OFFSET)
+    eval_parser.set_defaults(func=evaluate_command)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> None:
+    args = build_parser().parse_args(argv)
+    args.func(args)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

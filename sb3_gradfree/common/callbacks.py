@@ -1,0 +1,78 @@
+"""Callbacks specific to the population-based algorithms."""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+
+import numpy as np
+from stable_baselines3.common.callbacks import BaseCallback
+
+from sb3_gradfree.common.base import PopulationBasedAlgorithm, check_positive_int
+
+
+class SigmaAnnealingCallback(BaseCallback):
+    """Rolling-average sigma annealing (the seed report, section 2.2.2).
+
+    After every iteration it appends the model's iteration reward (``model.last_iteration_reward``: mean of R+ and R-
+    for ZerothOrder, best candidate return for PopulationES) to a window of the last ``window`` values. When the mean
+    of the window reaches ``target``, sigma is multiplied by ``decay``; otherwise it is divided by ``decay``. Sigma
+    stays within [min_ratio * sigma0, max_ratio * sigma0], sigma0 being the model's ``sigma`` (or its schedule's
+    value). The seed's reference run: window 3, decay 0.95, target 100, sigma0 0.5, floor sigma0 / 20 = 0.025.
+
+    The factor lives on the model (``model.sigma_factor``), so it is saved and restored with it; the window is the
+    callback's and starts empty in each ``learn``.
+
+    :param window: l, number of iteration rewards averaged
+    :param decay: d in (0, 1)
+    :param target: the rolling mean at or above which sigma shrinks
+    :param min_ratio: lower bound of sigma / sigma0, > 0
+    :param max_ratio: upper bound of sigma / sigma0, >= min_ratio
+    :param verbose: 1 prints every change of sigma
+    """
+
+    def __init__(
+        self,
+        window: int = 3,
+        decay: float = 0.95,
+        target: float = 100.0,
+        min_ratio: float = 0.05,
+        max_ratio: float = 1.0,
+        verbose: int = 0,
+    ) -> None:
+        super().__init__(verbose)
+        check_positive_int("window", window)
+        if not (isinstance(decay, (int, float)) and 0.0 < decay < 1.0):
+            raise ValueError(f"decay must be a float in the open interval (0, 1), got {decay!r}")
+        if not (isinstance(target, (int, float)) and math.isfinite(target)):
+            raise ValueError(f"target must be a finite number, got {target!r}")
+        for name, value in (("min_ratio", min_ratio), ("max_ratio", max_ratio)):
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+                raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+        if min_ratio > max_ratio:
+            raise ValueError(f"the bounds are reversed: min_ratio={min_ratio} must be <= max_ratio={max_ratio}")
+        self.window, self.decay, self.target = window, decay, target
+        self.min_ratio, self.max_ratio = min_ratio, max_ratio
+        self.rewards: deque[float] = deque(maxlen=window)
+
+    def _init_callback(self) -> None:
+        if not isinstance(self.model, PopulationBasedAlgorithm):
+            raise TypeError(
+                f"SigmaAnnealingCallback works with ZerothOrder and PopulationES models, got {type(self.model).__name__}"
+            )
+        self.rewards.clear()
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_rollout_end(self) -> None:
+        model = self.model
+        assert isinstance(model, PopulationBasedAlgorithm)
+        self.rewards.append(model.last_iteration_reward)
+        rolling_mean = float(np.mean(self.rewards))
+        factor = model.sigma_factor * self.decay if rolling_mean >= self.target else model.sigma_factor / self.decay
+        factor = float(np.clip(factor, self.min_ratio, self.max_ratio))
+        if self.verbose >= 1 and factor != model.sigma_factor:
+            print(f"sigma annealing: rolling mean {rolling_mean:.1f}, sigma factor {model.sigma_factor:.4f} -> {factor:.4f}")
+        model.sigma_factor = factor
+        self.logger.record("train/sigma_rolling_reward", rolling_mean)

@@ -1,0 +1,161 @@
+"""Policies for the population-based algorithms.
+
+The torch module (``MlpPolicy``) is what SB3 sees: ``predict``, ``save``/``load``, ``evaluate_policy``.
+Candidate evaluation never calls it: it uses :class:`BatchedMlp`, a numpy view of the same network that computes
+the actions of K environments at once, each with its own parameter vector.
+"""
+
+from __future__ import annotations
+
+from itertools import pairwise
+from typing import Any
+
+import numpy as np
+import torch as th
+from gymnasium import spaces
+from stable_baselines3.common.policies import BasePolicy
+from stable_baselines3.common.preprocessing import is_image_space
+from torch import nn
+
+#: activation functions supported by both the torch module and the batched numpy forward pass
+ACTIVATIONS: dict[type[nn.Module], str] = {nn.ReLU: "relu", nn.Tanh: "tanh", nn.Identity: "identity"}
+
+
+def check_spaces(observation_space: spaces.Space, action_space: spaces.Space, algorithm: str) -> None:
+    """Raise a ``ValueError`` naming the space and what is accepted, before anything is built."""
+    if not isinstance(observation_space, spaces.Box) or is_image_space(observation_space):
+        raise ValueError(
+            f"{algorithm} supports flat (non-image) Box observation spaces only, got observation_space={observation_space}"
+        )
+    if isinstance(action_space, spaces.Box):
+        if not (np.isfinite(action_space.low).all() and np.isfinite(action_space.high).all()):
+            raise ValueError(
+                f"{algorithm} maps tanh outputs onto the action Box, so its bounds must be finite, "
+                f"got action_space={action_space}"
+            )
+    elif not isinstance(action_space, spaces.Discrete):
+        raise ValueError(f"{algorithm} supports Box and Discrete action spaces, got action_space={action_space}")
+
+
+class BatchedMlp:
+    """Numpy forward pass of K copies of one MLP, each copy with its own flat parameter vector.
+
+    The parameter layout is torch's ``parameters_to_vector`` order: for each ``nn.Linear``, weight (out, in) then bias.
+
+    :param layer_sizes: input size, hidden sizes, output size
+    :param activation: ``"relu"``, ``"tanh"`` or ``"identity"`` (hidden layers)
+    :param action_space: Box (tanh output rescaled onto the bounds) or Discrete (argmax of the outputs)
+    """
+
+    def __init__(self, layer_sizes: list[int], activation: str, action_space: spaces.Space) -> None:
+        self.layer_sizes = layer_sizes
+        self.activation = activation
+        self.discrete = isinstance(action_space, spaces.Discrete)
+        if isinstance(action_space, spaces.Box):
+            self.low = action_space.low.reshape(1, -1).astype(np.float32)
+            self.scale = (0.5 * (action_space.high - action_space.low)).reshape(1, -1).astype(np.float32)
+            self.action_shape: tuple[int, ...] = action_space.shape
+        self.n_params = sum((n_in + 1) * n_out for n_in, n_out in pairwise(layer_sizes))
+
+    def bind(self, params: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Views of ``params`` (K, n_params) as per-layer weights (K, out, in) and biases (K, out).
+
+        They stay valid while ``params`` is written in place (a slot that takes a new candidate).
+        """
+        layers, offset = [], 0
+        for n_in, n_out in pairwise(self.layer_sizes):
+            weight = params[:, offset : offset + n_in * n_out].reshape(len(params), n_out, n_in)
+            offset += n_in * n_out
+            bias = params[:, offset : offset + n_out]
+            offset += n_out
+            layers.append((weight, bias))
+        return layers
+
+    def __call__(self, obs: np.ndarray, layers: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
+        """Actions (in the env's action space) for a batch of K flat observations, one parameter set per row."""
+        hidden = obs.reshape(len(obs), -1, 1).astype(np.float32, copy=False)
+        for index, (weight, bias) in enumerate(layers):
+            hidden = np.matmul(weight, hidden) + bias[:, :, None]
+            if index < len(layers) - 1:
+                if self.activation == "relu":
+                    np.maximum(hidden, 0.0, out=hidden)
+                elif self.activation == "tanh":
+                    np.tanh(hidden, out=hidden)
+        out = hidden[:, :, 0]
+        if self.discrete:
+            return out.argmax(axis=1)
+        return (self.low + (np.tanh(out) + 1.0) * self.scale).reshape(len(obs), *self.action_shape)
+
+
+class MlpPolicy(BasePolicy):
+    """Deterministic MLP policy: ``obs -> [Linear -> activation] * len(net_arch) -> Linear -> tanh``.
+
+    Box actions: the tanh output in [-1, 1] is rescaled onto the action bounds by SB3's ``unscale_action``.
+    Discrete actions: the action is the argmax of the outputs (one per action), as in sb3-contrib's ARS.
+    With the defaults on LunarLanderContinuous-v3 the network is 8 -> 128 ReLU -> 2 tanh: 1,410 parameters.
+
+    :param observation_space: flat Box observation space
+    :param action_space: Box (finite bounds) or Discrete action space
+    :param net_arch: hidden layer sizes
+    :param activation_fn: hidden activation, one of ``nn.ReLU``, ``nn.Tanh``, ``nn.Identity``
+    """
+
+    def __init__(
+        self,
+        observation_space: spaces.Space,
+        action_space: spaces.Space,
+        net_arch: list[int] | None = None,
+        activation_fn: type[nn.Module] = nn.ReLU,
+    ) -> None:
+        check_spaces(observation_space, action_space, "MlpPolicy")
+        if activation_fn not in ACTIVATIONS:
+            names = ", ".join(f"nn.{cls.__name__}" for cls in ACTIVATIONS)
+            raise ValueError(f"activation_fn must be one of {names}, got {activation_fn}")
+        net_arch = [128] if net_arch is None else list(net_arch)
+        if not all(isinstance(size, int) and size > 0 for size in net_arch):
+            raise ValueError(f"net_arch must be a list of positive ints (hidden layer sizes), got {net_arch}")
+        super().__init__(observation_space, action_space, squash_output=isinstance(action_space, spaces.Box))
+        self.net_arch = net_arch
+        self.activation_fn = activation_fn
+        n_out = int(action_space.n) if isinstance(action_space, spaces.Discrete) else int(np.prod(action_space.shape))
+        self.layer_sizes = [int(np.prod(observation_space.shape)), *net_arch, n_out]
+        modules: list[nn.Module] = []
+        for index, (n_in, n_hidden) in enumerate(pairwise(self.layer_sizes)):
+            modules.append(nn.Linear(n_in, n_hidden))
+            if index < len(net_arch):
+                modules.append(activation_fn())
+        self.net = nn.Sequential(*modules)
+
+    def _get_constructor_parameters(self) -> dict[str, Any]:
+        data = super()._get_constructor_parameters()
+        data.update(net_arch=self.net_arch, activation_fn=self.activation_fn)
+        return data
+
+    def forward(self, obs: th.Tensor) -> th.Tensor:
+        out = self.net(obs.float().reshape(len(obs), -1))
+        if isinstance(self.action_space, spaces.Discrete):
+            return out.argmax(dim=1)
+        return th.tanh(out)
+
+    def _predict(self, observation: th.Tensor, deterministic: bool = True) -> th.Tensor:  # type: ignore[override]
+        # The policy is deterministic: ``deterministic`` is accepted for the SB3 interface and has no effect.
+        return self(observation)
+
+    @property
+    def n_params(self) -> int:
+        return sum(p.numel() for p in self.parameters())
+
+    def parameters_vector(self) -> np.ndarray:
+        """A float32 copy of all parameters as one flat vector (theta)."""
+        return nn.utils.parameters_to_vector(self.parameters()).detach().cpu().numpy().astype(np.float32)
+
+    def load_parameters_vector(self, theta: np.ndarray) -> None:
+        """Write a flat vector (as returned by :meth:`parameters_vector`) into the parameters."""
+        if theta.shape != (self.n_params,):
+            raise ValueError(f"theta must have shape ({self.n_params},), got {theta.shape}")
+        with th.no_grad():
+            nn.utils.vector_to_parameters(th.as_tensor(theta, dtype=th.float32, device=self.device), self.parameters())
+
+    def batched_forward(self) -> BatchedMlp:
+        """The numpy twin of this network used for candidate evaluation."""
+        return BatchedMlp(self.layer_sizes, ACTIVATIONS[self.activation_fn], self.action_space)

@@ -1,0 +1,163 @@
+"""SB3's stock callbacks and our sigma annealing work as SB3 users expect (the defects of ARS 2.9.2 included)."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+from stable_baselines3.common.callbacks import (
+    BaseCallback,
+    CallbackList,
+    CheckpointCallback,
+    EvalCallback,
+    EveryNTimesteps,
+    StopTrainingOnMaxEpisodes,
+    StopTrainingOnRewardThreshold,
+)
+from stable_baselines3.common.env_util import make_vec_env
+
+from sb3_gradfree import SigmaAnnealingCallback, ZerothOrder
+from tests.conftest import ENV_ID, make_model
+
+
+class ThetaAtIterationStart(BaseCallback):
+    """Remembers theta at the start of every iteration and the progress remaining seen by every step."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.thetas: list[np.ndarray] = []
+        self.progress: list[float] = []
+
+    def _on_rollout_start(self) -> None:
+        self.thetas.append(self.model.policy.parameters_vector())
+
+    def _on_step(self) -> bool:
+        self.progress.append(self.model._current_progress_remaining)
+        return True
+
+
+def test_eval_callback_frequency(algo, tmp_path):
+    eval_env = make_vec_env(ENV_ID, n_envs=1, seed=100)
+    callback = EvalCallback(eval_env, eval_freq=500, n_eval_episodes=1, log_path=str(tmp_path), warn=False)
+    model = make_model(algo, seed=0).learn(3_000, callback=callback)
+    evaluations = np.load(tmp_path / "evaluations.npz")
+    assert len(evaluations["timesteps"]) == model.num_timesteps // 500
+    np.testing.assert_array_equal(evaluations["timesteps"], 500 * np.arange(1, len(evaluations["timesteps"]) + 1))
+
+
+def test_reward_threshold_stops_training(algo):
+    """ARS 2.9.2 ignores on_step()'s return value; we stop at once and keep theta of the unfinished iteration."""
+    eval_env = make_vec_env(ENV_ID, n_envs=1, seed=100)
+    stop = StopTrainingOnRewardThreshold(reward_threshold=-1e9)
+    eval_callback = EvalCallback(eval_env, eval_freq=300, n_eval_episodes=1, callback_on_new_best=stop, warn=False)
+    record = ThetaAtIterationStart()
+    model = make_model(algo, seed=0).learn(100_000, callback=[record, eval_callback])
+    assert model.num_timesteps == 300
+    np.testing.assert_array_equal(model.policy.parameters_vector(), record.thetas[-1])
+
+
+def test_max_episodes_stops_training(algo):
+    callback = StopTrainingOnMaxEpisodes(max_episodes=5)
+    model = make_model(algo, seed=0).learn(100_000, callback=callback)
+    assert callback.n_episodes == 5
+    assert model._episode_num == 5
+
+
+def test_checkpoint_every_n_timesteps_and_callback_list(algo, tmp_path):
+    checkpoint = CheckpointCallback(save_freq=1_000, save_path=str(tmp_path), name_prefix="model")
+    triggered = []
+
+    class Record(BaseCallback):
+        def _on_step(self) -> bool:
+            triggered.append(self.num_timesteps)
+            return True
+
+    every = EveryNTimesteps(n_steps=700, callback=Record())
+    model = make_model(algo, seed=0).learn(3_000, callback=CallbackList([checkpoint, every]))
+    saved = sorted(os.listdir(tmp_path))
+    assert saved == [f"model_{1000 * k}_steps.zip" for k in range(1, model.num_timesteps // 1_000 + 1)]
+    assert triggered == [700 * k for k in range(1, model.num_timesteps // 700 + 1)]
+    type(model).load(tmp_path / saved[0])
+
+
+def test_progress_bar(algo):
+    model = make_model(algo, seed=0).learn(1_000, progress_bar=True)
+    assert model.num_timesteps >= 1_000
+
+
+def test_reset_num_timesteps_false_continues(algo):
+    """ARS 2.9.2's progress goes negative after a second learn(); ours continues within [0, 1]."""
+    record = ThetaAtIterationStart()
+    model = make_model(algo, seed=0).learn(2_000, callback=record)
+    first = model.num_timesteps
+    model.learn(2_000, callback=record, reset_num_timesteps=False)
+    assert model.num_timesteps >= first + 2_000
+    assert model._total_timesteps == first + 2_000
+    assert all(0.0 <= progress <= 1.0 for progress in record.progress)
+    # the second learn's progress starts where the first stopped, relative to the new total
+    assert max(record.progress[first:]) == pytest.approx(1.0 - first / (first + 2_000))
+
+
+def test_sigma_annealing_decays_to_the_floor(algo):
+    """Target always reached: sigma *= d every iteration, never below sigma0 / 20."""
+    model = make_model(algo, seed=0, sigma=0.5)
+    model.learn(8_000, callback=SigmaAnnealingCallback(window=3, decay=0.5, target=-1e9))
+    assert model.iteration >= 5
+    assert model.sigma_factor == pytest.approx(max(0.5**model.iteration, 0.05))
+    assert model.current_sigma == pytest.approx(0.025)
+
+
+def test_sigma_annealing_grows_up_to_the_bound(algo):
+    """Target never reached: sigma /= d every iteration, up to max_ratio * sigma0."""
+    model = make_model(algo, seed=0, sigma=0.1)
+    model.learn(3_000, callback=SigmaAnnealingCallback(decay=0.9, target=1e9, max_ratio=1.5))
+    assert model.sigma_factor == pytest.approx(min(0.9**-model.iteration, 1.5))
+    plain = make_model(algo, seed=0, sigma=0.1)
+    plain.learn(3_000, callback=SigmaAnnealingCallback(decay=0.9, target=1e9))
+    assert plain.sigma_factor == 1.0
+
+
+def test_sigma_annealing_uses_the_rolling_mean(algo):
+    """The decision follows the mean of the last ``window`` iteration rewards."""
+    rewards, factors = [], []
+
+    class Record(BaseCallback):
+        def _on_rollout_end(self) -> None:
+            rewards.append(self.model.last_iteration_reward)
+            factors.append(self.model.sigma_factor)
+
+        def _on_step(self) -> bool:
+            return True
+
+    model = make_model(algo, seed=0, sigma=0.5)
+    annealing = SigmaAnnealingCallback(window=2, decay=0.9, target=-300.0, min_ratio=1e-6, max_ratio=1e6)
+    model.learn(6_000, callback=[annealing, Record()])
+    factor = 1.0
+    for index, got in enumerate(factors):
+        rolling = np.mean(rewards[max(0, index - 1) : index + 1])
+        factor = factor * 0.9 if rolling >= -300.0 else factor / 0.9
+        assert got == pytest.approx(factor)
+
+
+def test_sigma_annealing_rejects_other_models():
+    from stable_baselines3 import PPO
+
+    with pytest.raises(TypeError, match="ZerothOrder and PopulationES"):
+        PPO("MlpPolicy", "Pendulum-v1", n_steps=64, batch_size=64).learn(64, callback=SigmaAnnealingCallback())
+
+
+def test_zeroth_order_logs_learning_rate_schedule():
+    model = ZerothOrder("MlpPolicy", ENV_ID, learning_rate=lambda progress: 0.01 * progress, seed=0)
+    values = []
+
+    class Record(BaseCallback):
+        def _on_rollout_end(self) -> None:
+            values.append(self.logger.name_to_value["train/learning_rate"])
+
+        def _on_step(self) -> bool:
+            return True
+
+    model.learn(2_000, callback=Record())
+    assert values[0] == pytest.approx(0.01)
+    assert values == sorted(values, reverse=True)

@@ -1,0 +1,75 @@
+"""The command line trains, saves, evaluates, and rejects bad hyperparameters."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+
+import pytest
+
+from sb3_gradfree.cli import main
+
+
+def run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "sb3_gradfree", *args], capture_output=True, text=True, timeout=300)
+
+
+def test_train_then_evaluate(tmp_path):
+    path = tmp_path / "model.zip"
+    trained = run(
+        "train",
+        "--timesteps",
+        "3000",
+        "--hp",
+        "sigma=0.1",
+        "n_perturbations=2",
+        "--output",
+        str(path),
+        "--eval-episodes",
+        "3",
+        "--tensorboard-log",
+        str(tmp_path / "tb"),
+        "--no-progress-bar",
+    )
+    assert trained.returncode == 0, trained.stderr
+    assert re.search(r"trained PopulationES on LunarLanderContinuous-v3 for \d+ env steps", trained.stdout)
+    assert re.search(r"evaluation over 3 episodes: mean return -?\d+\.\d \+/- \d+\.\d", trained.stdout)
+    assert path.exists()
+    assert (tmp_path / "tb" / "PopulationES_1").is_dir()
+    evaluated = run("evaluate", str(path), "--episodes", "3")
+    assert evaluated.returncode == 0, evaluated.stderr
+    assert re.search(r"evaluation over 3 episodes: mean return", evaluated.stdout)
+
+
+def test_train_zeroth_order_in_process(tmp_path, capsys):
+    main(
+        [
+            "train",
+            "--algo",
+            "zeroth_order",
+            "--timesteps",
+            "1000",
+            "--eval-episodes",
+            "1",
+            "--anneal",
+            "3",
+            "0.95",
+            "100",
+            "--no-progress-bar",
+            "--verbose",
+            "0",
+        ]
+    )
+    assert "trained ZerothOrder" in capsys.readouterr().out
+
+
+def test_bad_hyperparameter_name():
+    with pytest.raises(SystemExit, match=r"NAME one of .*n_perturbations"):
+        main(["train", "--hp", "learning_rat=0.1"])
+
+
+def test_bad_algorithm_name(capsys):
+    with pytest.raises(SystemExit):
+        main(["train", "--algo", "ppo"])
+    assert "accepted: population_es, zeroth_order" in capsys.readouterr().err
