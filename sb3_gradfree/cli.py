@@ -8,11 +8,13 @@ import inspect
 import sys
 import time
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, cast
 
 import gymnasium as gym
+from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
 from sb3_gradfree.common.base import PopulationBasedAlgorithm
 from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
@@ -50,7 +52,7 @@ def parse_hyperparameters(pairs: Sequence[str], algo: type[PopulationBasedAlgori
 def evaluate(model: PopulationBasedAlgorithm, env_id: str, n_episodes: int, seed: int) -> tuple[float, float]:
     env = Monitor(gym.make(env_id))
     env.reset(seed=seed)
-    mean, std = evaluate_policy(model, env, n_eval_episodes=n_episodes, deterministic=True)
+    mean, std = cast(tuple[float, float], evaluate_policy(model, env, n_eval_episodes=n_episodes, deterministic=True))
     env.close()
     return float(mean), float(std)
 
@@ -62,13 +64,19 @@ def train(args: argparse.Namespace) -> None:
     if args.anneal:
         window, decay, target = args.anneal
         callbacks.append(SigmaAnnealingCallback(window=int(window), decay=decay, target=target))
+    vec_env_cls = SubprocVecEnv if args.subproc else DummyVecEnv
+    env = make_vec_env(args.env, n_envs=args.n_envs, seed=args.seed, vec_env_cls=vec_env_cls)
     model = algo(
-        "MlpPolicy", args.env, seed=args.seed, tensorboard_log=args.tensorboard_log, verbose=args.verbose, **hyperparameters
+        "MlpPolicy", env, seed=args.seed, tensorboard_log=args.tensorboard_log, verbose=args.verbose, **hyperparameters
     )
     start = time.perf_counter()
     model.learn(args.timesteps, callback=callbacks, progress_bar=args.progress_bar, log_interval=args.log_interval)
     seconds = time.perf_counter() - start
-    print(f"trained {algo.__name__} on {args.env} for {model.num_timesteps} env steps in {seconds:.1f} s (seed {args.seed})")
+    print(
+        f"trained {algo.__name__} on {args.env} for {model.num_timesteps} env steps in {seconds:.1f} s "
+        f"({model.num_timesteps / seconds:.0f} steps/s, seed {args.seed})"
+    )
+    model.env.close()
     if args.output:
         model.save(args.output)
         print(f"saved the model to {args.output}")
@@ -92,6 +100,8 @@ def build_parser() -> argparse.ArgumentParser:
     train_parser.add_argument("--env", default="LunarLanderContinuous-v3", help="gymnasium env id")
     train_parser.add_argument("--timesteps", type=int, default=1_000_000, help="training budget in env steps")
     train_parser.add_argument("--seed", type=int, default=0)
+    train_parser.add_argument("--n-envs", type=int, default=1, help="envs stepped in lockstep")
+    train_parser.add_argument("--subproc", action="store_true", help="run the envs in worker processes (SubprocVecEnv)")
     train_parser.add_argument("--hp", nargs="*", default=[], metavar="NAME=VALUE", help="hyperparameters, e.g. sigma=0.1")
     train_parser.add_argument(
         "--anneal", nargs=3, type=float, metavar=("WINDOW", "DECAY", "TARGET"), help="add SigmaAnnealingCallback"

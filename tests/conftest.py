@@ -3,6 +3,7 @@ from __future__ import annotations
 import gymnasium as gym
 import numpy as np
 import pytest
+from stable_baselines3.common.callbacks import BaseCallback
 
 from sb3_gradfree import PopulationES, ZerothOrder
 
@@ -19,6 +20,32 @@ def make_model(algo, env=ENV_ID, **kwargs):
 @pytest.fixture(params=ALGOS, ids=lambda algo: algo.__name__)
 def algo(request):
     return request.param
+
+
+class Recorder(BaseCallback):
+    """Records theta and sigma at each iteration's start, reward/sigma factor/logged values at its end, progress per step."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.thetas: list[np.ndarray] = []
+        self.sigmas: list[float] = []
+        self.rewards: list[float] = []
+        self.factors: list[float] = []
+        self.learning_rates: list[float] = []
+        self.progress: list[float] = []
+
+    def _on_rollout_start(self) -> None:
+        self.thetas.append(self.model.policy.parameters_vector())
+        self.sigmas.append(self.model.current_sigma)
+
+    def _on_rollout_end(self) -> None:
+        self.rewards.append(self.model.last_iteration_reward)
+        self.factors.append(self.model.sigma_factor)
+        self.learning_rates.append(self.logger.name_to_value.get("train/learning_rate"))
+
+    def _on_step(self) -> bool:
+        self.progress.append(self.model._current_progress_remaining)
+        return True
 
 
 class CorruptAfter(gym.Wrapper):

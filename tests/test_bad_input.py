@@ -8,12 +8,11 @@ import gymnasium as gym
 import numpy as np
 import pytest
 from gymnasium import spaces
-from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import DummyVecEnv
 from torch import nn
 
 from sb3_gradfree import NonFiniteError, PopulationES, SigmaAnnealingCallback, ZerothOrder
-from tests.conftest import ENV_ID, CorruptAfter, make_model
+from tests.conftest import ENV_ID, CorruptAfter, Recorder, make_model
 
 
 class SpaceEnv(gym.Env):
@@ -115,20 +114,12 @@ def test_bad_annealing(kwargs, message):
 @pytest.mark.parametrize("target, value", [("reward", math.nan), ("reward", math.inf), ("observation", math.nan)])
 def test_non_finite_env_data_leaves_theta_unchanged(algo, target, value):
     """ARS 2.9.2 silently turns every parameter into NaN; we raise and keep theta of the iteration's start."""
-    thetas = []
-
-    class Record(BaseCallback):
-        def _on_rollout_start(self) -> None:
-            thetas.append(self.model.policy.parameters_vector())
-
-        def _on_step(self) -> bool:
-            return True
-
+    record = Recorder()
     env = DummyVecEnv([lambda: CorruptAfter(gym.make(ENV_ID), after=1_500, value=value, target=target)])
     model = make_model(algo, env=env, seed=0)
     with pytest.raises(NonFiniteError, match="NaN or infinite"):
-        model.learn(100_000, callback=Record())
-    assert len(thetas) >= 2
+        model.learn(100_000, callback=record)
+    assert len(record.thetas) >= 2
     theta = model.policy.parameters_vector()
     assert np.isfinite(theta).all()
-    np.testing.assert_array_equal(theta, thetas[-1])
+    np.testing.assert_array_equal(theta, record.thetas[-1])

@@ -18,23 +18,7 @@ from stable_baselines3.common.callbacks import (
 from stable_baselines3.common.env_util import make_vec_env
 
 from sb3_gradfree import SigmaAnnealingCallback, ZerothOrder
-from tests.conftest import ENV_ID, make_model
-
-
-class ThetaAtIterationStart(BaseCallback):
-    """Remembers theta at the start of every iteration and the progress remaining seen by every step."""
-
-    def __init__(self) -> None:
-        super().__init__()
-        self.thetas: list[np.ndarray] = []
-        self.progress: list[float] = []
-
-    def _on_rollout_start(self) -> None:
-        self.thetas.append(self.model.policy.parameters_vector())
-
-    def _on_step(self) -> bool:
-        self.progress.append(self.model._current_progress_remaining)
-        return True
+from tests.conftest import ENV_ID, Recorder, make_model
 
 
 def test_eval_callback_frequency(algo, tmp_path):
@@ -51,7 +35,7 @@ def test_reward_threshold_stops_training(algo):
     eval_env = make_vec_env(ENV_ID, n_envs=1, seed=100)
     stop = StopTrainingOnRewardThreshold(reward_threshold=-1e9)
     eval_callback = EvalCallback(eval_env, eval_freq=300, n_eval_episodes=1, callback_on_new_best=stop, warn=False)
-    record = ThetaAtIterationStart()
+    record = Recorder()
     model = make_model(algo, seed=0).learn(100_000, callback=[record, eval_callback])
     assert model.num_timesteps == 300
     np.testing.assert_array_equal(model.policy.parameters_vector(), record.thetas[-1])
@@ -88,7 +72,7 @@ def test_progress_bar(algo):
 
 def test_reset_num_timesteps_false_continues(algo):
     """ARS 2.9.2's progress goes negative after a second learn(); ours continues within [0, 1]."""
-    record = ThetaAtIterationStart()
+    record = Recorder()
     model = make_model(algo, seed=0).learn(2_000, callback=record)
     first = model.num_timesteps
     model.learn(2_000, callback=record, reset_num_timesteps=False)
@@ -120,22 +104,13 @@ def test_sigma_annealing_grows_up_to_the_bound(algo):
 
 def test_sigma_annealing_uses_the_rolling_mean(algo):
     """The decision follows the mean of the last ``window`` iteration rewards."""
-    rewards, factors = [], []
-
-    class Record(BaseCallback):
-        def _on_rollout_end(self) -> None:
-            rewards.append(self.model.last_iteration_reward)
-            factors.append(self.model.sigma_factor)
-
-        def _on_step(self) -> bool:
-            return True
-
+    record = Recorder()
     model = make_model(algo, seed=0, sigma=0.5)
     annealing = SigmaAnnealingCallback(window=2, decay=0.9, target=-300.0, min_ratio=1e-6, max_ratio=1e6)
-    model.learn(6_000, callback=[annealing, Record()])
+    model.learn(6_000, callback=[annealing, record])
     factor = 1.0
-    for index, got in enumerate(factors):
-        rolling = np.mean(rewards[max(0, index - 1) : index + 1])
+    for index, got in enumerate(record.factors):
+        rolling = np.mean(record.rewards[max(0, index - 1) : index + 1])
         factor = factor * 0.9 if rolling >= -300.0 else factor / 0.9
         assert got == pytest.approx(factor)
 
@@ -149,15 +124,7 @@ def test_sigma_annealing_rejects_other_models():
 
 def test_zeroth_order_logs_learning_rate_schedule():
     model = ZerothOrder("MlpPolicy", ENV_ID, learning_rate=lambda progress: 0.01 * progress, seed=0)
-    values = []
-
-    class Record(BaseCallback):
-        def _on_rollout_end(self) -> None:
-            values.append(self.logger.name_to_value["train/learning_rate"])
-
-        def _on_step(self) -> bool:
-            return True
-
-    model.learn(2_000, callback=Record())
-    assert values[0] == pytest.approx(0.01)
-    assert values == sorted(values, reverse=True)
+    record = Recorder()
+    model.learn(2_000, callback=record)
+    assert record.learning_rates[0] == pytest.approx(0.01)
+    assert record.learning_rates == sorted(record.learning_rates, reverse=True)

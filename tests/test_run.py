@@ -13,7 +13,7 @@ from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
 from sb3_gradfree import MlpPolicy, PopulationES, ZerothOrder
-from tests.conftest import ENV_ID, make_model
+from tests.conftest import ENV_ID, Recorder, make_model
 
 
 def test_run(algo):
@@ -134,18 +134,9 @@ def test_schedules(algo):
     if algo is ZerothOrder:
         kwargs["learning_rate"] = lambda progress: 0.001 * progress
     model = make_model(algo, seed=0, **kwargs)
-    sigmas = []
-
-    from stable_baselines3.common.callbacks import BaseCallback
-
-    class RecordSigma(BaseCallback):
-        def _on_rollout_start(self) -> None:
-            sigmas.append(self.model.current_sigma)
-
-        def _on_step(self) -> bool:
-            return True
-
-    model.learn(3_000, callback=RecordSigma())
+    record = Recorder()
+    model.learn(3_000, callback=record)
+    sigmas = record.sigmas
     assert sigmas[0] == pytest.approx(0.15)
     assert all(later < earlier for earlier, later in pairwise(sigmas))
     assert sigmas[-1] >= 0.05

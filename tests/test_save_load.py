@@ -8,7 +8,7 @@ import pytest
 from stable_baselines3.common.callbacks import BaseCallback
 
 from sb3_gradfree import SigmaAnnealingCallback
-from tests.conftest import ENV_ID, make_model
+from tests.conftest import ENV_ID, Recorder, make_model
 
 
 def observations(n: int = 20) -> np.ndarray:
@@ -44,19 +44,10 @@ def test_training_after_load_starts_from_loaded_theta_and_sigma(algo, tmp_path):
     model.save(tmp_path / "model.zip")
     loaded = algo.load(tmp_path / "model.zip", env=gym.make(ENV_ID))
     assert loaded.sigma_factor == model.sigma_factor < 1.0
-    starts, sigmas = [], []
-
-    class Record(BaseCallback):
-        def _on_rollout_start(self) -> None:
-            starts.append(self.model.policy.parameters_vector())
-            sigmas.append(self.model.current_sigma)
-
-        def _on_step(self) -> bool:
-            return True
-
-    loaded.learn(1_000, callback=Record(), reset_num_timesteps=False)
-    np.testing.assert_array_equal(starts[0], model.policy.parameters_vector())
-    assert sigmas[0] == pytest.approx(model.current_sigma)
+    record = Recorder()
+    loaded.learn(1_000, callback=record, reset_num_timesteps=False)
+    np.testing.assert_array_equal(record.thetas[0], model.policy.parameters_vector())
+    assert record.sigmas[0] == pytest.approx(model.current_sigma)
     assert loaded.iteration > model.iteration
 
 

@@ -10,7 +10,7 @@ import math
 import sys
 import time
 from abc import abstractmethod
-from typing import Any, ClassVar, TypeVar
+from typing import Any, ClassVar, TypeVar, cast
 
 import numpy as np
 import torch as th
@@ -123,7 +123,9 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         self._setup_lr_schedule()
         self.sigma_schedule = FloatSchedule(self.sigma)
         self.set_random_seed(self.seed)
-        self.policy = self.policy_class(self.observation_space, self.action_space, **self.policy_kwargs)
+        self.policy = self.policy_class(  # type: ignore[assignment]
+            self.observation_space, self.action_space, **self.policy_kwargs
+        )
         self.policy = self.policy.to(self.device)
         self.policy.set_training_mode(False)
 
@@ -219,13 +221,14 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
             n_episodes[-1] = self.n_center_episodes
 
         # SB3's _setup_learn may just have reset the envs (and consumed their seeds): start from that observation
-        obs = self._last_obs if self._last_obs is not None else self.env.reset()
+        obs = cast(np.ndarray, self._last_obs if self._last_obs is not None else self.env.reset())
         self._last_obs = None  # from here on the envs are mid-episode: the next iteration resets them
 
         def on_step(n_counted: int, dones: np.ndarray, infos: list[dict[str, Any]], rewards: np.ndarray) -> bool:
             self.num_timesteps += n_counted
-            self._update_info_buffer(infos)
-            self._episode_num += len(infos)
+            ended = np.flatnonzero(dones)
+            self._update_info_buffer([infos[slot] for slot in ended])
+            self._episode_num += len(ended)
             callback.update_locals({"dones": dones, "infos": infos, "rewards": rewards})
             return callback.on_step()
 

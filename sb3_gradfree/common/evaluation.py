@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from stable_baselines3.common.vec_env import VecEnv
@@ -18,8 +18,8 @@ from stable_baselines3.common.vec_env import VecEnv
 from sb3_gradfree.common.policies import BatchedMlp
 
 #: ``on_step(n_counted, dones, infos, rewards) -> continue``: called once per VecEnv step with the number of env steps
-#: that belong to candidate episodes, the done flags of those envs (False for idle envs) and the infos of the episodes
-#: that just ended.
+#: that belong to candidate episodes, the done flags of the envs (False for idle envs, whose episodes do not count) and
+#: the VecEnv's infos and rewards (one per env, as SB3 callbacks expect).
 StepHook = Callable[[int, np.ndarray, list[dict[str, Any]], np.ndarray], bool]
 
 
@@ -76,7 +76,8 @@ def evaluate_candidates(
     next_job = n_envs
     while (slot_job >= 0).any():
         active = slot_job >= 0
-        obs, rewards, dones, infos = env.step(forward(obs, layers))
+        new_obs, rewards, dones, infos = env.step(forward(obs, layers))
+        obs = cast(np.ndarray, new_obs)
         if not (np.isfinite(rewards).all() and np.isfinite(obs).all()):
             raise NonFiniteError(
                 "the environment returned a NaN or infinite reward or observation; "
@@ -84,15 +85,15 @@ def evaluate_candidates(
             )
         episode_return += rewards
         episode_length += 1
-        ended = np.flatnonzero(dones & active)
-        ended_infos = [infos[slot] for slot in ended]
-        if not on_step(int(active.sum()), dones & active, ended_infos, rewards):
+        counted_dones = dones & active
+        if not on_step(int(active.sum()), counted_dones, infos, rewards):
             return EvaluationResult(returns, lengths, completed=False)
-        for slot, info in zip(ended, ended_infos):
-            candidate, episode = job_candidate[slot_job[slot]], job_episode[slot_job[slot]]
-            monitor_episode = info.get("episode")
-            returns[candidate, episode] = monitor_episode["r"] if monitor_episode else episode_return[slot]
-            lengths[candidate, episode] = episode_length[slot]
-            assign(slot, next_job)
+        for done_slot in np.flatnonzero(counted_dones).tolist():
+            job = int(slot_job[done_slot])
+            candidate, episode = job_candidate[job], job_episode[job]
+            monitor_episode = infos[done_slot].get("episode")
+            returns[candidate, episode] = monitor_episode["r"] if monitor_episode else episode_return[done_slot]
+            lengths[candidate, episode] = episode_length[done_slot]
+            assign(done_slot, next_job)
             next_job += 1
     return EvaluationResult(returns, lengths, completed=True)

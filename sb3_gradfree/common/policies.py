@@ -117,8 +117,8 @@ class MlpPolicy(BasePolicy):
         super().__init__(observation_space, action_space, squash_output=isinstance(action_space, spaces.Box))
         self.net_arch = net_arch
         self.activation_fn = activation_fn
-        n_out = int(action_space.n) if isinstance(action_space, spaces.Discrete) else int(np.prod(action_space.shape))
-        self.layer_sizes = [int(np.prod(observation_space.shape)), *net_arch, n_out]
+        n_out = int(action_space.n) if isinstance(action_space, spaces.Discrete) else spaces.flatdim(action_space)
+        self.layer_sizes = [spaces.flatdim(observation_space), *net_arch, n_out]
         modules: list[nn.Module] = []
         for index, (n_in, n_hidden) in enumerate(pairwise(self.layer_sizes)):
             modules.append(nn.Linear(n_in, n_hidden))
