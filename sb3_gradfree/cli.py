@@ -33,6 +33,14 @@ def algorithm_class(name: str) -> type[PopulationBasedAlgorithm]:
     return ALGORITHMS[key]
 
 
+def annealing_value(text: str) -> int | float:
+    """WINDOW must stay an int (SigmaAnnealingCallback rejects 3.7); DECAY and TARGET are floats."""
+    number = ast.literal_eval(text)
+    if isinstance(number, bool) or not isinstance(number, (int, float)):
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}")
+    return number
+
+
 def parse_hyperparameters(pairs: Sequence[str], algo: type[PopulationBasedAlgorithm]) -> dict[str, Any]:
     """``["sigma=0.1", "policy_kwargs={'net_arch': [64]}"]`` -> keyword arguments of the algorithm, checked by name."""
     accepted = [name for name in inspect.signature(algo.__init__).parameters if name not in ("self", "policy", "env")]
@@ -60,15 +68,16 @@ def evaluate(model: PopulationBasedAlgorithm, env_id: str, n_episodes: int, seed
 def train(args: argparse.Namespace) -> None:
     algo = args.algo
     hyperparameters = parse_hyperparameters(args.hp, algo)
-    callbacks = []
-    if args.anneal:
-        window, decay, target = args.anneal
-        callbacks.append(SigmaAnnealingCallback(window=int(window), decay=decay, target=target))
     vec_env_cls = SubprocVecEnv if args.subproc else DummyVecEnv
     env = make_vec_env(args.env, n_envs=args.n_envs, seed=args.seed, vec_env_cls=vec_env_cls)
-    model = algo(
-        "MlpPolicy", env, seed=args.seed, tensorboard_log=args.tensorboard_log, verbose=args.verbose, **hyperparameters
-    )
+    try:
+        callbacks = [SigmaAnnealingCallback(*args.anneal)] if args.anneal else []
+        model = algo(
+            "MlpPolicy", env, seed=args.seed, tensorboard_log=args.tensorboard_log, verbose=args.verbose, **hyperparameters
+        )
+    except (ValueError, TypeError) as error:
+        env.close()
+        raise SystemExit(f"sb3-gradfree train: {error}") from None
     start = time.perf_counter()
     model.learn(args.timesteps, callback=callbacks, progress_bar=args.progress_bar, log_interval=args.log_interval)
     seconds = time.perf_counter() - start
@@ -104,7 +113,7 @@ def build_parser() -> argparse.ArgumentParser:
     train_parser.add_argument("--subproc", action="store_true", help="run the envs in worker processes (SubprocVecEnv)")
     train_parser.add_argument("--hp", nargs="*", default=[], metavar="NAME=VALUE", help="hyperparameters, e.g. sigma=0.1")
     train_parser.add_argument(
-        "--anneal", nargs=3, type=float, metavar=("WINDOW", "DECAY", "TARGET"), help="add SigmaAnnealingCallback"
+        "--anneal", nargs=3, type=annealing_value, metavar=("WINDOW", "DECAY", "TARGET"), help="add SigmaAnnealingCallback"
     )
     train_parser.add_argument("--tensorboard-log", default=None, help="TensorBoard log directory")
     train_parser.add_argument("--output", default=None, help="path of the saved model (.zip)")

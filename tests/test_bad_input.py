@@ -123,3 +123,37 @@ def test_non_finite_env_data_leaves_theta_unchanged(algo, target, value):
     theta = model.policy.parameters_vector()
     assert np.isfinite(theta).all()
     np.testing.assert_array_equal(theta, record.thetas[-1])
+
+
+def test_schedule_that_turns_bad_mid_training(algo):
+    """A Schedule is checked at every iteration, not only at construction: the bad iteration never starts."""
+    record = Recorder()
+    model = make_model(algo, seed=0, sigma=lambda progress: 0.1 if progress > 0.5 else math.nan)
+    with pytest.raises(ValueError, match=r"sigma \(schedule value at this progress\) must be a finite number > 0"):
+        model.learn(4_000, callback=record)
+    assert model.num_timesteps >= 2_000
+    assert model.iteration == len(record.thetas) == len(record.factors) >= 1
+    assert np.isfinite(model.policy.parameters_vector()).all()
+
+
+def test_learning_rate_schedule_that_turns_negative():
+    model = ZerothOrder("MlpPolicy", ENV_ID, sigma=0.1, learning_rate=lambda progress: progress - 0.5, seed=0)
+    with pytest.raises(ValueError, match=r"learning_rate \(schedule value at this progress\) must be a finite number > 0"):
+        model.learn(4_000)
+    assert np.isfinite(model.policy.parameters_vector()).all()
+
+
+def test_non_finite_reward_keeps_vec_normalize_statistics(algo):
+    """VecNormalize sees the NaN before we do; its running statistics are restored with theta."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    env = VecNormalize(DummyVecEnv([lambda: CorruptAfter(gym.make(ENV_ID), after=1_500)]))
+    model = make_model(algo, env=env, seed=0)
+    with pytest.raises(NonFiniteError):
+        model.learn(100_000)
+    assert np.isfinite(env.ret_rms.var).all() and np.isfinite(env.obs_rms.mean).all()
+    assert env.obs_rms.count > 100
+
+
+def test_learn_accepts_integral_float(algo):
+    assert make_model(algo, seed=0).learn(1e3).num_timesteps >= 1_000

@@ -65,9 +65,39 @@ def test_checkpoint_every_n_timesteps_and_callback_list(algo, tmp_path):
     type(model).load(tmp_path / saved[0])
 
 
-def test_progress_bar(algo):
-    model = make_model(algo, seed=0).learn(1_000, progress_bar=True)
-    assert model.num_timesteps >= 1_000
+@pytest.mark.parametrize("n_envs", [1, 3])
+def test_progress_bar_follows_num_timesteps(algo, n_envs):
+    """SB3's bar adds num_envs per VecEnv step; ours must equal the steps counted, also with idle envs and after a
+    second learn(reset_num_timesteps=False)."""
+    from sb3_gradfree.common.base import TimestepProgressBarCallback
+
+    model = make_model(algo, env=make_vec_env(ENV_ID, n_envs=n_envs, seed=0), seed=0)
+    (_, installed) = model._init_callback(None, progress_bar=True).callbacks
+    assert isinstance(installed, TimestepProgressBarCallback)
+    for reset in (True, False):
+        start = 0 if reset else model.num_timesteps
+        bar = TimestepProgressBarCallback()
+        model.learn(1_000, callback=bar, reset_num_timesteps=reset)
+        assert (bar.pbar.n, bar.pbar.total) == (model.num_timesteps - start, 1_000)
+    model.learn(1_000, progress_bar=True)
+
+
+@pytest.mark.parametrize("n_envs", [1, 3])
+def test_max_episodes_with_several_envs(algo, n_envs):
+    """Idle envs' episodes are invisible to callbacks: dones, infos and rewards are masked for them."""
+    seen = []
+
+    class Check(BaseCallback):
+        def _on_step(self) -> bool:
+            dones, infos = self.locals["dones"], self.locals["infos"]
+            assert len(infos) == len(dones) == n_envs
+            seen.extend(info["episode"]["l"] for info, done in zip(infos, dones) if done)
+            assert all("episode" not in info for info, done in zip(infos, dones) if not done)
+            return True
+
+    model = make_model(algo, env=make_vec_env(ENV_ID, n_envs=n_envs, seed=0), seed=0, stats_window_size=10_000)
+    model.learn(3_000, callback=Check())
+    assert sorted(seen) == sorted(episode["l"] for episode in model.ep_info_buffer)
 
 
 def test_reset_num_timesteps_false_continues(algo):

@@ -85,3 +85,20 @@ def test_keyboard_interrupt_leaves_a_consistent_model(algo, tmp_path):
     np.testing.assert_array_equal(loaded.policy.parameters_vector(), thetas[-1])
     loaded.learn(1_000, reset_num_timesteps=False)
     assert loaded.num_timesteps >= 2_500
+
+
+def test_noise_seed_survives_save_load(algo, tmp_path):
+    model = make_model(algo, seed=0)
+    model.set_random_seed(7)
+    model.save(tmp_path / "model.zip")
+    assert algo.load(tmp_path / "model.zip").noise_seed == 7
+
+
+def test_policy_save_load(algo, tmp_path):
+    from sb3_gradfree import MlpPolicy
+
+    model = make_model(algo, seed=0)
+    model.policy.save(tmp_path / "policy.pt")
+    policy = MlpPolicy.load(tmp_path / "policy.pt")
+    obs = observations()
+    np.testing.assert_array_equal(policy.predict(obs)[0], model.predict(obs)[0])

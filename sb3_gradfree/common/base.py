@@ -6,6 +6,7 @@ candidate evaluation and logging. A subclass only says which candidates to evalu
 
 from __future__ import annotations
 
+import copy
 import math
 import sys
 import time
@@ -15,12 +16,12 @@ from typing import Any, ClassVar, TypeVar, cast
 import numpy as np
 import torch as th
 from stable_baselines3.common.base_class import BaseAlgorithm, maybe_make_env
-from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList, ConvertCallback, ProgressBarCallback
 from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
 from stable_baselines3.common.utils import FloatSchedule, safe_mean
 
-from sb3_gradfree.common.evaluation import EvaluationResult, evaluate_candidates
+from sb3_gradfree.common.evaluation import EvaluationResult, NonFiniteError, evaluate_candidates
 from sb3_gradfree.common.noise import draw_noise_seed, iteration_noise
 from sb3_gradfree.common.policies import MlpPolicy, check_spaces
 
@@ -39,6 +40,18 @@ def check_positive_float(name: str, value: float | Schedule) -> None:
 def check_positive_int(name: str, value: int, minimum: int = 1) -> None:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
         raise ValueError(f"{name} must be an int >= {minimum}, got {value!r}")
+
+
+class TimestepProgressBarCallback(ProgressBarCallback):
+    """SB3's progress bar, advanced by the model's ``num_timesteps`` instead of ``num_envs`` per VecEnv step."""
+
+    def _on_training_start(self) -> None:
+        self.start_timesteps = self.model.num_timesteps
+        super()._on_training_start()
+
+    def _on_step(self) -> bool:
+        self.pbar.update(self.model.num_timesteps - self.start_timesteps - self.pbar.n)
+        return True
 
 
 class PopulationBasedAlgorithm(BaseAlgorithm):
@@ -122,7 +135,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
     def _setup_model(self) -> None:
         self._setup_lr_schedule()
         self.sigma_schedule = FloatSchedule(self.sigma)
-        self.set_random_seed(self.seed)
+        # not self.set_random_seed: on load, that would overwrite the saved noise_seed
+        super().set_random_seed(self.seed)
         self.policy = self.policy_class(  # type: ignore[assignment]
             self.observation_space, self.action_space, **self.policy_kwargs
         )
@@ -177,6 +191,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         :param reset_num_timesteps: start the timestep count (and the TensorBoard run) anew
         :param progress_bar: show a tqdm/rich progress bar
         """
+        if isinstance(total_timesteps, float) and float(total_timesteps).is_integer():
+            total_timesteps = int(total_timesteps)  # SB3 accepts learn(1e5)
         check_positive_int("total_timesteps", total_timesteps)
         total_timesteps, callback = self._setup_learn(
             total_timesteps, callback, reset_num_timesteps, tb_log_name or type(self).__name__, progress_bar
@@ -195,6 +211,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         """One iteration; False when a callback asked to stop (theta is then left unchanged)."""
         theta = self.policy.parameters_vector()
         sigma = self.current_sigma
+        check_positive_float("sigma (schedule value at this progress)", sigma)
         deltas = sigma * iteration_noise(self.noise_seed, self.iteration, self.n_perturbations, theta.size)
         candidates = self._candidates(theta, deltas)
         n_candidates = len(candidates)
@@ -206,8 +223,11 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
             return False
         candidate_returns = result.returns[:n_candidates, : self.n_eval_episodes].mean(axis=1)
         new_theta, self.last_iteration_reward = self._update(theta, deltas, candidate_returns)
-        self.policy.load_parameters_vector(new_theta)
+        if not np.isfinite(new_theta).all():
+            raise FloatingPointError(f"iteration {self.iteration} produced non-finite parameters; theta was left unchanged")
+        # count the iteration first: an interrupt between the two lines then only skips one noise index
         self.iteration += 1
+        self.policy.load_parameters_vector(new_theta)
         self._record_iteration(sigma, candidate_returns, result, theta, new_theta)
         callback.update_locals(locals())
         callback.on_rollout_end()
@@ -226,13 +246,30 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
 
         def on_step(n_counted: int, dones: np.ndarray, infos: list[dict[str, Any]], rewards: np.ndarray) -> bool:
             self.num_timesteps += n_counted
-            ended = np.flatnonzero(dones)
-            self._update_info_buffer([infos[slot] for slot in ended])
-            self._episode_num += len(ended)
+            self._update_info_buffer(infos, dones)
+            self._episode_num += int(dones.sum())
             callback.update_locals({"dones": dones, "infos": infos, "rewards": rewards})
             return callback.on_step()
 
-        return evaluate_candidates(self.env, obs, self.policy.batched_forward(), candidates, n_episodes, on_step)
+        normalizer = self.get_vec_normalize_env()
+        statistics = copy.deepcopy((normalizer.obs_rms, normalizer.ret_rms, normalizer.returns)) if normalizer else None
+        try:
+            return evaluate_candidates(self.env, obs, self.policy.batched_forward(), candidates, n_episodes, on_step)
+        except NonFiniteError:
+            if normalizer is not None and statistics is not None:  # VecNormalize saw the NaN first: undo its update
+                normalizer.obs_rms, normalizer.ret_rms, normalizer.returns = statistics
+            raise
+
+    def _init_callback(self, callback: MaybeCallback, progress_bar: bool = False) -> BaseCallback:
+        """As SB3's, but with a progress bar that follows ``num_timesteps`` (SB3's adds num_envs per VecEnv step)."""
+        if isinstance(callback, list):
+            callback = CallbackList(callback)
+        if not isinstance(callback, BaseCallback):
+            callback = ConvertCallback(callback)
+        if progress_bar:
+            callback = CallbackList([callback, TimestepProgressBarCallback()])
+        callback.init_callback(self)
+        return callback
 
     # ------------------------------------------------------------------------------------------------ logging
     def _record_iteration(

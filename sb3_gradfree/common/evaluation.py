@@ -19,7 +19,7 @@ from sb3_gradfree.common.policies import BatchedMlp
 
 #: ``on_step(n_counted, dones, infos, rewards) -> continue``: called once per VecEnv step with the number of env steps
 #: that belong to candidate episodes, the done flags of the envs (False for idle envs, whose episodes do not count) and
-#: the VecEnv's infos and rewards (one per env, as SB3 callbacks expect).
+#: the VecEnv's infos and rewards (one per env, as SB3 callbacks expect; empty / 0 for idle envs).
 StepHook = Callable[[int, np.ndarray, list[dict[str, Any]], np.ndarray], bool]
 
 
@@ -71,6 +71,8 @@ def evaluate_candidates(
         episode_return[slot] = 0.0
         episode_length[slot] = 0
 
+    if not np.isfinite(obs).all():
+        raise NonFiniteError("the environment returned a NaN or infinite observation at reset")
     for slot in range(n_envs):
         assign(slot, slot)
     next_job = n_envs
@@ -86,6 +88,9 @@ def evaluate_candidates(
         episode_return += rewards
         episode_length += 1
         counted_dones = dones & active
+        if not active.all():  # idle envs' transitions are not part of training: callbacks must not see them
+            infos = [info if is_active else {} for info, is_active in zip(infos, active)]
+            rewards = np.where(active, rewards, 0.0)
         if not on_step(int(active.sum()), counted_dones, infos, rewards):
             return EvaluationResult(returns, lengths, completed=False)
         for done_slot in np.flatnonzero(counted_dones).tolist():

@@ -51,6 +51,8 @@ class BatchedMlp:
         self.layer_sizes = layer_sizes
         self.activation = activation
         self.discrete = isinstance(action_space, spaces.Discrete)
+        if isinstance(action_space, spaces.Discrete):
+            self.start = int(action_space.start)
         if isinstance(action_space, spaces.Box):
             self.low = action_space.low.reshape(1, -1).astype(np.float32)
             self.scale = (0.5 * (action_space.high - action_space.low)).reshape(1, -1).astype(np.float32)
@@ -83,7 +85,7 @@ class BatchedMlp:
                     np.tanh(hidden, out=hidden)
         out = hidden[:, :, 0]
         if self.discrete:
-            return out.argmax(axis=1)
+            return out.argmax(axis=1) + self.start
         return (self.low + (np.tanh(out) + 1.0) * self.scale).reshape(len(obs), *self.action_shape)
 
 
@@ -98,6 +100,7 @@ class MlpPolicy(BasePolicy):
     :param action_space: Box (finite bounds) or Discrete action space
     :param net_arch: hidden layer sizes
     :param activation_fn: hidden activation, one of ``nn.ReLU``, ``nn.Tanh``, ``nn.Identity``
+    :param normalize_images: SB3's flag (image observations are rejected, so it has no effect)
     """
 
     def __init__(
@@ -106,6 +109,7 @@ class MlpPolicy(BasePolicy):
         action_space: spaces.Space,
         net_arch: list[int] | None = None,
         activation_fn: type[nn.Module] = nn.ReLU,
+        normalize_images: bool = True,
     ) -> None:
         check_spaces(observation_space, action_space, "MlpPolicy")
         if activation_fn not in ACTIVATIONS:
@@ -114,7 +118,12 @@ class MlpPolicy(BasePolicy):
         net_arch = [128] if net_arch is None else list(net_arch)
         if not all(isinstance(size, int) and size > 0 for size in net_arch):
             raise ValueError(f"net_arch must be a list of positive ints (hidden layer sizes), got {net_arch}")
-        super().__init__(observation_space, action_space, squash_output=isinstance(action_space, spaces.Box))
+        super().__init__(
+            observation_space,
+            action_space,
+            normalize_images=normalize_images,
+            squash_output=isinstance(action_space, spaces.Box),
+        )
         self.net_arch = net_arch
         self.activation_fn = activation_fn
         n_out = int(action_space.n) if isinstance(action_space, spaces.Discrete) else spaces.flatdim(action_space)
@@ -134,7 +143,7 @@ class MlpPolicy(BasePolicy):
     def forward(self, obs: th.Tensor) -> th.Tensor:
         out = self.net(obs.float().reshape(len(obs), -1))
         if isinstance(self.action_space, spaces.Discrete):
-            return out.argmax(dim=1)
+            return out.argmax(dim=1) + int(self.action_space.start)
         return th.tanh(out)
 
     def _predict(self, observation: th.Tensor, deterministic: bool = True) -> th.Tensor:  # type: ignore[override]

@@ -8,7 +8,7 @@ import numpy as np
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm
+from sb3_gradfree.common.base import PopulationBasedAlgorithm, check_positive_float
 from sb3_gradfree.common.policies import MlpPolicy
 
 
@@ -82,6 +82,7 @@ class ZerothOrder(PopulationBasedAlgorithm):
 
     def _update(self, theta: np.ndarray, deltas: np.ndarray, candidate_returns: np.ndarray) -> tuple[np.ndarray, float]:
         learning_rate = self.current_learning_rate
+        check_positive_float("learning_rate (schedule value at this progress)", learning_rate)
         self.logger.record("train/learning_rate", learning_rate)
         return_plus, return_minus = candidate_returns
         gradient = 0.5 * (return_plus - return_minus) * deltas[0]
