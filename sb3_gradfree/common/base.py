@@ -7,23 +7,30 @@ candidate evaluation and logging. A subclass only says which candidates to evalu
 from __future__ import annotations
 
 import copy
+import functools
 import math
+import os
 import sys
 import time
 from abc import abstractmethod
-from typing import Any, ClassVar, TypeVar, cast
+from typing import Any, ClassVar, TypeVar
 
+import gymnasium as gym
 import numpy as np
 import torch as th
 from stable_baselines3.common.base_class import BaseAlgorithm, maybe_make_env
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList, ConvertCallback, ProgressBarCallback
 from stable_baselines3.common.policies import BasePolicy
+from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
 from stable_baselines3.common.utils import FloatSchedule, safe_mean
+from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecEnvWrapper, VecNormalize
 
-from sb3_gradfree.common.evaluation import EvaluationResult, NonFiniteError, evaluate_candidates
-from sb3_gradfree.common.noise import draw_noise_seed, iteration_noise
+from sb3_gradfree.common.evaluation import IterationTask, JobResults, NonFiniteError, ObsNormalization
+from sb3_gradfree.common.evaluators import BatchedEvaluator, Evaluator, ProcessEvaluator, VecEnvEvaluator
+from sb3_gradfree.common.noise import draw_noise_seed
 from sb3_gradfree.common.policies import MlpPolicy, check_spaces
+from sb3_gradfree.common.timeline import lockstep_timeline
 
 SelfPopulationBasedAlgorithm = TypeVar("SelfPopulationBasedAlgorithm", bound="PopulationBasedAlgorithm")
 
@@ -40,6 +47,77 @@ def check_positive_float(name: str, value: float | Schedule) -> None:
 def check_positive_int(name: str, value: int, minimum: int = 1) -> None:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
         raise ValueError(f"{name} must be an int >= {minimum}, got {value!r}")
+
+
+#: evaluator name -> the ``evaluator_kwargs`` it accepts
+EVALUATOR_KWARGS: dict[str, tuple[str, ...]] = {
+    "auto": ("envs_per_worker", "env_factory"),
+    "batched": ("envs_per_worker", "env_factory"),
+    "vecenv": (),
+    "processes": ("n_workers", "envs_per_worker", "env_factory"),
+    "ray": ("n_workers", "envs_per_worker", "env_factory", "address"),
+}
+
+
+#: env copies one process steps in lockstep when it builds them itself (batching the forward pass over them)
+DEFAULT_ENVS_PER_WORKER = 8
+
+
+def lean_envs(env: VecEnv | None) -> list[gym.Env] | None:
+    """The raw envs the lean engine can step in place of ``env``: those of a DummyVecEnv, optionally under
+    VecNormalize (whose observation normalisation the engine reproduces); None for any other VecEnv."""
+    while isinstance(env, VecEnvWrapper):
+        if not isinstance(env, VecNormalize):
+            return None
+        env = env.venv
+    return list(env.envs) if isinstance(env, DummyVecEnv) else None
+
+
+def check_evaluator(evaluator: str, evaluator_kwargs: dict[str, Any], env_id: str | None) -> dict[str, Any]:
+    """Validate the evaluator settings; return the kwargs with ``env_factory`` resolved for worker backends."""
+    if evaluator not in EVALUATOR_KWARGS:
+        raise ValueError(f"evaluator must be one of {', '.join(map(repr, EVALUATOR_KWARGS))}, got {evaluator!r}")
+    accepted = EVALUATOR_KWARGS[evaluator]
+    unknown = sorted(set(evaluator_kwargs) - set(accepted))
+    if unknown:
+        raise ValueError(
+            f"evaluator_kwargs {unknown} are not accepted by evaluator={evaluator!r} (accepted: {list(accepted) or 'none'})"
+        )
+    kwargs = dict(evaluator_kwargs)
+    if "n_workers" in kwargs and not (evaluator == "ray" and kwargs["n_workers"] is None):
+        check_positive_int("evaluator_kwargs['n_workers']", kwargs["n_workers"])
+    if "envs_per_worker" in kwargs:
+        check_positive_int("evaluator_kwargs['envs_per_worker']", kwargs["envs_per_worker"])
+    if "address" in kwargs and not (kwargs["address"] is None or isinstance(kwargs["address"], str)):
+        raise ValueError(f"evaluator_kwargs['address'] must be a Ray address string or None, got {kwargs['address']!r}")
+    if kwargs.get("env_factory") is not None and not callable(kwargs["env_factory"]):
+        raise ValueError(f"evaluator_kwargs['env_factory'] must be a callable returning an env, got {kwargs['env_factory']!r}")
+    if kwargs.get("env_factory") is None and env_id is not None and evaluator != "vecenv":
+        # gym.make(id) rather than SB3's envs: SB3 makes them with render_mode="rgb_array", which (LunarLander) adds
+        # decorative particle bodies to the physics world and makes every step several times dearer
+        kwargs["env_factory"] = functools.partial(gym.make, env_id)
+    if evaluator in ("processes", "ray") and kwargs.get("env_factory") is None:
+        raise ValueError(
+            f"evaluator={evaluator!r} builds the envs in its workers: pass env as an env id (str) or "
+            "evaluator_kwargs={'env_factory': <picklable callable returning a gymnasium env>}"
+        )
+    if evaluator in ("auto", "batched") and "envs_per_worker" in kwargs and kwargs.get("env_factory") is None:
+        raise ValueError(
+            "evaluator_kwargs['envs_per_worker'] needs env_factory (or env as an env id): "
+            "without it the engine steps the envs of the given VecEnv"
+        )
+    if evaluator == "ray":
+        from sb3_gradfree.common.ray_evaluator import import_ray
+
+        import_ray()
+    return kwargs
+
+
+def is_noop_callback(callback: BaseCallback) -> bool:
+    """Whether calling the callback per step does nothing (what ``learn(callback=None)`` builds)."""
+    if isinstance(callback, CallbackList):
+        return all(is_noop_callback(child) for child in callback.callbacks)
+    return isinstance(callback, ConvertCallback) and callback.callback is None
 
 
 class TimestepProgressBarCallback(ProgressBarCallback):
@@ -59,7 +137,9 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
 
     Every env step of every candidate episode counts in ``num_timesteps``; callbacks are called once per VecEnv step
     (so ``callback.n_calls == num_timesteps`` with one env), ``on_rollout_start``/``on_rollout_end`` once per iteration.
-    A callback returning False abandons the current iteration: theta stays as it was before it.
+    The evaluation backend runs whole episodes; the per-step callbacks are then called along the iteration's lockstep
+    timeline (:mod:`sb3_gradfree.common.timeline`), identical on every backend. A callback returning False abandons
+    the current iteration: theta stays as it was before it.
 
     :param policy: policy class or alias (``"MlpPolicy"``)
     :param env: env or env id (a VecEnv with K envs evaluates K candidate episodes in lockstep)
@@ -69,11 +149,20 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
     :param n_eval_episodes: episodes per candidate (m); a candidate's return is the mean over them
     :param n_center_episodes: episodes of the unperturbed policy theta per iteration, logged as ``train/center_return``
         (0: none). Their steps count in ``num_timesteps``.
+    :param evaluator: where candidate episodes run (:mod:`sb3_gradfree.common.evaluators`): ``"batched"`` (the lean
+        engine in this process: K env copies stepped in lockstep, either built by ``env_factory`` or the K envs of the
+        given DummyVecEnv), ``"processes"`` (persistent worker processes), ``"ray"`` (Ray actors), ``"vecenv"`` (any
+        VecEnv through its own ``step``, e.g. SubprocVecEnv), or ``"auto"``: ``"batched"`` when possible, else
+        ``"vecenv"``
+    :param evaluator_kwargs: options of the evaluator: ``env_factory`` (a picklable callable that builds one env;
+        default ``gym.make(env)`` when env is an id), ``envs_per_worker`` (env copies per process built from
+        ``env_factory``, default 8), ``n_workers`` (processes: default ``os.cpu_count()``; ray: default one per
+        cluster CPU), ``address`` (ray: cluster address; default ``RAY_ADDRESS`` or a new local cluster)
     :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``)
     :param stats_window_size: episodes averaged for ``rollout/ep_rew_mean`` and ``rollout/ep_len_mean``
     :param tensorboard_log: TensorBoard log directory (None: no TensorBoard)
     :param verbose: 0 silent, 1 training info, 2 debug
-    :param seed: seed of the policy initialisation, the envs and the perturbation noise
+    :param seed: seed of the policy initialisation and of the perturbation noise and episode seeds
     :param device: torch device of the policy (the algorithm itself runs in numpy on the CPU)
     :param _init_setup_model: whether to build the policy at construction
     """
@@ -89,6 +178,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         sigma: float | Schedule,
         n_eval_episodes: int = 1,
         n_center_episodes: int = 0,
+        evaluator: str = "auto",
+        evaluator_kwargs: dict[str, Any] | None = None,
         policy_kwargs: dict[str, Any] | None = None,
         stats_window_size: int = 100,
         tensorboard_log: str | None = None,
@@ -102,10 +193,15 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         check_positive_int("n_eval_episodes", n_eval_episodes)
         check_positive_int("n_center_episodes", n_center_episodes, minimum=0)
         check_positive_int("stats_window_size", stats_window_size)
+        self.evaluator = evaluator
+        self.evaluator_kwargs = check_evaluator(evaluator, evaluator_kwargs or {}, env if isinstance(env, str) else None)
+        self._evaluator: Evaluator | None = None
         if env is not None:
             # check the spaces before SB3 does, so that the error names what this algorithm accepts
             env = maybe_make_env(env, verbose)
             check_spaces(env.observation_space, env.action_space, type(self).__name__)
+            env = self._wrap_env(env, verbose)
+            self._check_env_fits_evaluator(env)
         super().__init__(
             policy,
             env,
@@ -143,6 +239,66 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         self.policy = self.policy.to(self.device)
         self.policy.set_training_mode(False)
 
+    def _check_env_fits_evaluator(self, env: VecEnv) -> None:
+        if self.evaluator == "batched" and self.evaluator_kwargs.get("env_factory") is None and lean_envs(env) is None:
+            raise ValueError(
+                'evaluator="batched" steps the envs of a DummyVecEnv (optionally wrapped in VecNormalize), '
+                f"got {type(env).__name__}: pass evaluator_kwargs={{'env_factory': ...}}, or use evaluator=\"vecenv\" "
+                "(or \"auto\") for this VecEnv"
+            )
+
+    def _excluded_save_params(self) -> list[str]:
+        return [*super()._excluded_save_params(), "_evaluator"]
+
+    def set_env(self, env: GymEnv, force_reset: bool = True) -> None:
+        """As SB3's; the evaluator is rebuilt for the new env on the next ``learn``."""
+        env = self._wrap_env(maybe_make_env(env, self.verbose), self.verbose)
+        self._check_env_fits_evaluator(env)
+        super().set_env(env, force_reset)
+        self.close()
+
+    def close(self) -> None:
+        """Stop the evaluator's workers (processes or Ray actors), if any; the next ``learn`` starts new ones."""
+        if self._evaluator is not None:
+            self._evaluator.close()
+            self._evaluator = None
+
+    def _get_evaluator(self) -> Evaluator:
+        """The evaluator, built on first use and kept (workers persist across iterations and ``learn`` calls)."""
+        if self._evaluator is not None and not self._evaluator.healthy:
+            self.close()
+        if self._evaluator is None:
+            self._evaluator = self._make_evaluator()
+        return self._evaluator
+
+    def _make_evaluator(self) -> Evaluator:
+        assert self.env is not None
+        forward = self.policy.batched_forward()
+        kwargs = self.evaluator_kwargs
+        factory, envs_per_worker = kwargs.get("env_factory"), kwargs.get("envs_per_worker", DEFAULT_ENVS_PER_WORKER)
+        if self.evaluator == "processes":
+            assert factory is not None  # check_evaluator resolved it
+            n_workers = kwargs.get("n_workers") or os.cpu_count() or 1
+            return ProcessEvaluator(factory, forward, n_workers, envs_per_worker)
+        if self.evaluator == "ray":
+            from sb3_gradfree.common.ray_evaluator import RayEvaluator
+
+            assert factory is not None
+            return RayEvaluator(factory, forward, kwargs.get("n_workers"), envs_per_worker, kwargs.get("address"))
+        if self.uses_vec_env_steps:
+            return VecEnvEvaluator(self.env, forward)
+        envs = [factory() for _ in range(envs_per_worker)] if factory is not None else lean_envs(self.env)
+        assert envs is not None
+        return BatchedEvaluator(envs, forward)
+
+    @property
+    def uses_vec_env_steps(self) -> bool:
+        """Whether candidates run through the VecEnv's own ``step`` (then a VecNormalize normalises by itself)."""
+        if self.evaluator == "vecenv":
+            return True
+        lean = self.evaluator_kwargs.get("env_factory") is not None or lean_envs(self.env) is not None
+        return self.evaluator == "auto" and not lean
+
     def set_random_seed(self, seed: int | None = None) -> None:
         """Seed python, numpy, torch, the action space, the envs, and the perturbation noise."""
         super().set_random_seed(seed)
@@ -165,8 +321,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         """How many perturbation vectors one iteration samples."""
 
     @abstractmethod
-    def _candidates(self, theta: np.ndarray, deltas: np.ndarray) -> np.ndarray:
-        """The parameter vectors to evaluate this iteration, one per row."""
+    def _candidate_layout(self) -> tuple[np.ndarray, np.ndarray]:
+        """The candidates of an iteration: for each, the row of the noise it adds (int) and its sign (+1 / -1)."""
 
     @abstractmethod
     def _update(self, theta: np.ndarray, deltas: np.ndarray, candidate_returns: np.ndarray) -> tuple[np.ndarray, float]:
@@ -212,53 +368,118 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         theta = self.policy.parameters_vector()
         sigma = self.current_sigma
         check_positive_float("sigma (schedule value at this progress)", sigma)
-        deltas = sigma * iteration_noise(self.noise_seed, self.iteration, self.n_perturbations, theta.size)
-        candidates = self._candidates(theta, deltas)
-        n_candidates = len(candidates)
-        if self.n_center_episodes:
-            candidates = np.concatenate([candidates, theta[None]])
+        task = self._iteration_task(theta, sigma)
         callback.on_rollout_start()
-        result = self._evaluate(candidates, callback)
-        if not result.completed:
+        results = self._evaluate(task)
+        if not self._replay_steps(task, results, callback):
             return False
-        candidate_returns = result.returns[:n_candidates, : self.n_eval_episodes].mean(axis=1)
-        new_theta, self.last_iteration_reward = self._update(theta, deltas, candidate_returns)
+        self._update_obs_statistics(task, results)
+        returns = results.per_candidate(task)
+        candidate_returns = returns[: self.n_candidates, : self.n_eval_episodes].mean(axis=1)
+        new_theta, self.last_iteration_reward = self._update(theta, task.deltas(), candidate_returns)
         if not np.isfinite(new_theta).all():
             raise FloatingPointError(f"iteration {self.iteration} produced non-finite parameters; theta was left unchanged")
         # count the iteration first: an interrupt between the two lines then only skips one noise index
         self.iteration += 1
         self.policy.load_parameters_vector(new_theta)
-        self._record_iteration(sigma, candidate_returns, result, theta, new_theta)
+        self._record_iteration(sigma, candidate_returns, returns, theta, new_theta)
         callback.update_locals(locals())
         callback.on_rollout_end()
         return True
 
-    def _evaluate(self, candidates: np.ndarray, callback: BaseCallback) -> EvaluationResult:
-        """Evaluate candidates on the training env, counting timesteps and calling the callback per VecEnv step."""
-        assert self.env is not None
-        n_episodes = np.full(len(candidates), self.n_eval_episodes)
+    @property
+    def n_candidates(self) -> int:
+        """Perturbed candidates per iteration (without the unperturbed theta of ``n_center_episodes``)."""
+        return len(self._candidate_layout()[0])
+
+    def _iteration_task(self, theta: np.ndarray, sigma: float) -> IterationTask:
+        noise_rows, signs = self._candidate_layout()
+        n_episodes = np.full(len(noise_rows), self.n_eval_episodes)
         if self.n_center_episodes:
-            n_episodes[-1] = self.n_center_episodes
+            noise_rows, signs = np.append(noise_rows, -1), np.append(signs, 0.0)
+            n_episodes = np.append(n_episodes, self.n_center_episodes)
+        return IterationTask(
+            theta=theta,
+            noise_seed=self.noise_seed,
+            iteration=self.iteration,
+            sigma=sigma,
+            n_perturbations=self.n_perturbations,
+            noise_rows=noise_rows.astype(np.int64),
+            signs=signs.astype(np.float32),
+            n_episodes=n_episodes,
+            obs_normalization=self._obs_normalization(),
+        )
 
-        # SB3's _setup_learn may just have reset the envs (and consumed their seeds): start from that observation
-        obs = cast(np.ndarray, self._last_obs if self._last_obs is not None else self.env.reset())
-        self._last_obs = None  # from here on the envs are mid-episode: the next iteration resets them
+    def _obs_normalization(self) -> ObsNormalization | None:
+        """VecNormalize's observation normalisation, done by the lean engine (a VecEnv path normalises by itself)."""
+        normalizer = self.get_vec_normalize_env()
+        if normalizer is None or not normalizer.norm_obs or self.uses_vec_env_steps:
+            return None
+        obs_rms = normalizer.obs_rms
+        assert isinstance(obs_rms, RunningMeanStd)  # flat Box observations (check_spaces)
+        return ObsNormalization(
+            np.asarray(obs_rms.mean), np.asarray(obs_rms.var), normalizer.epsilon, normalizer.clip_obs, normalizer.training
+        )
 
-        def on_step(n_counted: int, dones: np.ndarray, infos: list[dict[str, Any]], rewards: np.ndarray) -> bool:
-            self.num_timesteps += n_counted
-            self._update_info_buffer(infos, dones)
-            self._episode_num += int(dones.sum())
-            callback.update_locals({"dones": dones, "infos": infos, "rewards": rewards})
-            return callback.on_step()
+    def _update_obs_statistics(self, task: IterationTask, results: JobResults) -> None:
+        """Merge the observations of the iteration's episodes into VecNormalize's running statistics, in job order."""
+        normalizer = self.get_vec_normalize_env()
+        if task.obs_normalization is None or not task.obs_normalization.update or normalizer is None:
+            return
+        assert results.obs_sum is not None and results.obs_sq_sum is not None
+        assert isinstance(normalizer.obs_rms, RunningMeanStd)
+        for count, obs_sum, obs_sq_sum in zip(results.lengths, results.obs_sum, results.obs_sq_sum):
+            mean = obs_sum / count
+            normalizer.obs_rms.update_from_moments(mean, np.maximum(obs_sq_sum / count - mean**2, 0.0), int(count))
 
+    def _evaluate(self, task: IterationTask) -> JobResults:
+        """Run all jobs of the iteration on the evaluator (a VecNormalize's statistics are restored on NaN)."""
         normalizer = self.get_vec_normalize_env()
         statistics = copy.deepcopy((normalizer.obs_rms, normalizer.ret_rms, normalizer.returns)) if normalizer else None
         try:
-            return evaluate_candidates(self.env, obs, self.policy.batched_forward(), candidates, n_episodes, on_step)
+            return self._get_evaluator().evaluate(task)
         except NonFiniteError:
             if normalizer is not None and statistics is not None:  # VecNormalize saw the NaN first: undo its update
                 normalizer.obs_rms, normalizer.ret_rms, normalizer.returns = statistics
             raise
+
+    def _replay_steps(self, task: IterationTask, results: JobResults, callback: BaseCallback) -> bool:
+        """Count the iteration's steps and episodes and call the callback at each step of the lockstep timeline.
+
+        Callbacks see ``dones`` and ``infos`` (``info["episode"]`` with return ``r``, length ``l``, time ``t``, as from
+        SB3's Monitor, at the step an episode ends); ``rewards`` are zeros: per-step rewards are not sent back by the
+        workers. Returns False as soon as the callback does.
+        """
+        n_envs = self.n_envs
+        n_active, ends, slots = lockstep_timeline(results.lengths, n_envs)
+        elapsed = round(time.time() - self.start_time / 1e9, 6)
+        episodes = [
+            {"r": round(float(r), 6), "l": int(length), "t": elapsed} for r, length in zip(results.returns, results.lengths)
+        ]
+        order = np.lexsort((slots, ends)).tolist()
+        if is_noop_callback(callback):  # nothing to call per step: count in one go
+            self.num_timesteps += int(results.lengths.sum())
+            self._update_info_buffer([{"episode": episodes[job]} for job in order], np.ones(len(order), dtype=bool))
+            self._episode_num += len(order)
+            return True
+        no_dones, zero_rewards = np.zeros(n_envs, dtype=bool), np.zeros(n_envs)
+        no_infos: list[dict[str, Any]] = [{} for _ in range(n_envs)]
+        position = 0
+        for step, count in enumerate(n_active.tolist(), start=1):
+            self.num_timesteps += count
+            dones, infos = no_dones, no_infos
+            if position < len(order) and ends[order[position]] == step:
+                dones, infos = np.zeros(n_envs, dtype=bool), [{} for _ in range(n_envs)]
+                while position < len(order) and ends[order[position]] == step:
+                    job = order[position]
+                    dones[slots[job]], infos[slots[job]] = True, {"episode": episodes[job]}
+                    position += 1
+                self._update_info_buffer(infos, dones)
+                self._episode_num += int(dones.sum())
+            callback.update_locals({"dones": dones, "infos": infos, "rewards": zero_rewards})
+            if not callback.on_step():
+                return False
+        return True
 
     def _init_callback(self, callback: MaybeCallback, progress_bar: bool = False) -> BaseCallback:
         """As SB3's, but with a progress bar that follows ``num_timesteps`` (SB3's adds num_envs per VecEnv step)."""
@@ -273,7 +494,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
 
     # ------------------------------------------------------------------------------------------------ logging
     def _record_iteration(
-        self, sigma: float, candidate_returns: np.ndarray, result: EvaluationResult, theta: np.ndarray, new_theta: np.ndarray
+        self, sigma: float, candidate_returns: np.ndarray, returns: np.ndarray, theta: np.ndarray, new_theta: np.ndarray
     ) -> None:
         self.logger.record("train/iterations", self.iteration)
         self.logger.record("train/sigma", sigma)
@@ -284,7 +505,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         self.logger.record("train/param_norm", float(np.linalg.norm(new_theta)))
         self.logger.record("train/step_norm", float(np.linalg.norm(new_theta - theta)))
         if self.n_center_episodes:
-            self.logger.record("train/center_return", float(result.returns[-1, : self.n_center_episodes].mean()))
+            self.logger.record("train/center_return", float(returns[-1, : self.n_center_episodes].mean()))
 
     def dump_logs(self) -> None:
         """Write the logs of the last iteration (stdout / TensorBoard / CSV, as the logger is configured)."""

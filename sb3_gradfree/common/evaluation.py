@@ -1,104 +1,233 @@
-"""Candidate evaluation: the one place where perturbed policies are run in the environment.
+"""Candidate evaluation: the one place where perturbed policies are run in an environment.
 
-All episodes of an iteration (``sum(n_episodes)`` jobs) are spread over the K envs of the VecEnv, which are
-stepped in lockstep. The actions of the K envs come from one batched numpy forward pass with one parameter vector per
-env (no ``predict`` call per step). An env whose episode ends takes the next pending job; an env with no job left
-keeps stepping (a VecEnv steps all its envs) but its transitions are neither counted nor reported.
+An iteration is described by an :class:`IterationTask`: theta, the noise seed and iteration index (from which anyone
+regenerates the perturbations), sigma, which perturbation each candidate adds, and how many episodes each candidate
+gets. Its *jobs* are the (candidate, episode) pairs in a fixed order; each job's env seed comes from
+:func:`~sb3_gradfree.common.noise.episode_seeds`, so the return of a job does not depend on who runs it.
+
+:func:`run_jobs` is the lean engine every backend runs (in the main process, in worker processes, in Ray actors):
+K raw gymnasium envs stepped in lockstep, their actions computed by one batched numpy forward pass with one parameter
+vector per env; an env whose episode ends takes the next pending job; no SB3 VecEnv, Monitor or ``predict`` per step.
+:func:`run_jobs_on_vec_env` is the compatibility path for VecEnvs whose envs it cannot reach (e.g. SubprocVecEnv).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, cast
+from typing import cast
 
+import gymnasium as gym
 import numpy as np
 from stable_baselines3.common.vec_env import VecEnv
 
+from sb3_gradfree.common.noise import episode_seeds, iteration_noise
 from sb3_gradfree.common.policies import BatchedMlp
-
-#: ``on_step(n_counted, dones, infos, rewards) -> continue``: called once per VecEnv step with the number of env steps
-#: that belong to candidate episodes, the done flags of the envs (False for idle envs, whose episodes do not count) and
-#: the VecEnv's infos and rewards (one per env, as SB3 callbacks expect; empty / 0 for idle envs).
-StepHook = Callable[[int, np.ndarray, list[dict[str, Any]], np.ndarray], bool]
 
 
 class NonFiniteError(FloatingPointError):
     """An observation or reward from the environment was NaN or infinite."""
 
 
+NON_FINITE_MESSAGE = (
+    "the environment returned a NaN or infinite reward or observation; "
+    "the iteration was abandoned and the parameters were left unchanged"
+)
+
+
+@dataclass(frozen=True)
+class ObsNormalization:
+    """VecNormalize's observation normalisation with statistics frozen for one iteration (SB3's formula:
+    ``clip((obs - mean) / sqrt(var + epsilon), -clip_obs, clip_obs)`` as float32)."""
+
+    mean: np.ndarray
+    var: np.ndarray
+    epsilon: float
+    clip_obs: float
+    #: whether the engine must return the moments of the observations it saw (VecNormalize's ``training``)
+    update: bool
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        return np.clip((obs - self.mean) / np.sqrt(self.var + self.epsilon), -self.clip_obs, self.clip_obs).astype(np.float32)
+
+
+@dataclass(frozen=True)
+class IterationTask:
+    """Everything needed to evaluate one iteration's candidates; sent once per iteration to each worker.
+
+    Candidate c is ``theta + signs[c] * sigma * noise[noise_rows[c]]`` (``noise_rows[c] == -1``: theta itself).
+    """
+
+    theta: np.ndarray
+    noise_seed: int
+    iteration: int
+    sigma: float
+    n_perturbations: int
+    noise_rows: np.ndarray
+    signs: np.ndarray
+    n_episodes: np.ndarray
+    obs_normalization: ObsNormalization | None = None
+
+    @property
+    def n_candidates(self) -> int:
+        return len(self.noise_rows)
+
+    @property
+    def job_candidates(self) -> np.ndarray:
+        return np.repeat(np.arange(self.n_candidates), self.n_episodes)
+
+    @property
+    def job_episodes(self) -> np.ndarray:
+        return np.concatenate([np.arange(count) for count in self.n_episodes])
+
+    @property
+    def n_jobs(self) -> int:
+        return int(self.n_episodes.sum())
+
+    def deltas(self) -> np.ndarray:
+        """The perturbations delta_j = sigma * noise_j of this iteration, (n_perturbations, n_params) float32."""
+        return self.sigma * iteration_noise(self.noise_seed, self.iteration, self.n_perturbations, self.theta.size)
+
+    def candidate_params(self, candidates: np.ndarray) -> np.ndarray:
+        """The parameter vectors of the given candidates, one per row (float32)."""
+        deltas = self.deltas()
+        params = np.repeat(self.theta[None], len(candidates), axis=0)
+        for row, candidate in enumerate(candidates):
+            noise_row = self.noise_rows[candidate]
+            if noise_row >= 0:
+                params[row] = self.theta + self.signs[candidate] * deltas[noise_row]
+        return params
+
+    def seeds_of(self, jobs: np.ndarray) -> np.ndarray:
+        return episode_seeds(self.noise_seed, self.iteration, self.job_candidates[jobs], self.job_episodes[jobs])
+
+
 @dataclass
-class EvaluationResult:
-    """Return and length of every episode, shape (n_candidates, max(n_episodes)), NaN / 0 where a candidate has fewer
-    episodes; ``completed`` is False if a callback stopped the evaluation."""
+class JobResults:
+    """Return and length of each job; with observation statistics, count / sum / sum of squares of its observations."""
 
     returns: np.ndarray
     lengths: np.ndarray
-    completed: bool
+    obs_sum: np.ndarray | None = None
+    obs_sq_sum: np.ndarray | None = None
+
+    @classmethod
+    def empty(cls, n_jobs: int, obs_dim: int | None) -> JobResults:
+        if obs_dim is None:
+            return cls(np.zeros(n_jobs), np.zeros(n_jobs, dtype=np.int64))
+        moments = (np.zeros((n_jobs, obs_dim)), np.zeros((n_jobs, obs_dim)))
+        return cls(np.zeros(n_jobs), np.zeros(n_jobs, dtype=np.int64), *moments)
+
+    def put(self, jobs: np.ndarray, part: JobResults) -> None:
+        """Store the results of a subset of the jobs (``jobs`` are their indices)."""
+        self.returns[jobs], self.lengths[jobs] = part.returns, part.lengths
+        if self.obs_sum is not None and self.obs_sq_sum is not None:
+            assert part.obs_sum is not None and part.obs_sq_sum is not None
+            self.obs_sum[jobs], self.obs_sq_sum[jobs] = part.obs_sum, part.obs_sq_sum
+
+    def per_candidate(self, task: IterationTask) -> np.ndarray:
+        """Returns as (n_candidates, max(n_episodes)), NaN where a candidate has fewer episodes."""
+        table = np.full((task.n_candidates, int(task.n_episodes.max())), np.nan)
+        table[task.job_candidates, task.job_episodes] = self.returns
+        return table
 
 
-def evaluate_candidates(
-    env: VecEnv,
-    obs: np.ndarray,
-    forward: BatchedMlp,
-    candidates: np.ndarray,
-    n_episodes: np.ndarray,
-    on_step: StepHook,
-) -> EvaluationResult:
-    """Run ``n_episodes[c]`` episodes of each candidate parameter vector ``candidates[c]`` on ``env``.
+def run_jobs(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask, jobs: np.ndarray) -> JobResults:
+    """Run the given jobs of ``task`` on the raw envs ``envs`` in lockstep (the lean engine).
 
-    ``obs`` must be the first observation of a fresh episode in every env (as returned by ``env.reset()``).
-
-    The return of an episode is the Monitor's ``info["episode"]["r"]`` (the raw return, also what SB3 logs as
-    ``rollout/ep_rew_mean``) when the env is Monitor-wrapped, otherwise the sum of the rewards the VecEnv returned.
+    Each job's env is reset with its own seed; the return is the sum of the env's rewards (what SB3's Monitor reports,
+    unrounded). Raises :class:`NonFiniteError` on a NaN or infinite observation or reward.
     """
-    n_envs = env.num_envs
-    job_candidate = np.repeat(np.arange(len(candidates)), n_episodes)
-    job_episode = np.concatenate([np.arange(count) for count in n_episodes])
-    n_jobs = len(job_candidate)
-    returns = np.full((len(candidates), int(n_episodes.max())), np.nan)
-    lengths = np.zeros(returns.shape, dtype=np.int64)
-    slot_job = np.full(n_envs, -1)
-    slot_params = np.zeros((n_envs, candidates.shape[1]), dtype=np.float32)
+    normalization = task.obs_normalization
+    collect = normalization is not None and normalization.update
+    obs_dim = gym.spaces.flatdim(envs[0].observation_space)
+    results = JobResults.empty(len(jobs), obs_dim if collect else None)
+    params = task.candidate_params(task.job_candidates[jobs])
+    seeds = task.seeds_of(jobs).tolist()
+    n_slots = min(len(envs), len(jobs))
+    slot_params = np.zeros((n_slots, task.theta.size), dtype=np.float32)
     layers = forward.bind(slot_params)
-    episode_return = np.zeros(n_envs)
-    episode_length = np.zeros(n_envs, dtype=np.int64)
+    obs = np.zeros((n_slots, obs_dim), dtype=np.float32)
+    # plain Python per-slot state: numpy scalar indexing would cost more than the bookkeeping itself
+    slot_job, slot_return, slot_length = [-1] * n_slots, [0.0] * n_slots, [0] * n_slots
+    next_job = 0
 
-    def assign(slot: int, job: int) -> None:
-        slot_job[slot] = job if job < n_jobs else -1
-        if job < n_jobs:
-            slot_params[slot] = candidates[job_candidate[job]]
-        episode_return[slot] = 0.0
-        episode_length[slot] = 0
+    def start_next(slot: int) -> bool:
+        nonlocal next_job
+        if next_job == len(jobs):
+            return False
+        slot_job[slot], slot_return[slot], slot_length[slot] = next_job, 0.0, 0
+        slot_params[slot] = params[next_job]
+        obs[slot] = np.reshape(envs[slot].reset(seed=seeds[next_job])[0], -1)
+        next_job += 1
+        return True
 
-    if not np.isfinite(obs).all():
-        raise NonFiniteError("the environment returned a NaN or infinite observation at reset")
-    for slot in range(n_envs):
-        assign(slot, slot)
+    def finish(slot: int) -> None:
+        job = slot_job[slot]
+        results.returns[job], results.lengths[job] = slot_return[slot], slot_length[slot]
+
+    active = [slot for slot in range(n_slots) if start_next(slot)]
+    while active:
+        if not np.isfinite(obs).all():
+            raise NonFiniteError(NON_FINITE_MESSAGE)
+        if collect:
+            assert results.obs_sum is not None and results.obs_sq_sum is not None
+            active_jobs = [slot_job[slot] for slot in active]
+            results.obs_sum[active_jobs] += obs[active]
+            results.obs_sq_sum[active_jobs] += np.square(obs[active], dtype=np.float64)
+        actions = forward(obs if normalization is None else normalization(obs), layers)
+        still_active = []
+        for slot in active:
+            new_obs, reward, terminated, truncated, _ = envs[slot].step(actions[slot])
+            slot_return[slot] += float(reward)
+            slot_length[slot] += 1
+            if not (terminated or truncated):
+                obs[slot] = new_obs
+                still_active.append(slot)
+                continue
+            finish(slot)
+            if start_next(slot):
+                still_active.append(slot)
+        active = still_active
+    if not np.isfinite(results.returns).all():
+        raise NonFiniteError(NON_FINITE_MESSAGE)
+    return results
+
+
+def run_jobs_on_vec_env(venv: VecEnv, forward: BatchedMlp, task: IterationTask) -> JobResults:
+    """All jobs of ``task`` on the K envs of an SB3 VecEnv (any VecEnv, wrappers included), stepped in lockstep.
+
+    The VecEnv resets its envs itself when an episode ends, so episode seeds come from its own seeding (set from the
+    task at the start of each iteration): results are reproducible but differ from :func:`run_jobs`'. The return of an
+    episode is the Monitor's ``info["episode"]["r"]`` when there is one (the raw return even under VecNormalize's
+    reward normalisation), otherwise the sum of the VecEnv's rewards.
+    """
+    n_envs, n_jobs = venv.num_envs, task.n_jobs
+    results = JobResults.empty(n_jobs, None)
+    params = task.candidate_params(task.job_candidates)
+    slot_params = np.zeros((n_envs, task.theta.size), dtype=np.float32)
+    layers = forward.bind(slot_params)
+    slot_job = np.arange(n_envs)
+    slot_job[slot_job >= n_jobs] = -1
+    slot_params[slot_job >= 0] = params[slot_job[slot_job >= 0]]
+    venv.seed(int(task.seeds_of(np.array([0]))[0]))
+    obs = cast(np.ndarray, venv.reset())
     next_job = n_envs
     while (slot_job >= 0).any():
+        if not np.isfinite(obs).all():
+            raise NonFiniteError(NON_FINITE_MESSAGE)
         active = slot_job >= 0
-        new_obs, rewards, dones, infos = env.step(forward(obs, layers))
+        new_obs, rewards, dones, infos = venv.step(forward(obs, layers))
         obs = cast(np.ndarray, new_obs)
-        if not (np.isfinite(rewards).all() and np.isfinite(obs).all()):
-            raise NonFiniteError(
-                "the environment returned a NaN or infinite reward or observation; "
-                "the iteration was abandoned and the parameters were left unchanged"
-            )
-        episode_return += rewards
-        episode_length += 1
-        counted_dones = dones & active
-        if not active.all():  # idle envs' transitions are not part of training: callbacks must not see them
-            infos = [info if is_active else {} for info, is_active in zip(infos, active)]
-            rewards = np.where(active, rewards, 0.0)
-        if not on_step(int(active.sum()), counted_dones, infos, rewards):
-            return EvaluationResult(returns, lengths, completed=False)
-        for done_slot in np.flatnonzero(counted_dones).tolist():
-            job = int(slot_job[done_slot])
-            candidate, episode = job_candidate[job], job_episode[job]
-            monitor_episode = infos[done_slot].get("episode")
-            returns[candidate, episode] = monitor_episode["r"] if monitor_episode else episode_return[done_slot]
-            lengths[candidate, episode] = episode_length[done_slot]
-            assign(done_slot, next_job)
+        if not np.isfinite(rewards).all():
+            raise NonFiniteError(NON_FINITE_MESSAGE)
+        results.returns[slot_job[active]] += rewards[active]
+        results.lengths[slot_job[active]] += 1
+        for slot in np.flatnonzero(dones & active).tolist():
+            monitor_episode = infos[slot].get("episode")
+            if monitor_episode:
+                results.returns[slot_job[slot]] = monitor_episode["r"]
+            slot_job[slot] = next_job if next_job < n_jobs else -1
+            if next_job < n_jobs:
+                slot_params[slot] = params[next_job]
             next_job += 1
-    return EvaluationResult(returns, lengths, completed=True)
+    return results

@@ -60,7 +60,7 @@ class BatchedMlp:
         self.n_params = sum((n_in + 1) * n_out for n_in, n_out in pairwise(layer_sizes))
 
     def bind(self, params: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
-        """Views of ``params`` (K, n_params) as per-layer weights (K, out, in) and biases (K, out).
+        """Views of ``params`` (K, n_params) as per-layer weights (K, out, in) and biases (K, out, 1).
 
         They stay valid while ``params`` is written in place (a slot that takes a new candidate).
         """
@@ -68,7 +68,7 @@ class BatchedMlp:
         for n_in, n_out in pairwise(self.layer_sizes):
             weight = params[:, offset : offset + n_in * n_out].reshape(len(params), n_out, n_in)
             offset += n_in * n_out
-            bias = params[:, offset : offset + n_out]
+            bias = params[:, offset : offset + n_out, None]
             offset += n_out
             layers.append((weight, bias))
         return layers
@@ -76,17 +76,24 @@ class BatchedMlp:
     def __call__(self, obs: np.ndarray, layers: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
         """Actions (in the env's action space) for a batch of K flat observations, one parameter set per row."""
         hidden = obs.reshape(len(obs), -1, 1).astype(np.float32, copy=False)
-        for index, (weight, bias) in enumerate(layers):
-            hidden = np.matmul(weight, hidden) + bias[:, :, None]
-            if index < len(layers) - 1:
-                if self.activation == "relu":
-                    np.maximum(hidden, 0.0, out=hidden)
-                elif self.activation == "tanh":
-                    np.tanh(hidden, out=hidden)
-        out = hidden[:, :, 0]
+        for weight, bias in layers[:-1]:
+            hidden = np.matmul(weight, hidden)
+            hidden += bias
+            if self.activation == "relu":
+                np.maximum(hidden, 0.0, out=hidden)
+            elif self.activation == "tanh":
+                np.tanh(hidden, out=hidden)
+        weight, bias = layers[-1]
+        out = np.matmul(weight, hidden)
+        out += bias
+        out = out[:, :, 0]
         if self.discrete:
             return out.argmax(axis=1) + self.start
-        return (self.low + (np.tanh(out) + 1.0) * self.scale).reshape(len(obs), *self.action_shape)
+        np.tanh(out, out=out)
+        out += 1.0
+        out *= self.scale
+        out += self.low
+        return out.reshape(len(obs), *self.action_shape)
 
 
 class MlpPolicy(BasePolicy):

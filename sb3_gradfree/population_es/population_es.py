@@ -29,6 +29,10 @@ class PopulationES(PopulationBasedAlgorithm):
     :param sigma: standard deviation of the perturbations (float or Schedule)
     :param n_eval_episodes: m, episodes per candidate
     :param n_center_episodes: episodes of the unperturbed theta per iteration, logged as ``train/center_return``
+    :param evaluator: where candidate episodes run: ``"auto"``, ``"batched"``, ``"processes"``, ``"ray"`` or
+        ``"vecenv"`` (see :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`); theta is bit-identical on
+        ``"batched"`` (any ``n_envs``), ``"processes"`` and ``"ray"``
+    :param evaluator_kwargs: evaluator options: ``n_workers``, ``envs_per_worker``, ``env_factory``, ``address``
     :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``)
     :param stats_window_size: episodes averaged for ``rollout/ep_rew_mean`` and ``rollout/ep_len_mean``
     :param tensorboard_log: TensorBoard log directory (None: no TensorBoard)
@@ -46,6 +50,8 @@ class PopulationES(PopulationBasedAlgorithm):
         sigma: float | Schedule = 0.5,
         n_eval_episodes: int = 1,
         n_center_episodes: int = 0,
+        evaluator: str = "auto",
+        evaluator_kwargs: dict[str, Any] | None = None,
         policy_kwargs: dict[str, Any] | None = None,
         stats_window_size: int = 100,
         tensorboard_log: str | None = None,
@@ -63,6 +69,8 @@ class PopulationES(PopulationBasedAlgorithm):
             sigma=sigma,
             n_eval_episodes=n_eval_episodes,
             n_center_episodes=n_center_episodes,
+            evaluator=evaluator,
+            evaluator_kwargs=evaluator_kwargs,
             policy_kwargs=policy_kwargs,
             stats_window_size=stats_window_size,
             tensorboard_log=tensorboard_log,
@@ -76,8 +84,8 @@ class PopulationES(PopulationBasedAlgorithm):
     def n_perturbations(self) -> int:
         return self._n_perturbations
 
-    def _candidates(self, theta: np.ndarray, deltas: np.ndarray) -> np.ndarray:
-        return theta + deltas
+    def _candidate_layout(self) -> tuple[np.ndarray, np.ndarray]:
+        return np.arange(self.n_perturbations), np.ones(self.n_perturbations)  # theta + delta_j
 
     def _update(self, theta: np.ndarray, deltas: np.ndarray, candidate_returns: np.ndarray) -> tuple[np.ndarray, float]:
         best = int(np.argmax(candidate_returns))

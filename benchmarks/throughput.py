@@ -1,0 +1,382 @@
+"""Env steps per second of our training on every backend, against the simulator's ceiling and sb3-contrib's ARS.
+
+Read top to bottom: settings, the measurements (each one runs in a fresh child process so that its peak memory is its
+own), then the driver that repeats every measurement ``--repeats`` times in interleaved rounds, takes medians and
+writes ``benchmarks/results/throughput.{json,md}`` with the command, versions and machine.
+
+Run it inside a loopback-only network namespace (the Ray measurements start a local Ray cluster)::
+
+    bash benchmarks/throughput.sh            # = ip netns exec <ns> python benchmarks/throughput.py
+
+Measurements (all on gymnasium's ``gym.make("LunarLanderContinuous-v3")``, render_mode None):
+
+- ``ceiling-1`` / ``ceiling-2``: the env stepped with a constant action (engines off), no policy; 1 and 2 processes.
+- ``workload-1``: the same env replaying the exact episodes (seeds and actions) of our training run, no policy:
+  the simulator's own cost for the training workload (a firing engine makes a step dearer than the ceiling's).
+- ``batched-1`` / ``batched-8``: ``learn`` with the in-process lean engine, 1 or 8 env copies in lockstep.
+- ``processes-1`` / ``processes-2``: ``learn`` with 1 or 2 persistent worker processes (8 env copies each).
+- ``ray-2``: ``learn`` with 2 Ray actors on a local Ray cluster.
+- each ``learn`` measurement also ``+eval``: with an SB3 ``EvalCallback`` (every 25k steps, 5 episodes).
+- ``ars-seq`` / ``ars-async-2``: sb3-contrib ARS (its defaults), same env and 128-unit network, sequential and with
+  ``AsyncEval`` (2 workers); ``ars-seq-sb3-env``: ARS given the env id, as a user writes it: SB3 then builds the env
+  with ``render_mode="rgb_array"``, which turns on LunarLander's particle bodies and makes each step much dearer.
+- ``memory-batched`` / ``memory-processes-2``: RSS over 1,000 iterations.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import os
+import platform
+import resource
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+
+ENV_ID = "LunarLanderContinuous-v3"
+SEED = 0
+#: the training run every learn measurement times (hidden 128 = the seed's network)
+TRAIN_KWARGS = dict(n_perturbations=10, sigma=0.1, n_eval_episodes=3, seed=SEED, policy_kwargs={"net_arch": [128]})
+WARMUP_STEPS = 3_000  # workers started, envs built, first iterations done before the clock starts
+EVAL_FREQ, EVAL_EPISODES = 25_000, 5
+LEARN_BACKENDS = {
+    "batched-1": ("batched", {"envs_per_worker": 1}),
+    "batched-8": ("batched", {"envs_per_worker": 8}),
+    "processes-1": ("processes", {"n_workers": 1}),
+    "processes-2": ("processes", {"n_workers": 2}),
+    "ray-2": ("ray", {"n_workers": 2}),
+}
+RESULTS = Path(__file__).resolve().parent / "results"
+
+
+# ------------------------------------------------------------------------------------------------ memory helpers
+def peak_rss_mb(pid: int | None = None) -> float:
+    """Peak resident memory (VmHWM) of a process, MiB."""
+    if pid is None:
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    with open(f"/proc/{pid}/status") as status:
+        return next(int(line.split()[1]) for line in status if line.startswith("VmHWM")) / 1024
+
+
+def rss_mb(pid: int) -> float:
+    with open(f"/proc/{pid}/status") as status:
+        return next(int(line.split()[1]) for line in status if line.startswith("VmRSS")) / 1024
+
+
+# ------------------------------------------------------------------------------------------------ measurements
+def step_constant(n_steps: int) -> float:
+    """Seconds to step the env ``n_steps`` times with a constant action (resets included)."""
+    env = gym.make(ENV_ID)
+    action = np.zeros(env.action_space.shape, dtype=np.float32)
+    env.reset(seed=SEED)
+    start = time.perf_counter()
+    for _ in range(n_steps):
+        _, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            env.reset()
+    return time.perf_counter() - start
+
+
+def _step_constant_worker(n_steps: int, queue) -> None:
+    queue.put(step_constant(n_steps))
+
+
+def measure_ceiling(n_steps: int, n_processes: int) -> dict:
+    if n_processes == 1:
+        return {"steps": n_steps, "seconds": step_constant(n_steps)}
+    context = mp.get_context("spawn")
+    queue = context.Queue()
+    start = time.perf_counter()
+    processes = [context.Process(target=_step_constant_worker, args=(n_steps, queue)) for _ in range(n_processes)]
+    for process in processes:
+        process.start()
+    [queue.get() for _ in processes]
+    seconds = time.perf_counter() - start  # includes process start-up: rerun with more steps if it matters
+    for process in processes:
+        process.join()
+    return {"steps": n_steps * n_processes, "seconds": seconds}
+
+
+def make_model(evaluator: str, evaluator_kwargs: dict):
+    from sb3_gradfree import PopulationES
+
+    return PopulationES("MlpPolicy", ENV_ID, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs, **TRAIN_KWARGS)
+
+
+def worker_pids(model) -> list[int]:
+    return list(getattr(model._evaluator, "pids", []))
+
+
+def measure_learn(backend: str, n_steps: int, with_eval: bool) -> dict:
+    from stable_baselines3.common.callbacks import EvalCallback
+    from stable_baselines3.common.monitor import Monitor
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    evaluator, kwargs = LEARN_BACKENDS[backend]
+    if backend.startswith("ray"):
+        import ray
+
+        ray.init(include_dashboard=False, num_cpus=2, configure_logging=False, log_to_driver=False)
+    model = make_model(evaluator, kwargs).learn(WARMUP_STEPS)
+    callback = None
+    if with_eval:
+        eval_env = DummyVecEnv([lambda: Monitor(gym.make(ENV_ID))])
+        callback = EvalCallback(eval_env, eval_freq=EVAL_FREQ, n_eval_episodes=EVAL_EPISODES, warn=False, verbose=0)
+    start_steps, start = model.num_timesteps, time.perf_counter()
+    model.learn(n_steps, callback=callback, reset_num_timesteps=False)
+    seconds = time.perf_counter() - start
+    workers = [peak_rss_mb(pid) for pid in worker_pids(model)]
+    model.close()
+    return {
+        "steps": model.num_timesteps - start_steps,
+        "seconds": seconds,
+        "iterations": model.iteration,
+        "worker_peak_rss_mb": workers,
+    }
+
+
+class RecordEpisodes(gym.Wrapper):
+    """Records each episode's reset seed and actions (to replay the training workload without a policy)."""
+
+    def __init__(self, env: gym.Env, log: list) -> None:
+        super().__init__(env)
+        self.log = log
+
+    def reset(self, *, seed=None, options=None):
+        self.log.append((seed, []))
+        return self.env.reset(seed=seed, options=options)
+
+    def step(self, action):
+        self.log[-1][1].append(np.array(action))
+        return self.env.step(action)
+
+
+def measure_workload(n_steps: int) -> dict:
+    """Record the episodes of the ``batched-8`` training run, then time replaying them on a plain env."""
+    from sb3_gradfree import PopulationES
+
+    log: list = []
+    factory = lambda: RecordEpisodes(gym.make(ENV_ID), log)  # noqa: E731 (in-process only: never pickled)
+    model = PopulationES("MlpPolicy", ENV_ID, evaluator_kwargs={"env_factory": factory}, **TRAIN_KWARGS)
+    model.learn(WARMUP_STEPS)
+    log.clear()
+    model.learn(n_steps, reset_num_timesteps=False)
+    env = gym.make(ENV_ID)
+    start = time.perf_counter()
+    steps = 0
+    for seed, actions in log:
+        env.reset(seed=seed)
+        for action in actions:
+            env.step(action)
+        steps += len(actions)
+    return {"steps": steps, "seconds": time.perf_counter() - start}
+
+
+def measure_ars(n_steps: int, n_workers: int, sb3_env: bool = False) -> dict:
+    """sb3-contrib ARS (its defaults, hidden 128) on the plain env, or on the env SB3 builds from the id."""
+    from sb3_contrib import ARS
+    from sb3_contrib.common.vec_env import AsyncEval
+    from stable_baselines3.common.monitor import Monitor
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    def make_vec_env():
+        return DummyVecEnv([lambda: Monitor(gym.make(ENV_ID))])
+
+    env = ENV_ID if sb3_env else make_vec_env()  # SB3 makes an id's env with render_mode="rgb_array"
+    model = ARS("MlpPolicy", env, policy_kwargs={"net_arch": [128]}, seed=SEED)
+    model.learn(2_000)  # warm-up
+    async_eval = None
+    if n_workers:  # ARS.learn closes its AsyncEval at the end: start one for the timed call, and wait for its workers
+        async_eval = AsyncEval([make_vec_env] * n_workers, model.policy)
+        async_eval.get_obs_rms()
+    start_steps, start = model.num_timesteps, time.perf_counter()
+    model.learn(n_steps, reset_num_timesteps=False, async_eval=async_eval)
+    seconds = time.perf_counter() - start
+    return {"steps": model.num_timesteps - start_steps, "seconds": seconds}
+
+
+def measure_memory(backend: str, n_iterations: int) -> dict:
+    """RSS (main + workers) every 100 iterations of a small PopulationES (2 candidates, 1 episode each)."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    from sb3_gradfree import PopulationES
+
+    evaluator, kwargs = LEARN_BACKENDS[backend]
+    model = PopulationES("MlpPolicy", ENV_ID, n_perturbations=2, sigma=0.1, seed=SEED, evaluator=evaluator,
+                         evaluator_kwargs=kwargs)
+    samples: list[tuple[int, float]] = []
+
+    class SampleMemory(BaseCallback):
+        def _on_rollout_end(self) -> None:
+            if self.model.iteration % 100 == 0:
+                pids = [os.getpid(), *worker_pids(self.model)]
+                samples.append((self.model.iteration, sum(rss_mb(pid) for pid in pids)))
+
+        def _on_step(self) -> bool:
+            return self.model.iteration < n_iterations
+
+    model.learn(10**9, callback=SampleMemory())
+    model.close()
+    return {"samples": samples, "growth_mb_100_to_1000": samples[-1][1] - samples[0][1]}
+
+
+def run_measurement(name: str, args: argparse.Namespace) -> dict:
+    if name.startswith("ceiling-"):
+        result = measure_ceiling(args.steps, int(name.split("-")[1]))
+    elif name == "workload-1":
+        result = measure_workload(args.steps)
+    elif name.startswith("ars-"):
+        result = measure_ars(args.ars_steps, 2 if name == "ars-async-2" else 0, sb3_env=name == "ars-seq-sb3-env")
+    elif name.startswith("memory-"):
+        result = measure_memory(name.removeprefix("memory-"), args.memory_iterations)
+    else:
+        backend = name.removesuffix("+eval")
+        result = measure_learn(backend, args.steps, with_eval=name.endswith("+eval"))
+    result["main_peak_rss_mb"] = peak_rss_mb()
+    if "seconds" in result:
+        result["steps_per_s"] = result["steps"] / result["seconds"]
+    return result
+
+
+# ------------------------------------------------------------------------------------------------ driver
+def measurement_names() -> list[str]:
+    learn = [name + suffix for name in LEARN_BACKENDS for suffix in ("", "+eval")]
+    return ["ceiling-1", "ceiling-2", "workload-1", *learn, "ars-seq", "ars-async-2", "ars-seq-sb3-env"]
+
+
+def run_child(name: str, args: argparse.Namespace) -> dict:
+    command = [sys.executable, __file__, "--measure", name, "--steps", str(args.steps), "--ars-steps", str(args.ars_steps),
+               "--memory-iterations", str(args.memory_iterations)]
+    completed = subprocess.run(command, capture_output=True, text=True, check=False, env={**os.environ, "RAY_ADDRESS": ""})
+    if completed.returncode != 0:
+        raise RuntimeError(f"{name} failed:\n{completed.stderr[-4000:]}")
+    return json.loads(completed.stdout.strip().splitlines()[-1])
+
+
+def environment() -> dict:
+    import Box2D
+    import ray
+    import sb3_contrib
+    import stable_baselines3
+    import torch
+
+    import sb3_gradfree
+
+    cpuinfo = Path("/proc/cpuinfo").read_text().splitlines()
+    cpu = next((line.split(":", 1)[1].strip() for line in cpuinfo if line.startswith("model name")), "?")
+    commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=RESULTS.parent).stdout.strip()
+    return {
+        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        "git_commit": commit,
+        "machine": f"{os.cpu_count()} cores, {cpu}, {platform.system()} {platform.release()}",
+        "versions": {
+            "python": platform.python_version(), "sb3_gradfree": sb3_gradfree.__version__, "numpy": np.__version__,
+            "torch": torch.__version__, "gymnasium": gym.__version__, "box2d": Box2D.__version__,
+            "stable_baselines3": stable_baselines3.__version__, "sb3_contrib": sb3_contrib.__version__,
+            "ray": ray.__version__,
+        },
+    }
+
+
+def summarise(runs: dict[str, list[dict]], memory: dict[str, dict]) -> dict:
+    medians = {name: statistics.median(run["steps_per_s"] for run in results) for name, results in runs.items()}
+    ceiling = medians["ceiling-1"]
+    rows = {
+        name: {
+            "steps_per_s_median": medians[name],
+            "steps_per_s_all": [round(run["steps_per_s"]) for run in results],
+            "ratio_to_ceiling_1": medians[name] / ceiling,
+            "main_peak_rss_mb_max": max(run["main_peak_rss_mb"] for run in results),
+            "worker_peak_rss_mb_max": max(max(run.get("worker_peak_rss_mb") or [0]) for run in results),
+        }
+        for name, results in runs.items()
+    }
+    return {
+        "rows": rows,
+        "targets": {
+            "batched-8 / ceiling-1 (>= 0.8)": medians["batched-8"] / ceiling,
+            "batched-8 / workload-1": medians["batched-8"] / medians["workload-1"],
+            "processes-2 / processes-1 (>= 1.7)": medians["processes-2"] / medians["processes-1"],
+            "processes-2 / batched-8": medians["processes-2"] / medians["batched-8"],
+            "ceiling-2 / ceiling-1": medians["ceiling-2"] / ceiling,
+            "batched-8 / ars-seq (>= 10)": medians["batched-8"] / medians["ars-seq"],
+            "batched-8 / ars-seq-sb3-env": medians["batched-8"] / medians["ars-seq-sb3-env"],
+            "processes-2 / ars-async-2": medians["processes-2"] / medians["ars-async-2"],
+        },
+        "memory": memory,
+    }
+
+
+def write_markdown(record: dict, path: Path) -> None:
+    lines = [
+        "# Throughput: env steps per second on LunarLanderContinuous-v3",
+        "",
+        f"Command: `{record['command']}`  ",
+        f"Date: {record['environment']['date']}, commit {record['environment']['git_commit'][:10]}  ",
+        f"Machine: {record['environment']['machine']}  ",
+        "Versions: " + ", ".join(f"{k} {v}" for k, v in record["environment"]["versions"].items()) + "  ",
+        f"Settings: {json.dumps(record['settings'])}",
+        "",
+        "| measurement | steps/s (median) | all repeats | ratio to ceiling-1 | peak RSS main / worker (MiB) |",
+        "|---|---:|---|---:|---:|",
+    ]
+    for name, row in record["summary"]["rows"].items():
+        worker = f"{row['worker_peak_rss_mb_max']:.0f}" if row["worker_peak_rss_mb_max"] else "-"
+        lines.append(
+            f"| {name} | {row['steps_per_s_median']:,.0f} | {row['steps_per_s_all']} | {row['ratio_to_ceiling_1']:.2f} "
+            f"| {row['main_peak_rss_mb_max']:.0f} / {worker} |"
+        )
+    lines += ["", "| ratio | value |", "|---|---:|"]
+    lines += [f"| {name} | {value:.2f} |" for name, value in record["summary"]["targets"].items()]
+    lines += ["", "Memory over 1,000 iterations (RSS of main + workers, MiB, every 100 iterations):", ""]
+    for name, result in record["summary"]["memory"].items():
+        samples = ", ".join(f"{iteration}: {mb:.0f}" for iteration, mb in result["samples"])
+        lines.append(f"- {name}: {samples} (growth 100 -> 1000: {result['growth_mb_100_to_1000']:+.1f} MiB)")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--steps", type=int, default=60_000, help="env steps per measurement (per process for ceiling-2)")
+    parser.add_argument("--ars-steps", type=int, default=20_000)
+    parser.add_argument("--memory-iterations", type=int, default=1_000)
+    parser.add_argument("--only", nargs="*", help="run only these measurements (no files written)")
+    parser.add_argument("--measure", help=argparse.SUPPRESS)  # internal: one measurement in this (child) process
+    args = parser.parse_args()
+    if args.measure:
+        print(json.dumps(run_measurement(args.measure, args)))
+        return
+    names = args.only or measurement_names()
+    runs: dict[str, list[dict]] = {name: [] for name in names}
+    for round_index in range(args.repeats):
+        for name in names:
+            runs[name].append(run_child(name, args))
+            print(f"round {round_index + 1}/{args.repeats} {name}: {runs[name][-1]['steps_per_s']:,.0f} steps/s", flush=True)
+    if args.only:
+        return
+    memory = {name: run_child(name, args) for name in ("memory-batched-8", "memory-processes-2")}
+    record = {
+        "command": "bash benchmarks/throughput.sh " + " ".join(sys.argv[1:]),
+        "environment": environment(),
+        "settings": {"env": ENV_ID, "train": TRAIN_KWARGS, "steps": args.steps, "ars_steps": args.ars_steps,
+                     "warmup_steps": WARMUP_STEPS, "eval": {"freq": EVAL_FREQ, "episodes": EVAL_EPISODES},
+                     "repeats": args.repeats, "memory_iterations": args.memory_iterations},
+        "runs": runs,
+        "summary": summarise(runs, memory),
+    }
+    RESULTS.mkdir(exist_ok=True)
+    (RESULTS / "throughput.json").write_text(json.dumps(record, indent=1) + "\n")
+    write_markdown(record, RESULTS / "throughput.md")
+    print((RESULTS / "throughput.md").read_text())
+
+
+if __name__ == "__main__":
+    main()

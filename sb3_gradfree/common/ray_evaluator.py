@@ -1,0 +1,116 @@
+"""The Ray backend: the worker protocol of :class:`~sb3_gradfree.common.evaluators.ProcessEvaluator` on Ray actors.
+
+Per iteration the task (theta, noise seed, sigma, ...) is put into Ray's object store once; each call asks an actor
+for one chunk of jobs and returns only their returns and lengths. An actor that is lost (its node died, its process
+was killed) is dropped and its chunk is run again by the others, so a node failure changes neither the result nor
+the count of any job. Install with ``pip install "sb3_gradfree[ray]"``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable
+from typing import Any
+
+import numpy as np
+
+from sb3_gradfree.common.evaluation import IterationTask, JobResults, run_jobs
+from sb3_gradfree.common.evaluators import EnvFactory, Evaluator, WorkerError, _obs_dim_of, schedule_jobs
+from sb3_gradfree.common.policies import BatchedMlp
+
+
+def import_ray() -> Any:
+    try:
+        import ray
+    except ImportError as error:
+        raise ImportError('evaluator="ray" needs Ray: pip install "sb3_gradfree[ray]"') from error
+    return ray
+
+
+class _RayWorker:
+    """Body of a Ray actor: its own envs and the lean engine."""
+
+    def __init__(self, env_factory: EnvFactory, forward: BatchedMlp, n_envs: int) -> None:
+        import torch
+
+        torch.set_num_threads(1)
+        self.envs = [env_factory() for _ in range(n_envs)]
+        self.forward = forward
+
+    def run(self, task: IterationTask, jobs: np.ndarray) -> JobResults:
+        return run_jobs(self.envs, self.forward, task, jobs)
+
+    def node_id(self) -> str:
+        return import_ray().get_runtime_context().get_node_id()
+
+
+class RayEvaluator(Evaluator):
+    """Ray actors, one CPU each, spread over the cluster's nodes.
+
+    :param env_factory: builds one env on an actor (serialised with cloudpickle)
+    :param forward: the batched forward pass of the policy
+    :param n_workers: number of actors (None: one per CPU of the cluster)
+    :param envs_per_worker: env copies each actor steps in lockstep (also the number of jobs sent at a time)
+    :param address: Ray cluster address (None: ``RAY_ADDRESS`` if set, else a new local cluster); ignored when Ray is
+        already initialised in this process
+    """
+
+    def __init__(
+        self,
+        env_factory: EnvFactory,
+        forward: BatchedMlp,
+        n_workers: int | None = None,
+        envs_per_worker: int = 1,
+        address: str | None = None,
+    ) -> None:
+        ray = import_ray()
+        if not ray.is_initialized():
+            ray.init(address=address, include_dashboard=False, configure_logging=False)
+        if n_workers is None:
+            n_workers = max(1, int(ray.cluster_resources().get("CPU", 1)))
+        actor_class = ray.remote(num_cpus=1, max_restarts=0)(_RayWorker)
+        self.actors = [
+            actor_class.options(scheduling_strategy="SPREAD").remote(env_factory, forward, envs_per_worker)
+            for _ in range(n_workers)
+        ]
+        self.chunk_size = envs_per_worker
+        self.lost = 0
+
+    def evaluate(self, task: IterationTask) -> JobResults:
+        ray = import_ray()
+        if not self.actors:
+            raise WorkerError("every Ray actor of this evaluator was lost")
+        task_ref = ray.put(task)  # theta is sent once per iteration, whatever the number of calls
+        refs: dict[Any, int] = {}
+
+        def submit(worker: Hashable, jobs: np.ndarray) -> None:
+            refs[self.actors[int(worker)].run.remote(task_ref, jobs)] = int(worker)  # type: ignore[call-overload]
+
+        def wait_any() -> tuple[Hashable, JobResults | None]:
+            [ref], _ = ray.wait(list(refs), num_returns=1)
+            worker = refs.pop(ref)
+            try:
+                return worker, ray.get(ref)
+            except ray.exceptions.RayTaskError as error:  # raised by our code in the actor: re-raise it here
+                raise error.as_instanceof_cause() from None
+            except ray.exceptions.RayError:  # actor or node lost
+                return worker, None
+
+        lost_workers: list[int] = []
+
+        def on_lost(worker: Hashable) -> None:
+            lost_workers.append(int(worker))  # type: ignore[call-overload]
+
+        try:
+            workers: list[Hashable] = list(range(len(self.actors)))
+            return schedule_jobs(task, _obs_dim_of(task), self.chunk_size, workers, submit, wait_any, on_lost)
+        finally:
+            for index in sorted(lost_workers, reverse=True):
+                ray.kill(self.actors.pop(index), no_restart=True)
+                self.lost += 1
+
+    def close(self) -> None:
+        ray = import_ray()
+        if ray.is_initialized():
+            for actor in self.actors:
+                ray.kill(actor, no_restart=True)
+        self.actors = []

@@ -1,0 +1,260 @@
+"""Every evaluation backend gives the same theta, counts the same steps, and its workers behave.
+
+Ray is checked on a real multi-node cluster in tests/test_ray.py.
+"""
+
+from __future__ import annotations
+
+import functools
+import gc
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from stable_baselines3.common.callbacks import BaseCallback, EvalCallback, StopTrainingOnMaxEpisodes
+from stable_baselines3.common.env_util import make_vec_env
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+from sb3_gradfree import NonFiniteError, PopulationES
+from sb3_gradfree.common.evaluation import IterationTask, ObsNormalization, run_jobs
+from sb3_gradfree.common.evaluators import WorkerError
+from sb3_gradfree.common.timeline import lockstep_timeline
+from tests.conftest import ENV_ID, CorruptAfter, Recorder, make_model
+from tests.netns import REPO_ROOT
+
+TIMESTEPS = 8_000
+#: backend name -> (env, evaluator, evaluator_kwargs)
+BACKENDS = {
+    "sequential": lambda: (ENV_ID, "batched", {}),
+    "batched-3": lambda: (make_vec_env(ENV_ID, n_envs=3), "batched", {}),
+    "processes-1": lambda: (ENV_ID, "processes", {"n_workers": 1}),
+    "processes-2": lambda: (ENV_ID, "processes", {"n_workers": 2, "envs_per_worker": 2}),
+}
+
+
+def train(algo, backend: str, timesteps: int = TIMESTEPS, **kwargs):
+    env, evaluator, evaluator_kwargs = BACKENDS[backend]()
+    model = make_model(algo, env=env, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs, seed=5, **kwargs)
+    model.learn(timesteps)
+    model.close()
+    return model
+
+
+def test_same_theta_on_every_backend(algo):
+    models = {backend: train(algo, backend, n_eval_episodes=2, n_center_episodes=1) for backend in BACKENDS}
+    reference = models["sequential"]
+    assert reference.iteration > 3
+    for backend, model in models.items():
+        assert model.policy.parameters_vector().tobytes() == reference.policy.parameters_vector().tobytes(), backend
+        assert (model.num_timesteps, model.iteration, model._episode_num) == (
+            reference.num_timesteps,
+            reference.iteration,
+            reference._episode_num,
+        ), backend
+
+
+def test_vec_normalize_statistics_same_on_every_backend():
+    """The engine normalises observations itself (VecNormalize's formula); statistics merge in job order."""
+    factory = functools.partial(gym.make, ENV_ID)
+    thetas, means = [], []
+    for evaluator, kwargs in [("batched", {}), ("processes", {"n_workers": 2, "env_factory": factory})]:
+        env = VecNormalize(make_vec_env(ENV_ID, n_envs=2), norm_reward=False)
+        model = make_model(PopulationES, env=env, evaluator=evaluator, evaluator_kwargs=kwargs, seed=2).learn(4_000)
+        model.close()
+        thetas.append(model.policy.parameters_vector().tobytes())
+        means.append(env.obs_rms.mean.copy())
+        assert env.obs_rms.count > model.num_timesteps  # every observation the policy acted on was counted
+    assert thetas[0] == thetas[1]
+    np.testing.assert_array_equal(means[0], means[1])
+
+
+def test_obs_normalization_is_sb3s_formula():
+    venv = VecNormalize(DummyVecEnv([lambda: gym.make(ENV_ID)]), clip_obs=3.0)
+    venv.obs_rms.mean, venv.obs_rms.var = np.linspace(-1, 1, 8), np.linspace(0.5, 2, 8)
+    obs = np.random.default_rng(0).normal(0, 3, (5, 8)).astype(np.float32)
+    ours = ObsNormalization(venv.obs_rms.mean, venv.obs_rms.var, venv.epsilon, venv.clip_obs, update=False)
+    np.testing.assert_array_equal(ours(obs), venv.normalize_obs(obs))
+
+
+def _task(model, **overrides) -> IterationTask:
+    return model._iteration_task(model.policy.parameters_vector(), model.current_sigma).__class__(
+        **{**model._iteration_task(model.policy.parameters_vector(), model.current_sigma).__dict__, **overrides}
+    )
+
+
+def test_engine_returns_and_moments_are_sb3s():
+    """Returns and lengths equal SB3's Monitor on a DummyVecEnv with the same episode seed and policy; observation
+    moment sums are those of the observations the policy acted on (what VecNormalize's RunningMeanStd is fed)."""
+    model = make_model(PopulationES, seed=1)
+    normalization = ObsNormalization(np.zeros(8), np.ones(8) * 2, 1e-8, 10.0, update=True)
+    task = _task(model, obs_normalization=normalization)
+    forward = model.policy.batched_forward()
+    results = run_jobs([gym.make(ENV_ID), gym.make(ENV_ID)], forward, task, np.arange(task.n_jobs))
+    params = task.candidate_params(task.job_candidates)
+    for job, seed in enumerate(task.seeds_of(np.arange(task.n_jobs))):
+        layers = forward.bind(params[job : job + 1])
+        venv = make_vec_env(ENV_ID, n_envs=1)
+        venv.seed(int(seed))
+        obs, seen, done = venv.reset(), [], False
+        while not done:
+            seen.append(obs[0])
+            obs, _, dones, infos = venv.step(forward(normalization(obs), layers))
+            done = bool(dones[0])
+        assert results.lengths[job] == infos[0]["episode"]["l"] == len(seen)
+        assert round(results.returns[job], 6) == infos[0]["episode"]["r"]
+        seen = np.array(seen, dtype=np.float64)
+        np.testing.assert_allclose(results.obs_sum[job], seen.sum(axis=0), rtol=1e-12)
+        np.testing.assert_allclose(results.obs_sq_sum[job], np.square(seen).sum(axis=0), rtol=1e-12)
+
+
+def test_episode_seeds_depend_only_on_the_job():
+    model = make_model(PopulationES, seed=1, n_eval_episodes=3)
+    task = _task(model)
+    seeds = task.seeds_of(np.arange(task.n_jobs))
+    assert len(set(seeds.tolist())) == task.n_jobs
+    np.testing.assert_array_equal(task.seeds_of(np.arange(task.n_jobs)[::-1]), seeds[::-1])
+    assert not np.array_equal(_task(model, iteration=1).seeds_of(np.arange(task.n_jobs)), seeds)
+
+
+@pytest.mark.parametrize("n_envs", [1, 2, 3, 7])
+def test_lockstep_timeline_matches_stepping(n_envs):
+    """The callback timeline equals a step-by-step simulation of K envs taking the next job when one ends."""
+    lengths = np.random.default_rng(n_envs).integers(1, 40, size=17)
+    n_active, ends, slots = lockstep_timeline(lengths, n_envs)
+    remaining, slot_job, next_job, step = np.zeros(n_envs, int), np.full(n_envs, -1), 0, 0
+    expected_active, expected_ends, expected_slots = [], np.zeros(17, int), np.zeros(17, int)
+    for slot in range(n_envs):
+        if next_job < len(lengths):
+            slot_job[slot], remaining[slot], next_job = next_job, lengths[next_job], next_job + 1
+    while (slot_job >= 0).any():
+        step += 1
+        expected_active.append(int((slot_job >= 0).sum()))
+        remaining[slot_job >= 0] -= 1
+        for slot in range(n_envs):
+            if slot_job[slot] >= 0 and remaining[slot] == 0:
+                expected_ends[slot_job[slot]], expected_slots[slot_job[slot]] = step, slot
+                slot_job[slot] = -1
+                if next_job < len(lengths):
+                    slot_job[slot], remaining[slot], next_job = next_job, lengths[next_job], next_job + 1
+    np.testing.assert_array_equal(n_active, expected_active)
+    np.testing.assert_array_equal(ends, expected_ends)
+    np.testing.assert_array_equal(slots, expected_slots)
+
+
+@pytest.mark.parametrize("backend", ["sequential", "processes-2"])
+def test_callbacks_on_backends(algo, backend, tmp_path):
+    """The core contract holds whatever runs the episodes: n_calls == num_timesteps, EvalCallback frequency, stopping."""
+    env, evaluator, kwargs = BACKENDS[backend]()
+    record = Recorder()
+    evaluation = EvalCallback(make_vec_env(ENV_ID, seed=100), eval_freq=500, n_eval_episodes=1, log_path=str(tmp_path))
+    model = make_model(algo, env=env, evaluator=evaluator, evaluator_kwargs=kwargs, seed=0, stats_window_size=10_000)
+    model.learn(3_000, callback=[record, evaluation])
+    assert record.n_calls == model.num_timesteps == sum(episode["l"] for episode in model.ep_info_buffer)
+    assert len(np.load(tmp_path / "evaluations.npz")["timesteps"]) == model.num_timesteps // 500
+    stop = StopTrainingOnMaxEpisodes(max_episodes=5)
+    model.learn(100_000, callback=stop)
+    assert model._episode_num == 5
+    model.close()
+
+
+class KillWorker(BaseCallback):
+    """SIGKILLs worker process 0 at the end of iteration ``iteration``."""
+
+    def __init__(self, iteration: int) -> None:
+        super().__init__()
+        self.iteration = iteration
+
+    def _on_rollout_end(self) -> None:
+        if self.model.iteration == self.iteration:
+            os.kill(self.model._evaluator.pids[0], signal.SIGKILL)
+
+    def _on_step(self) -> bool:
+        return True
+
+
+def test_worker_death_raises_and_training_resumes():
+    reference = train(PopulationES, "processes-2")
+    env, evaluator, kwargs = BACKENDS["processes-2"]()
+    model = make_model(PopulationES, env=env, evaluator=evaluator, evaluator_kwargs=kwargs, seed=5)
+    start = time.monotonic()
+    with pytest.raises(WorkerError, match="died during iteration 3"):
+        model.learn(TIMESTEPS, callback=KillWorker(iteration=3))
+    assert time.monotonic() - start < 60
+    assert model.iteration == 3  # the interrupted iteration was not applied
+    model.learn(TIMESTEPS - model.num_timesteps, reset_num_timesteps=False)  # fresh workers, same result
+    model.close()
+    assert model.policy.parameters_vector().tobytes() == reference.policy.parameters_vector().tobytes()
+    assert model.num_timesteps == reference.num_timesteps
+
+
+def test_non_finite_data_from_a_worker_leaves_theta_unchanged():
+    factory = functools.partial(CorruptAfter, gym.make(ENV_ID), after=600)
+    model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"n_workers": 1, "env_factory": factory})
+    record = Recorder()
+    with pytest.raises(NonFiniteError):
+        model.learn(5_000, callback=record)
+    model.close()
+    assert model.iteration == len(record.thetas) - 1  # the iteration that met the NaN was not applied
+    np.testing.assert_array_equal(model.policy.parameters_vector(), record.thetas[-1])
+
+
+def _alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat") as stat:
+            return stat.read().split()[2] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+def _wait_dead(pids: list[int], timeout: float = 15.0) -> bool:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if not any(_alive(pid) for pid in pids):
+            return True
+        time.sleep(0.1)
+    return False
+
+
+def test_workers_persist_are_single_threaded_and_close():
+    model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"n_workers": 2}, seed=0).learn(2_000)
+    pids = model._evaluator.pids
+    model.learn(2_000)
+    assert model._evaluator.pids == pids  # started once per model, not per iteration or learn call
+    for pid in pids:
+        with open(f"/proc/{pid}/environ", "rb") as environ:
+            assert b"OMP_NUM_THREADS=1" in environ.read().split(b"\0")
+    model.close()
+    assert _wait_dead(pids)
+    model.learn(1_000)  # a closed model starts new workers
+    pids = model._evaluator.pids
+    del model
+    gc.collect()
+    assert _wait_dead(pids)  # garbage collection stops them
+
+
+ORPHAN_SCRIPT = """
+import sys, time
+from sb3_gradfree import PopulationES
+if __name__ == "__main__":
+    model = PopulationES("MlpPolicy", "LunarLanderContinuous-v3", n_perturbations=2, evaluator="processes",
+                         evaluator_kwargs={"n_workers": 2}).learn(1_000)
+    print(*model._evaluator.pids, flush=True)
+    time.sleep(600)
+"""
+
+
+def test_workers_exit_when_the_main_process_is_killed(tmp_path):
+    script = tmp_path / "orphans.py"
+    script.write_text(ORPHAN_SCRIPT)
+    parent = subprocess.Popen([sys.executable, str(script)], cwd=REPO_ROOT, stdout=subprocess.PIPE, text=True)
+    assert parent.stdout is not None
+    pids = [int(pid) for pid in parent.stdout.readline().split()]
+    assert len(pids) == 2 and all(_alive(pid) for pid in pids)
+    parent.kill()
+    parent.wait()
+    assert _wait_dead(pids)
