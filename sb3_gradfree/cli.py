@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import ast
+import functools
 import inspect
 import sys
 import time
@@ -44,7 +45,8 @@ def annealing_value(text: str) -> int | float:
 def parse_hyperparameters(pairs: Sequence[str], algo: type[PopulationBasedAlgorithm]) -> dict[str, Any]:
     """``["sigma=0.1", "policy_kwargs={'net_arch': [64]}"]`` -> keyword arguments of the algorithm, checked by name."""
     accepted = [name for name in inspect.signature(algo.__init__).parameters if name not in ("self", "policy", "env")]
-    accepted = [name for name in accepted if not name.startswith("_") and name not in ("seed", "tensorboard_log", "verbose")]
+    own_flags = ("seed", "tensorboard_log", "verbose", "evaluator", "evaluator_kwargs")
+    accepted = [name for name in accepted if not name.startswith("_") and name not in own_flags]
     hyperparameters = {}
     for pair in pairs:
         name, sep, text = pair.partition("=")
@@ -68,12 +70,29 @@ def evaluate(model: PopulationBasedAlgorithm, env_id: str, n_episodes: int, seed
 def train(args: argparse.Namespace) -> None:
     algo = args.algo
     hyperparameters = parse_hyperparameters(args.hp, algo)
-    vec_env_cls = SubprocVecEnv if args.subproc else DummyVecEnv
-    env = make_vec_env(args.env, n_envs=args.n_envs, seed=args.seed, vec_env_cls=vec_env_cls)
+    evaluator = "vecenv" if args.subproc else args.evaluator
+    # The model's own VecEnv (for SB3's API) has one env, or the SubprocVecEnv to step through. The engine builds its
+    # envs with gym.make: SB3's make_vec_env uses render_mode="rgb_array", which makes LunarLander steps much dearer.
+    env = make_vec_env(args.env, n_envs=args.n_envs if args.subproc else 1, seed=args.seed,
+                       vec_env_cls=SubprocVecEnv if args.subproc else DummyVecEnv)
+    evaluator_kwargs: dict[str, Any] = {}
+    if evaluator != "vecenv":
+        evaluator_kwargs = {"env_factory": functools.partial(gym.make, args.env), "envs_per_worker": args.n_envs}
+    if args.n_workers is not None:
+        evaluator_kwargs["n_workers"] = args.n_workers
+    if args.ray_address is not None:
+        evaluator_kwargs["address"] = args.ray_address
     try:
         callbacks = [SigmaAnnealingCallback(*args.anneal)] if args.anneal else []
         model = algo(
-            "MlpPolicy", env, seed=args.seed, tensorboard_log=args.tensorboard_log, verbose=args.verbose, **hyperparameters
+            "MlpPolicy",
+            env,
+            evaluator=evaluator,
+            evaluator_kwargs=evaluator_kwargs,
+            seed=args.seed,
+            tensorboard_log=args.tensorboard_log,
+            verbose=args.verbose,
+            **hyperparameters,
         )
     except (ValueError, TypeError) as error:
         env.close()
@@ -85,6 +104,7 @@ def train(args: argparse.Namespace) -> None:
         f"trained {algo.__name__} on {args.env} for {model.num_timesteps} env steps in {seconds:.1f} s "
         f"({model.num_timesteps / seconds:.0f} steps/s, seed {args.seed})"
     )
+    model.close()
     model.env.close()
     if args.output:
         model.save(args.output)
@@ -109,8 +129,13 @@ def build_parser() -> argparse.ArgumentParser:
     train_parser.add_argument("--env", default="LunarLanderContinuous-v3", help="gymnasium env id")
     train_parser.add_argument("--timesteps", type=int, default=1_000_000, help="training budget in env steps")
     train_parser.add_argument("--seed", type=int, default=0)
-    train_parser.add_argument("--n-envs", type=int, default=1, help="envs stepped in lockstep")
-    train_parser.add_argument("--subproc", action="store_true", help="run the envs in worker processes (SubprocVecEnv)")
+    train_parser.add_argument(
+        "--evaluator", choices=["auto", "batched", "processes", "ray"], default="auto", help="where candidate episodes run"
+    )
+    train_parser.add_argument("--n-envs", type=int, default=8, help="env copies each process steps in lockstep")
+    train_parser.add_argument("--n-workers", type=int, default=None, help="worker processes / Ray actors")
+    train_parser.add_argument("--ray-address", default=None, help="Ray cluster address (default: RAY_ADDRESS or local)")
+    train_parser.add_argument("--subproc", action="store_true", help="step a SubprocVecEnv of --n-envs envs instead")
     train_parser.add_argument("--hp", nargs="*", default=[], metavar="NAME=VALUE", help="hyperparameters, e.g. sigma=0.1")
     train_parser.add_argument(
         "--anneal", nargs=3, type=annealing_value, metavar=("WINDOW", "DECAY", "TARGET"), help="add SigmaAnnealingCallback"

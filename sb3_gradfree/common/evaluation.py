@@ -5,7 +5,7 @@ regenerates the perturbations), sigma, which perturbation each candidate adds, a
 gets. Its *jobs* are the (candidate, episode) pairs in a fixed order; each job's env seed comes from
 :func:`~sb3_gradfree.common.noise.episode_seeds`, so the return of a job does not depend on who runs it.
 
-:func:`run_jobs` is the lean engine every backend runs (in the main process, in worker processes, in Ray actors):
+:func:`run_job_stream` is the lean engine every backend runs (in the main process, in worker processes, in Ray actors):
 K raw gymnasium envs stepped in lockstep, their actions computed by one batched numpy forward pass with one parameter
 vector per env; an env whose episode ends takes the next pending job; no SB3 VecEnv, Monitor or ``predict`` per step.
 :func:`run_jobs_on_vec_env` is the compatibility path for VecEnvs whose envs it cannot reach (e.g. SubprocVecEnv).
@@ -13,8 +13,9 @@ vector per env; an env whose episode ends takes the next pending job; no SB3 Vec
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
-from typing import cast
+from typing import Protocol, cast
 
 import gymnasium as gym
 import numpy as np
@@ -87,9 +88,9 @@ class IterationTask:
         """The perturbations delta_j = sigma * noise_j of this iteration, (n_perturbations, n_params) float32."""
         return self.sigma * iteration_noise(self.noise_seed, self.iteration, self.n_perturbations, self.theta.size)
 
-    def candidate_params(self, candidates: np.ndarray) -> np.ndarray:
-        """The parameter vectors of the given candidates, one per row (float32)."""
-        deltas = self.deltas()
+    def candidate_params(self, candidates: np.ndarray, deltas: np.ndarray | None = None) -> np.ndarray:
+        """The parameter vectors of the given candidates, one per row (float32); ``deltas``: :meth:`deltas`, if known."""
+        deltas = self.deltas() if deltas is None else deltas
         params = np.repeat(self.theta[None], len(candidates), axis=0)
         for row, candidate in enumerate(candidates):
             noise_row = self.noise_rows[candidate]
@@ -131,49 +132,100 @@ class JobResults:
         return table
 
 
+class JobSource(Protocol):
+    """Where the engine takes its next job and puts finished ones (lets a worker refill its envs across chunks)."""
+
+    def next_job(self) -> int | None:
+        """The index of the next job to start, or None if none is pending now."""
+
+    def finish(
+        self, job: int, episode_return: float, length: int, obs_sum: np.ndarray | None, obs_sq_sum: np.ndarray | None
+    ) -> None:
+        """Record a finished job."""
+
+
+class ListSource:
+    """A fixed list of jobs; their results in a :class:`JobResults` (in the list's order)."""
+
+    def __init__(self, jobs: np.ndarray, obs_dim: int | None) -> None:
+        self.jobs = jobs.tolist()
+        self.position = {job: index for index, job in enumerate(self.jobs)}
+        self.results = JobResults.empty(len(self.jobs), obs_dim)
+        self.next_index = 0
+
+    def next_job(self) -> int | None:
+        if self.next_index == len(self.jobs):
+            return None
+        self.next_index += 1
+        return self.jobs[self.next_index - 1]
+
+    def finish(
+        self, job: int, episode_return: float, length: int, obs_sum: np.ndarray | None, obs_sq_sum: np.ndarray | None
+    ) -> None:
+        index = self.position[job]
+        self.results.returns[index], self.results.lengths[index] = episode_return, length
+        if self.results.obs_sum is not None and self.results.obs_sq_sum is not None:
+            self.results.obs_sum[index], self.results.obs_sq_sum[index] = obs_sum, obs_sq_sum
+
+
 def run_jobs(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask, jobs: np.ndarray) -> JobResults:
-    """Run the given jobs of ``task`` on the raw envs ``envs`` in lockstep (the lean engine).
+    """Run the given jobs of ``task`` on the raw envs ``envs`` (see :func:`run_job_stream`); results in ``jobs`` order."""
+    source = ListSource(jobs, collected_obs_dim(task))
+    run_job_stream(envs, forward, task, source)
+    return source.results
+
+
+def collected_obs_dim(task: IterationTask) -> int | None:
+    """Size of the observation moments the engine returns (None when observations are not normalised/updated)."""
+    normalization = task.obs_normalization
+    return int(normalization.mean.size) if normalization is not None and normalization.update else None
+
+
+def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask, source: JobSource) -> None:
+    """The lean engine: run jobs of ``task`` from ``source`` on the raw envs ``envs``, stepped in lockstep, until no
+    env has an episode left; an env whose episode ends takes the source's next job.
 
     Each job's env is reset with its own seed; the return is the sum of the env's rewards (what SB3's Monitor reports,
     unrounded). Raises :class:`NonFiniteError` on a NaN or infinite observation or reward.
     """
     normalization = task.obs_normalization
-    collect = normalization is not None and normalization.update
+    collect = collected_obs_dim(task) is not None
     obs_dim = gym.spaces.flatdim(envs[0].observation_space)
-    results = JobResults.empty(len(jobs), obs_dim if collect else None)
-    params = task.candidate_params(task.job_candidates[jobs])
-    seeds = task.seeds_of(jobs).tolist()
-    n_slots = min(len(envs), len(jobs))
+    deltas = task.deltas()
+    n_slots = len(envs)
     slot_params = np.zeros((n_slots, task.theta.size), dtype=np.float32)
     layers = forward.bind(slot_params)
     obs = np.zeros((n_slots, obs_dim), dtype=np.float32)
+    obs_sum, obs_sq_sum = np.zeros((n_slots, obs_dim)), np.zeros((n_slots, obs_dim))
     # plain Python per-slot state: numpy scalar indexing would cost more than the bookkeeping itself
     slot_job, slot_return, slot_length = [-1] * n_slots, [0.0] * n_slots, [0] * n_slots
-    next_job = 0
 
     def start_next(slot: int) -> bool:
-        nonlocal next_job
-        if next_job == len(jobs):
+        job = source.next_job()
+        if job is None:
             return False
-        slot_job[slot], slot_return[slot], slot_length[slot] = next_job, 0.0, 0
-        slot_params[slot] = params[next_job]
-        obs[slot] = np.reshape(envs[slot].reset(seed=seeds[next_job])[0], -1)
-        next_job += 1
+        slot_job[slot], slot_return[slot], slot_length[slot] = job, 0.0, 0
+        slot_params[slot] = task.candidate_params(task.job_candidates[[job]], deltas)[0]
+        obs[slot] = np.reshape(envs[slot].reset(seed=int(task.seeds_of(np.array([job]))[0]))[0], -1)
+        obs_sum[slot], obs_sq_sum[slot] = 0.0, 0.0
         return True
 
     def finish(slot: int) -> None:
-        job = slot_job[slot]
-        results.returns[job], results.lengths[job] = slot_return[slot], slot_length[slot]
+        if not math.isfinite(slot_return[slot]):
+            raise NonFiniteError(NON_FINITE_MESSAGE)
+        moments = (obs_sum[slot].copy(), obs_sq_sum[slot].copy()) if collect else (None, None)
+        source.finish(slot_job[slot], slot_return[slot], slot_length[slot], *moments)
 
-    active = [slot for slot in range(n_slots) if start_next(slot)]
+    active: list[int] = []
+    idle: list[int] = []
+    for slot in range(n_slots):
+        (active if start_next(slot) else idle).append(slot)
     while active:
         if not np.isfinite(obs).all():
             raise NonFiniteError(NON_FINITE_MESSAGE)
         if collect:
-            assert results.obs_sum is not None and results.obs_sq_sum is not None
-            active_jobs = [slot_job[slot] for slot in active]
-            results.obs_sum[active_jobs] += obs[active]
-            results.obs_sq_sum[active_jobs] += np.square(obs[active], dtype=np.float64)
+            obs_sum[active] += obs[active]
+            obs_sq_sum[active] += np.square(obs[active], dtype=np.float64)
         actions = forward(obs if normalization is None else normalization(obs), layers)
         still_active = []
         for slot in active:
@@ -185,12 +237,10 @@ def run_jobs(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask, jobs
                 still_active.append(slot)
                 continue
             finish(slot)
-            if start_next(slot):
-                still_active.append(slot)
+            (still_active if start_next(slot) else idle).append(slot)
+        while idle and start_next(idle[-1]):  # jobs may have arrived since an env went idle (a worker's pipe)
+            still_active.append(idle.pop())
         active = still_active
-    if not np.isfinite(results.returns).all():
-        raise NonFiniteError(NON_FINITE_MESSAGE)
-    return results
 
 
 def run_jobs_on_vec_env(venv: VecEnv, forward: BatchedMlp, task: IterationTask) -> JobResults:

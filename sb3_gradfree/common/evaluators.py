@@ -30,7 +30,15 @@ import numpy as np
 from stable_baselines3.common.vec_env import VecEnv
 from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper
 
-from sb3_gradfree.common.evaluation import IterationTask, JobResults, run_jobs, run_jobs_on_vec_env
+from sb3_gradfree.common.evaluation import (
+    IterationTask,
+    JobResults,
+    ListSource,
+    collected_obs_dim,
+    run_job_stream,
+    run_jobs,
+    run_jobs_on_vec_env,
+)
 from sb3_gradfree.common.policies import BatchedMlp
 
 EnvFactory = Callable[[], gym.Env]
@@ -79,70 +87,122 @@ class VecEnvEvaluator(Evaluator):
         return run_jobs_on_vec_env(self.venv, self.forward, task)
 
 
-def chunks_of(n_jobs: int, max_chunk: int, n_workers: int) -> deque[np.ndarray]:
-    """Consecutive job ranges: at most ``max_chunk`` jobs (a worker's env copies), and at least two chunks per worker
-    when there are enough jobs, so that no worker idles while another finishes a long tail."""
-    size = int(np.clip(n_jobs // (2 * n_workers), 1, max_chunk))
-    return deque(np.arange(start, min(start + size, n_jobs)) for start in range(0, n_jobs, size))
+def chunks_of(n_jobs: int, size: int) -> deque[tuple[int, np.ndarray]]:
+    """Consecutive job ranges of ``size`` jobs (the last may be shorter), numbered."""
+    return deque(enumerate(np.arange(start, min(start + size, n_jobs)) for start in range(0, n_jobs, size)))
 
 
 def schedule_jobs(
     task: IterationTask,
-    obs_dim: int | None,
-    chunk_size: int,
+    chunks: deque[tuple[int, np.ndarray]],
     workers: list[Hashable],
-    submit: Callable[[Hashable, np.ndarray], None],
-    wait_any: Callable[[], tuple[Hashable, JobResults | None]],
+    depth: int,
+    submit: Callable[[Hashable, int, np.ndarray], None],
+    wait_any: Callable[[], tuple[Hashable, int, JobResults | None]],
     on_lost: Callable[[Hashable], None],
 ) -> JobResults:
-    """Hand chunks of the task's jobs to whichever worker is free until every job has exactly one result.
+    """Keep up to ``depth`` chunks queued at each worker until every job has exactly one result.
 
-    ``wait_any`` returns a worker whose chunk finished and its results, or None when the worker was lost; its chunk
-    then goes back to the queue (``on_lost`` decides whether to carry on without the worker or to raise).
+    ``wait_any`` returns a finished chunk (worker, chunk id, results), or results None when the worker was lost: its
+    chunks then go back to the queue and ``on_lost`` decides whether to carry on without the worker or to raise.
     """
-    results = JobResults.empty(task.n_jobs, obs_dim)
-    pending = chunks_of(task.n_jobs, chunk_size, len(workers))
-    idle, in_flight = list(workers), dict[Hashable, np.ndarray]()
-    while pending or in_flight:
-        while pending and idle:
-            worker, chunk = idle.pop(0), pending.popleft()
-            submit(worker, chunk)
-            in_flight[worker] = chunk
-        worker, part = wait_any()
-        chunk = in_flight.pop(worker)
+    results = JobResults.empty(task.n_jobs, collected_obs_dim(task))
+    outstanding: dict[Hashable, dict[int, np.ndarray]] = {worker: {} for worker in workers}
+    while chunks or any(outstanding.values()):
+        for level in range(depth):  # round robin: every worker gets its first chunk before any gets a second
+            for worker, queued in outstanding.items():
+                if chunks and len(queued) <= level:
+                    chunk_id, jobs = chunks.popleft()
+                    submit(worker, chunk_id, jobs)
+                    queued[chunk_id] = jobs
+        worker, chunk_id, part = wait_any()
         if part is None:
-            pending.appendleft(chunk)
+            chunks.extendleft(reversed(outstanding.pop(worker).items()))
             on_lost(worker)
-            if not idle and not in_flight:
+            if not outstanding:
                 raise WorkerError("every worker was lost; the iteration was not applied")
         else:
-            results.put(chunk, part)
-            idle.append(worker)
+            results.put(outstanding[worker].pop(chunk_id), part)
     return results
 
 
+class PipeSource:
+    """A worker's jobs: chunks arrive on its pipe (also while it runs), each chunk's results go back once complete."""
+
+    def __init__(self, conn: Connection, task_id: int, obs_dim: int | None) -> None:
+        self.conn, self.task_id, self.obs_dim = conn, task_id, obs_dim
+        self.queue: deque[int] = deque()
+        self.chunk_of: dict[int, int] = {}
+        self.chunks: dict[int, ListSource] = {}
+        self.remaining: dict[int, int] = {}
+        #: a message that is not a chunk of this task (a new task, or stop): handled after the current run
+        self.stashed: Any = False
+
+    def add(self, chunk_id: int, jobs: np.ndarray) -> None:
+        self.chunks[chunk_id] = ListSource(jobs, self.obs_dim)
+        self.remaining[chunk_id] = len(jobs)
+        for job in jobs.tolist():
+            self.chunk_of[job] = chunk_id
+            self.queue.append(job)
+
+    def poll(self) -> None:
+        while self.stashed is False and self.conn.poll():
+            message = self.conn.recv()
+            if message is not None and message[0] == self.task_id:
+                self.add(message[2], message[3])
+            else:
+                self.stashed = message
+
+    def next_job(self) -> int | None:
+        if not self.queue:
+            self.poll()
+        return self.queue.popleft() if self.queue else None
+
+    def finish(
+        self, job: int, episode_return: float, length: int, obs_sum: np.ndarray | None, obs_sq_sum: np.ndarray | None
+    ) -> None:
+        chunk_id = self.chunk_of.pop(job)
+        self.chunks[chunk_id].finish(job, episode_return, length, obs_sum, obs_sq_sum)
+        self.remaining[chunk_id] -= 1
+        if not self.remaining[chunk_id]:
+            self.conn.send(("ok", self.task_id, chunk_id, self.chunks.pop(chunk_id).results))
+
+
 def _worker_main(conn: Connection, env_factory: CloudpickleWrapper, forward: BatchedMlp, n_envs: int) -> None:
-    """Loop of a worker process: ``(task or None, jobs)`` in, ``("ok", JobResults)`` or ``("error", exception)`` out."""
+    """Loop of a worker process.
+
+    In: ``(task_id, task or None, chunk_id, jobs)`` (the task comes with a worker's first chunk of an iteration), or
+    None to stop. Out: ``("ok", task_id, chunk_id, JobResults)`` per chunk, or ``("error", task_id, None, exception)``.
+    """
     import torch
 
     torch.set_num_threads(1)
     envs = [env_factory.var() for _ in range(n_envs)]
     task: IterationTask | None = None
+    source: PipeSource | None = None
+    pending: Any = False
     try:
         while True:
             try:
-                message = conn.recv()
+                message = conn.recv() if pending is False else pending
             except EOFError:  # the main process is gone: never outlive it
                 break
+            pending = False
             if message is None:
                 break
-            new_task, jobs = message
-            task = new_task if new_task is not None else task
+            task_id, new_task, chunk_id, jobs = message
+            if source is None or task_id != source.task_id:
+                assert new_task is not None, "a worker's first chunk of an iteration carries the task"
+                task, source = new_task, PipeSource(conn, task_id, collected_obs_dim(new_task))
             assert task is not None
+            source.add(chunk_id, jobs)
             try:
-                conn.send(("ok", run_jobs(envs, forward, task, jobs)))
+                run_job_stream(envs, forward, task, source)
             except Exception as error:  # e.g. NonFiniteError: re-raised in the main process
-                conn.send(("error", error))
+                conn.send(("error", task_id, None, error))
+                source = None
+                continue
+            pending = source.stashed
     finally:
         for env in envs:
             env.close()
@@ -175,7 +235,8 @@ class ProcessEvaluator(Evaluator):
     """
 
     def __init__(self, env_factory: EnvFactory, forward: BatchedMlp, n_workers: int, envs_per_worker: int = 1) -> None:
-        self.chunk_size = envs_per_worker
+        self.envs_per_worker = envs_per_worker
+        self._task_id = 0
         context = mp.get_context("spawn")
         self.processes, self.connections = [], []
         saved = {name: os.environ.get(name) for name in SINGLE_THREAD_ENV}
@@ -209,31 +270,35 @@ class ProcessEvaluator(Evaluator):
     def evaluate(self, task: IterationTask) -> JobResults:
         if not self._healthy:
             raise WorkerError("a worker process was lost earlier: this evaluator is closed")
-        sent_task: set[int] = set()
-        sentinels = {process.sentinel: index for index, process in enumerate(self.processes)}
-        in_flight: set[int] = set()
+        self._task_id += 1
+        task_id, sent_task = self._task_id, set()
+        busy: dict[int, int] = {}  # worker -> chunks queued there
 
-        def submit(worker: Hashable, jobs: np.ndarray) -> None:
+        def submit(worker: Hashable, chunk_id: int, jobs: np.ndarray) -> None:
             index = int(worker)  # type: ignore[call-overload]
-            self.connections[index].send((None if index in sent_task else task, jobs))
+            self.connections[index].send((task_id, None if index in sent_task else task, chunk_id, jobs))
             sent_task.add(index)
-            in_flight.add(index)
+            busy[index] = busy.get(index, 0) + 1
 
-        def wait_any() -> tuple[Hashable, JobResults | None]:
-            ready = wait([self.connections[i] for i in in_flight] + [self.processes[i].sentinel for i in in_flight])
-            for handle in ready:  # results first: a worker may have answered and then exited
-                if isinstance(handle, Connection):
-                    index = self.connections.index(handle)
-                    try:
-                        status, payload = handle.recv()
-                    except (EOFError, OSError):
-                        return index, None
-                    in_flight.discard(index)
-                    if status == "error":
-                        raise payload
-                    return index, payload
-            index = sentinels[ready[0]]  # type: ignore[index]
-            return index, None
+        def wait_any() -> tuple[Hashable, int, JobResults | None]:
+            while True:
+                watched = [index for index, count in busy.items() if count]
+                ready = wait([self.connections[i] for i in watched] + [self.processes[i].sentinel for i in watched])
+                for index in watched:  # results first: a worker may have answered and then exited
+                    if self.connections[index] in ready:
+                        try:
+                            status, message_task, chunk_id, payload = self.connections[index].recv()
+                        except (EOFError, OSError):
+                            return index, -1, None
+                        if message_task != task_id:
+                            continue  # left over from an iteration abandoned after an error
+                        if status == "error":
+                            raise payload
+                        busy[index] -= 1
+                        return index, chunk_id, payload
+                for index in watched:
+                    if self.processes[index].sentinel in ready:
+                        return index, -1, None
 
         def on_lost(worker: Hashable) -> None:
             index = int(worker)  # type: ignore[call-overload]
@@ -246,14 +311,11 @@ class ProcessEvaluator(Evaluator):
                 "call learn() again to resume with fresh workers"
             )
 
+        # small chunks, many queued: a worker's envs take the next job as soon as one ends, across chunks
+        size = max(1, self.envs_per_worker // 4)
+        depth = -(-self.envs_per_worker // size) + 1
         workers: list[Hashable] = list(range(len(self.processes)))
-        return schedule_jobs(task, _obs_dim_of(task), self.chunk_size, workers, submit, wait_any, on_lost)
+        return schedule_jobs(task, chunks_of(task.n_jobs, size), workers, depth, submit, wait_any, on_lost)
 
     def close(self) -> None:
         self._finalizer()
-
-
-def _obs_dim_of(task: IterationTask) -> int | None:
-    """Size of the observation moments the workers return (None when observations are not normalised/updated)."""
-    normalization = task.obs_normalization
-    return int(normalization.mean.size) if normalization is not None and normalization.update else None

@@ -8,13 +8,14 @@ the count of any job. Install with ``pip install "sb3_gradfree[ray]"``.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Hashable
 from typing import Any
 
 import numpy as np
 
 from sb3_gradfree.common.evaluation import IterationTask, JobResults, run_jobs
-from sb3_gradfree.common.evaluators import EnvFactory, Evaluator, WorkerError, _obs_dim_of, schedule_jobs
+from sb3_gradfree.common.evaluators import EnvFactory, Evaluator, WorkerError, chunks_of, schedule_jobs
 from sb3_gradfree.common.policies import BatchedMlp
 
 
@@ -72,7 +73,7 @@ class RayEvaluator(Evaluator):
             actor_class.options(scheduling_strategy="SPREAD").remote(env_factory, forward, envs_per_worker)
             for _ in range(n_workers)
         ]
-        self.chunk_size = envs_per_worker
+        self.envs_per_worker = envs_per_worker
         self.lost = 0
 
     def evaluate(self, task: IterationTask) -> JobResults:
@@ -80,32 +81,39 @@ class RayEvaluator(Evaluator):
         if not self.actors:
             raise WorkerError("every Ray actor of this evaluator was lost")
         task_ref = ray.put(task)  # theta is sent once per iteration, whatever the number of calls
-        refs: dict[Any, int] = {}
+        refs: dict[Any, tuple[int, int]] = {}
 
-        def submit(worker: Hashable, jobs: np.ndarray) -> None:
-            refs[self.actors[int(worker)].run.remote(task_ref, jobs)] = int(worker)  # type: ignore[call-overload]
+        def submit(worker: Hashable, chunk_id: int, jobs: np.ndarray) -> None:
+            index = int(worker)  # type: ignore[call-overload]
+            refs[self.actors[index].run.remote(task_ref, jobs)] = (index, chunk_id)
 
-        def wait_any() -> tuple[Hashable, JobResults | None]:
+        def wait_any() -> tuple[Hashable, int, JobResults | None]:
             [ref], _ = ray.wait(list(refs), num_returns=1)
-            worker = refs.pop(ref)
+            worker, chunk_id = refs.pop(ref)
             try:
-                return worker, ray.get(ref)
+                return worker, chunk_id, ray.get(ref)
             except ray.exceptions.RayTaskError as error:  # raised by our code in the actor: re-raise it here
                 raise error.as_instanceof_cause() from None
             except ray.exceptions.RayError:  # actor or node lost
-                return worker, None
+                for other in [other for other, (index, _) in refs.items() if index == worker]:
+                    del refs[other]  # its other queued calls are re-run elsewhere too
+                return worker, chunk_id, None
 
         lost_workers: list[int] = []
 
         def on_lost(worker: Hashable) -> None:
             lost_workers.append(int(worker))  # type: ignore[call-overload]
 
+        # each call runs its chunk in lockstep on the actor's envs; two calls queued per actor hide the round trip
+        size = max(1, min(self.envs_per_worker, task.n_jobs // (2 * len(self.actors))))
+        workers: list[Hashable] = list(range(len(self.actors)))
         try:
-            workers: list[Hashable] = list(range(len(self.actors)))
-            return schedule_jobs(task, _obs_dim_of(task), self.chunk_size, workers, submit, wait_any, on_lost)
+            return schedule_jobs(task, chunks_of(task.n_jobs, size), workers, 2, submit, wait_any, on_lost)
         finally:
             for index in sorted(lost_workers, reverse=True):
-                ray.kill(self.actors.pop(index), no_restart=True)
+                with contextlib.suppress(Exception):
+                    ray.kill(self.actors[index], no_restart=True)
+                self.actors.pop(index)
                 self.lost += 1
 
     def close(self) -> None:
