@@ -84,24 +84,26 @@ def step_constant(n_steps: int) -> float:
     return time.perf_counter() - start
 
 
-def _step_constant_worker(n_steps: int, queue) -> None:
-    queue.put(step_constant(n_steps))
+def _step_constant_worker(n_steps: int, barrier, queue) -> None:
+    barrier.wait()  # all processes started and imported: the clocks start together
+    start = time.monotonic()
+    step_constant(n_steps)
+    queue.put((start, time.monotonic()))
 
 
 def measure_ceiling(n_steps: int, n_processes: int) -> dict:
     if n_processes == 1:
         return {"steps": n_steps, "seconds": step_constant(n_steps)}
     context = mp.get_context("spawn")
-    queue = context.Queue()
-    start = time.perf_counter()
-    processes = [context.Process(target=_step_constant_worker, args=(n_steps, queue)) for _ in range(n_processes)]
+    barrier, queue = context.Barrier(n_processes), context.Queue()
+    processes = [context.Process(target=_step_constant_worker, args=(n_steps, barrier, queue)) for _ in range(n_processes)]
     for process in processes:
         process.start()
-    [queue.get() for _ in processes]
-    seconds = time.perf_counter() - start  # includes process start-up: rerun with more steps if it matters
+    spans = [queue.get() for _ in processes]
     for process in processes:
         process.join()
-    return {"steps": n_steps * n_processes, "seconds": seconds}
+    # wall time from the first start to the last end (CLOCK_MONOTONIC is shared by all processes)
+    return {"steps": n_steps * n_processes, "seconds": max(end for _, end in spans) - min(start for start, _ in spans)}
 
 
 def make_model(evaluator: str, evaluator_kwargs: dict):
@@ -306,6 +308,7 @@ def summarise(runs: dict[str, list[dict]], memory: dict[str, dict]) -> dict:
             "processes-2 / processes-1 (>= 1.7)": medians["processes-2"] / medians["processes-1"],
             "processes-2 / batched-8": medians["processes-2"] / medians["batched-8"],
             "ceiling-2 / ceiling-1": medians["ceiling-2"] / ceiling,
+            "processes-2 / ceiling-2": medians["processes-2"] / medians["ceiling-2"],
             "batched-8 / ars-seq (>= 10)": medians["batched-8"] / medians["ars-seq"],
             "batched-8 / ars-seq-sb3-env": medians["batched-8"] / medians["ars-seq-sb3-env"],
             "processes-2 / ars-async-2": medians["processes-2"] / medians["ars-async-2"],

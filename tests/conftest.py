@@ -64,3 +64,12 @@ class CorruptAfter(gym.Wrapper):
             else:
                 obs = np.full_like(obs, self.value)
         return obs, reward, terminated, truncated, info
+
+
+def make_corrupt_env(after: int, value: float = float("nan"), target: str = "reward") -> gym.Env:
+    """A fresh corrupted env (a picklable factory for worker processes: ``functools.partial(make_corrupt_env, ...)``)."""
+    return CorruptAfter(gym.make(ENV_ID), after=after, value=value, target=target)
+
+
+def failing_env_factory() -> gym.Env:
+    raise RuntimeError("no such simulator here")

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import functools
 import gc
+import math
 import os
 import signal
 import subprocess
@@ -24,7 +25,7 @@ from sb3_gradfree import NonFiniteError, PopulationES
 from sb3_gradfree.common.evaluation import IterationTask, ObsNormalization, run_jobs
 from sb3_gradfree.common.evaluators import WorkerError
 from sb3_gradfree.common.timeline import lockstep_timeline
-from tests.conftest import ENV_ID, CorruptAfter, Recorder, make_model
+from tests.conftest import ENV_ID, Recorder, failing_env_factory, make_corrupt_env, make_model
 from tests.netns import REPO_ROOT
 
 TIMESTEPS = 8_000
@@ -168,10 +169,12 @@ class KillWorker(BaseCallback):
     def __init__(self, iteration: int) -> None:
         super().__init__()
         self.iteration = iteration
+        self.killed_at = math.nan
 
     def _on_rollout_end(self) -> None:
         if self.model.iteration == self.iteration:
             os.kill(self.model._evaluator.pids[0], signal.SIGKILL)
+            self.killed_at = time.monotonic()
 
     def _on_step(self) -> bool:
         return True
@@ -181,10 +184,10 @@ def test_worker_death_raises_and_training_resumes():
     reference = train(PopulationES, "processes-2")
     env, evaluator, kwargs = BACKENDS["processes-2"]()
     model = make_model(PopulationES, env=env, evaluator=evaluator, evaluator_kwargs=kwargs, seed=5)
-    start = time.monotonic()
+    kill = KillWorker(iteration=3)
     with pytest.raises(WorkerError, match="died during iteration 3"):
-        model.learn(TIMESTEPS, callback=KillWorker(iteration=3))
-    assert time.monotonic() - start < 60
+        model.learn(TIMESTEPS, callback=kill)
+    assert time.monotonic() - kill.killed_at < 5  # raised at once, not after a timeout
     assert model.iteration == 3  # the interrupted iteration was not applied
     model.learn(TIMESTEPS - model.num_timesteps, reset_num_timesteps=False)  # fresh workers, same result
     model.close()
@@ -193,14 +196,58 @@ def test_worker_death_raises_and_training_resumes():
 
 
 def test_non_finite_data_from_a_worker_leaves_theta_unchanged():
-    factory = functools.partial(CorruptAfter, gym.make(ENV_ID), after=600)
-    model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"n_workers": 1, "env_factory": factory})
+    factory = functools.partial(make_corrupt_env, after=600)
+    model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"n_workers": 2, "env_factory": factory})
     record = Recorder()
     with pytest.raises(NonFiniteError):
         model.learn(5_000, callback=record)
-    model.close()
     assert model.iteration == len(record.thetas) - 1  # the iteration that met the NaN was not applied
     np.testing.assert_array_equal(model.policy.parameters_vector(), record.thetas[-1])
+    pids = model._evaluator.pids
+    with pytest.raises(NonFiniteError):  # the workers survive a failed iteration and keep to the protocol
+        model.learn(5_000)
+    assert model._evaluator.pids == pids
+    model.close()
+
+
+def test_worker_lost_between_iterations_raises_then_resumes():
+    model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"n_workers": 2}, seed=5).learn(2_000)
+    os.kill(model._evaluator.pids[1], signal.SIGKILL)
+    assert _wait_dead(model._evaluator.pids[1:])
+    with pytest.raises(WorkerError, match=r"worker process 1 .* died before iteration"):
+        model.learn(2_000, reset_num_timesteps=False)
+    model.learn(2_000, reset_num_timesteps=False)  # fresh workers
+    model.close()
+
+
+def test_worker_that_cannot_build_its_envs_says_why():
+    model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"env_factory": failing_env_factory})
+    with pytest.raises(WorkerError, match=r"could not build its envs.*no such simulator here"):
+        model.learn(1_000)
+    model.close()
+
+
+@pytest.mark.parametrize("how", ["set_env", "load"])
+def test_a_new_env_replaces_the_env_id(how, tmp_path):
+    """A model made from an env id builds its envs from it, until set_env / load(env=...) gives it other envs."""
+    model = make_model(PopulationES, seed=0, stats_window_size=10_000).learn(1_000)
+    assert max(episode["l"] for episode in model.ep_info_buffer) > 20
+    short = DummyVecEnv([lambda: gym.make(ENV_ID, max_episode_steps=20)])
+    if how == "set_env":
+        model.set_env(short)
+    else:
+        model.save(tmp_path / "model.zip")
+        model = PopulationES.load(tmp_path / "model.zip", env=short)
+    model.ep_info_buffer.clear()
+    model.learn(1_000)
+    assert max(episode["l"] for episode in model.ep_info_buffer) == 20
+
+
+def test_worker_backends_refuse_an_env_object_they_cannot_rebuild():
+    model = make_model(PopulationES, evaluator="processes")
+    with pytest.raises(ValueError, match="pass env as an env id"):
+        model.set_env(DummyVecEnv([lambda: gym.make(ENV_ID)]))
+    assert model.env_id == ENV_ID  # unchanged by the refused env
 
 
 def _alive(pid: int) -> bool:

@@ -157,3 +157,36 @@ def test_non_finite_reward_keeps_vec_normalize_statistics(algo):
 
 def test_learn_accepts_integral_float(algo):
     assert make_model(algo, seed=0).learn(1e3).num_timesteps >= 1_000
+
+
+@pytest.mark.parametrize(
+    "evaluator, evaluator_kwargs, message",
+    [
+        ("threads", {}, "evaluator must be one of 'auto', 'batched', 'vecenv', 'processes', 'ray'"),
+        ("vecenv", {"n_workers": 2}, r"\['n_workers'\] are not accepted by evaluator='vecenv'"),
+        ("batched", {"address": "auto"}, r"\['address'\] are not accepted by evaluator='batched'"),
+        ("processes", {"n_workers": 0}, r"evaluator_kwargs\['n_workers'\] must be an int >= 1"),
+        ("processes", {"envs_per_worker": 1.5}, r"evaluator_kwargs\['envs_per_worker'\] must be an int >= 1"),
+        ("processes", {"env_factory": "LunarLander"}, r"evaluator_kwargs\['env_factory'\] must be a callable"),
+        ("ray", {"address": 6379}, r"evaluator_kwargs\['address'\] must be a Ray address string or None"),
+    ],
+)
+def test_bad_evaluator_settings(algo, evaluator, evaluator_kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        algo("MlpPolicy", ENV_ID, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs)
+
+
+def test_worker_evaluators_need_an_env_id_or_factory(algo):
+    with pytest.raises(ValueError, match="pass env as an env id"):
+        algo("MlpPolicy", DummyVecEnv([lambda: gym.make(ENV_ID)]), evaluator="processes")
+
+
+def test_batched_evaluator_needs_reachable_envs(algo):
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    env = SubprocVecEnv([lambda: gym.make(ENV_ID)])
+    try:
+        with pytest.raises(ValueError, match='evaluator="batched" steps the envs of a DummyVecEnv'):
+            algo("MlpPolicy", env, evaluator="batched")
+    finally:
+        env.close()

@@ -73,3 +73,13 @@ def test_bad_algorithm_name(capsys):
     with pytest.raises(SystemExit):
         main(["train", "--algo", "ppo"])
     assert "accepted: population_es, zeroth_order" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("flags", [["--evaluator", "processes", "--n-workers", "2"], ["--subproc", "--n-envs", "2"]])
+def test_train_on_other_evaluators(flags):
+    trained = run(
+        "train", "--timesteps", "2000", "--hp", "sigma=0.1", "n_perturbations=2", "--eval-episodes", "1",
+        "--no-progress-bar", "--verbose", "0", *flags,
+    )  # fmt: skip
+    assert trained.returncode == 0, trained.stderr
+    assert re.search(r"trained PopulationES on LunarLanderContinuous-v3 for \d+ env steps", trained.stdout)

@@ -13,6 +13,7 @@ import os
 import sys
 import time
 from abc import abstractmethod
+from collections.abc import Callable
 from typing import Any, ClassVar, TypeVar
 
 import gymnasium as gym
@@ -73,8 +74,8 @@ def lean_envs(env: VecEnv | None) -> list[gym.Env] | None:
     return list(env.envs) if isinstance(env, DummyVecEnv) else None
 
 
-def check_evaluator(evaluator: str, evaluator_kwargs: dict[str, Any], env_id: str | None) -> dict[str, Any]:
-    """Validate the evaluator settings; return the kwargs with ``env_factory`` resolved for worker backends."""
+def check_evaluator(evaluator: str, evaluator_kwargs: dict[str, Any], env_id: str | None) -> None:
+    """Raise a ``ValueError`` naming the setting if the evaluator settings are invalid (``env_id``: env given as an id)."""
     if evaluator not in EVALUATOR_KWARGS:
         raise ValueError(f"evaluator must be one of {', '.join(map(repr, EVALUATOR_KWARGS))}, got {evaluator!r}")
     accepted = EVALUATOR_KWARGS[evaluator]
@@ -83,25 +84,22 @@ def check_evaluator(evaluator: str, evaluator_kwargs: dict[str, Any], env_id: st
         raise ValueError(
             f"evaluator_kwargs {unknown} are not accepted by evaluator={evaluator!r} (accepted: {list(accepted) or 'none'})"
         )
-    kwargs = dict(evaluator_kwargs)
+    kwargs = evaluator_kwargs
     if "n_workers" in kwargs and not (evaluator == "ray" and kwargs["n_workers"] is None):
         check_positive_int("evaluator_kwargs['n_workers']", kwargs["n_workers"])
     if "envs_per_worker" in kwargs:
         check_positive_int("evaluator_kwargs['envs_per_worker']", kwargs["envs_per_worker"])
     if "address" in kwargs and not (kwargs["address"] is None or isinstance(kwargs["address"], str)):
         raise ValueError(f"evaluator_kwargs['address'] must be a Ray address string or None, got {kwargs['address']!r}")
-    if kwargs.get("env_factory") is not None and not callable(kwargs["env_factory"]):
-        raise ValueError(f"evaluator_kwargs['env_factory'] must be a callable returning an env, got {kwargs['env_factory']!r}")
-    if kwargs.get("env_factory") is None and env_id is not None and evaluator != "vecenv":
-        # gym.make(id) rather than SB3's envs: SB3 makes them with render_mode="rgb_array", which (LunarLander) adds
-        # decorative particle bodies to the physics world and makes every step several times dearer
-        kwargs["env_factory"] = functools.partial(gym.make, env_id)
-    if evaluator in ("processes", "ray") and kwargs.get("env_factory") is None:
+    factory = kwargs.get("env_factory")
+    if factory is not None and not callable(factory):
+        raise ValueError(f"evaluator_kwargs['env_factory'] must be a callable returning an env, got {factory!r}")
+    if evaluator in ("processes", "ray") and factory is None and env_id is None:
         raise ValueError(
             f"evaluator={evaluator!r} builds the envs in its workers: pass env as an env id (str) or "
             "evaluator_kwargs={'env_factory': <picklable callable returning a gymnasium env>}"
         )
-    if evaluator in ("auto", "batched") and "envs_per_worker" in kwargs and kwargs.get("env_factory") is None:
+    if evaluator in ("auto", "batched") and "envs_per_worker" in kwargs and factory is None and env_id is None:
         raise ValueError(
             "evaluator_kwargs['envs_per_worker'] needs env_factory (or env as an env id): "
             "without it the engine steps the envs of the given VecEnv"
@@ -110,7 +108,6 @@ def check_evaluator(evaluator: str, evaluator_kwargs: dict[str, Any], env_id: st
         from sb3_gradfree.common.ray_evaluator import import_ray
 
         import_ray()
-    return kwargs
 
 
 def is_noop_callback(callback: BaseCallback) -> bool:
@@ -156,8 +153,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         ``"vecenv"``
     :param evaluator_kwargs: options of the evaluator: ``env_factory`` (a picklable callable that builds one env;
         default ``gym.make(env)`` when env is an id), ``envs_per_worker`` (env copies per process built from
-        ``env_factory``, default 8), ``n_workers`` (processes: default ``os.cpu_count()``; ray: default one per
-        cluster CPU), ``address`` (ray: cluster address; default ``RAY_ADDRESS`` or a new local cluster)
+        ``env_factory``, default 8), ``n_workers`` (processes: default the CPUs this process may use; ray:
+        default one per cluster CPU), ``address`` (ray: cluster address; default ``RAY_ADDRESS`` or a new local cluster)
     :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``)
     :param stats_window_size: episodes averaged for ``rollout/ep_rew_mean`` and ``rollout/ep_len_mean``
     :param tensorboard_log: TensorBoard log directory (None: no TensorBoard)
@@ -194,7 +191,10 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         check_positive_int("n_center_episodes", n_center_episodes, minimum=0)
         check_positive_int("stats_window_size", stats_window_size)
         self.evaluator = evaluator
-        self.evaluator_kwargs = check_evaluator(evaluator, evaluator_kwargs or {}, env if isinstance(env, str) else None)
+        self.evaluator_kwargs = dict(evaluator_kwargs or {})
+        #: the env id the model was made with (its envs are rebuilt from it); None when it was given an env object
+        self.env_id = env if isinstance(env, str) else None
+        check_evaluator(evaluator, self.evaluator_kwargs, self.env_id)
         self._evaluator: Evaluator | None = None
         if env is not None:
             # check the spaces before SB3 does, so that the error names what this algorithm accepts
@@ -240,22 +240,53 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         self.policy.set_training_mode(False)
 
     def _check_env_fits_evaluator(self, env: VecEnv) -> None:
-        if self.evaluator == "batched" and self.evaluator_kwargs.get("env_factory") is None and lean_envs(env) is None:
+        if self.evaluator == "batched" and self.env_factory is None and lean_envs(env) is None:
             raise ValueError(
                 'evaluator="batched" steps the envs of a DummyVecEnv (optionally wrapped in VecNormalize), '
                 f"got {type(env).__name__}: pass evaluator_kwargs={{'env_factory': ...}}, or use evaluator=\"vecenv\" "
                 "(or \"auto\") for this VecEnv"
             )
 
+    @property
+    def env_factory(self) -> Callable[[], gym.Env] | None:
+        """What builds the engine's envs: ``evaluator_kwargs["env_factory"]``, else ``gym.make(env_id)`` for a model made
+        from an env id (not SB3's envs: SB3 makes them with ``render_mode="rgb_array"``, which for LunarLander adds
+        decorative particle bodies to the physics world and makes every step several times dearer), else None."""
+        factory = self.evaluator_kwargs.get("env_factory")
+        if factory is None and self.env_id is not None and self.evaluator != "vecenv":
+            return functools.partial(gym.make, self.env_id)
+        return factory
+
     def _excluded_save_params(self) -> list[str]:
         return [*super()._excluded_save_params(), "_evaluator"]
 
     def set_env(self, env: GymEnv, force_reset: bool = True) -> None:
-        """As SB3's; the evaluator is rebuilt for the new env on the next ``learn``."""
-        env = self._wrap_env(maybe_make_env(env, self.verbose), self.verbose)
-        self._check_env_fits_evaluator(env)
-        super().set_env(env, force_reset)
+        """As SB3's; the evaluator is rebuilt for the new env on the next ``learn`` (an env id is remembered as such)."""
+        vec_env = self._wrap_env(maybe_make_env(env, self.verbose), self.verbose)
+        self._adopt_env(env if isinstance(env, str) else None, vec_env)
+        super().set_env(vec_env, force_reset)
+
+    def _adopt_env(self, env_id: str | None, env: VecEnv | None) -> None:
+        """Check the evaluator settings against a new env (or env id) before it is used; stop the old workers."""
+        check_evaluator(self.evaluator, self.evaluator_kwargs, env_id)
+        previous_id, self.env_id = self.env_id, env_id
+        try:
+            if env is not None:
+                self._check_env_fits_evaluator(env)
+        except ValueError:
+            self.env_id = previous_id
+            raise
         self.close()
+
+    @classmethod
+    def load(  # type: ignore[override]
+        cls: type[SelfPopulationBasedAlgorithm], path: Any, env: GymEnv | str | None = None, **kwargs: Any
+    ) -> SelfPopulationBasedAlgorithm:
+        """SB3's ``load``; a given ``env`` replaces the saved env id, and the saved evaluator settings are checked."""
+        model = super().load(path, env=env, **kwargs)  # type: ignore[arg-type]  # SB3 makes envs from ids too
+        env_id = env if isinstance(env, str) else (model.env_id if env is None else None)
+        model._adopt_env(env_id, model.env)
+        return model
 
     def close(self) -> None:
         """Stop the evaluator's workers (processes or Ray actors), if any; the next ``learn`` starts new ones."""
@@ -265,8 +296,6 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
 
     def _get_evaluator(self) -> Evaluator:
         """The evaluator, built on first use and kept (workers persist across iterations and ``learn`` calls)."""
-        if self._evaluator is not None and not self._evaluator.healthy:
-            self.close()
         if self._evaluator is None:
             self._evaluator = self._make_evaluator()
         return self._evaluator
@@ -275,10 +304,10 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         assert self.env is not None
         forward = self.policy.batched_forward()
         kwargs = self.evaluator_kwargs
-        factory, envs_per_worker = kwargs.get("env_factory"), kwargs.get("envs_per_worker", DEFAULT_ENVS_PER_WORKER)
+        factory, envs_per_worker = self.env_factory, kwargs.get("envs_per_worker", DEFAULT_ENVS_PER_WORKER)
         if self.evaluator == "processes":
-            assert factory is not None  # check_evaluator resolved it
-            n_workers = kwargs.get("n_workers") or os.cpu_count() or 1
+            assert factory is not None  # check_evaluator made sure
+            n_workers = kwargs.get("n_workers") or len(os.sched_getaffinity(0))
             return ProcessEvaluator(factory, forward, n_workers, envs_per_worker)
         if self.evaluator == "ray":
             from sb3_gradfree.common.ray_evaluator import RayEvaluator
@@ -296,7 +325,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         """Whether candidates run through the VecEnv's own ``step`` (then a VecNormalize normalises by itself)."""
         if self.evaluator == "vecenv":
             return True
-        lean = self.evaluator_kwargs.get("env_factory") is not None or lean_envs(self.env) is not None
+        lean = self.env_factory is not None or lean_envs(self.env) is not None
         return self.evaluator == "auto" and not lean
 
     def set_random_seed(self, seed: int | None = None) -> None:
@@ -350,6 +379,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         if isinstance(total_timesteps, float) and float(total_timesteps).is_integer():
             total_timesteps = int(total_timesteps)  # SB3 accepts learn(1e5)
         check_positive_int("total_timesteps", total_timesteps)
+        if self._evaluator is not None and not self._evaluator.healthy:
+            self.close()  # a worker was lost: start afresh (within a learn call, Ray goes on with the other actors)
         total_timesteps, callback = self._setup_learn(
             total_timesteps, callback, reset_num_timesteps, tb_log_name or type(self).__name__, progress_bar
         )
@@ -416,10 +447,9 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         if normalizer is None or not normalizer.norm_obs or self.uses_vec_env_steps:
             return None
         obs_rms = normalizer.obs_rms
-        assert isinstance(obs_rms, RunningMeanStd)  # flat Box observations (check_spaces)
-        return ObsNormalization(
-            np.asarray(obs_rms.mean), np.asarray(obs_rms.var), normalizer.epsilon, normalizer.clip_obs, normalizer.training
-        )
+        assert isinstance(obs_rms, RunningMeanStd)  # Box observations (check_spaces); the engine works on flat ones
+        mean, var = np.ravel(obs_rms.mean), np.ravel(obs_rms.var)
+        return ObsNormalization(mean, var, normalizer.epsilon, normalizer.clip_obs, normalizer.training)
 
     def _update_obs_statistics(self, task: IterationTask, results: JobResults) -> None:
         """Merge the observations of the iteration's episodes into VecNormalize's running statistics, in job order."""
@@ -428,9 +458,10 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
             return
         assert results.obs_sum is not None and results.obs_sq_sum is not None
         assert isinstance(normalizer.obs_rms, RunningMeanStd)
+        shape = normalizer.obs_rms.mean.shape
         for count, obs_sum, obs_sq_sum in zip(results.lengths, results.obs_sum, results.obs_sq_sum):
-            mean = obs_sum / count
-            normalizer.obs_rms.update_from_moments(mean, np.maximum(obs_sq_sum / count - mean**2, 0.0), int(count))
+            mean, var = obs_sum / count, np.maximum(obs_sq_sum / count - (obs_sum / count) ** 2, 0.0)
+            normalizer.obs_rms.update_from_moments(mean.reshape(shape), var.reshape(shape), int(count))
 
     def _evaluate(self, task: IterationTask) -> JobResults:
         """Run all jobs of the iteration on the evaluator (a VecNormalize's statistics are restored on NaN)."""

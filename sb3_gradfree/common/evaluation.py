@@ -7,15 +7,17 @@ gets. Its *jobs* are the (candidate, episode) pairs in a fixed order; each job's
 
 :func:`run_job_stream` is the lean engine every backend runs (in the main process, in worker processes, in Ray actors):
 K raw gymnasium envs stepped in lockstep, their actions computed by one batched numpy forward pass with one parameter
-vector per env; an env whose episode ends takes the next pending job; no SB3 VecEnv, Monitor or ``predict`` per step.
+vector per env; an env whose episode ends takes the next pending job; no SB3 VecEnv or ``predict`` per step (and no
+Monitor, unless the envs of a given DummyVecEnv carry one).
 :func:`run_jobs_on_vec_env` is the compatibility path for VecEnvs whose envs it cannot reach (e.g. SubprocVecEnv).
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
-from typing import Protocol, cast
+from typing import Any, Protocol, cast
 
 import gymnasium as gym
 import numpy as np
@@ -72,11 +74,11 @@ class IterationTask:
     def n_candidates(self) -> int:
         return len(self.noise_rows)
 
-    @property
+    @functools.cached_property
     def job_candidates(self) -> np.ndarray:
         return np.repeat(np.arange(self.n_candidates), self.n_episodes)
 
-    @property
+    @functools.cached_property
     def job_episodes(self) -> np.ndarray:
         return np.concatenate([np.arange(count) for count in self.n_episodes])
 
@@ -86,6 +88,10 @@ class IterationTask:
 
     def deltas(self) -> np.ndarray:
         """The perturbations delta_j = sigma * noise_j of this iteration, (n_perturbations, n_params) float32."""
+        return self._deltas.copy()
+
+    @functools.cached_property
+    def _deltas(self) -> np.ndarray:
         return self.sigma * iteration_noise(self.noise_seed, self.iteration, self.n_perturbations, self.theta.size)
 
     def candidate_params(self, candidates: np.ndarray, deltas: np.ndarray | None = None) -> np.ndarray:
@@ -118,12 +124,16 @@ class JobResults:
         moments = (np.zeros((n_jobs, obs_dim)), np.zeros((n_jobs, obs_dim)))
         return cls(np.zeros(n_jobs), np.zeros(n_jobs, dtype=np.int64), *moments)
 
-    def put(self, jobs: np.ndarray, part: JobResults) -> None:
+    def put(self, jobs: np.ndarray | int, part: JobResults) -> None:
         """Store the results of a subset of the jobs (``jobs`` are their indices)."""
-        self.returns[jobs], self.lengths[jobs] = part.returns, part.lengths
+        self.put_one(jobs, part.returns, part.lengths, part.obs_sum, part.obs_sq_sum)
+
+    def put_one(self, jobs: np.ndarray | int, returns: Any, lengths: Any, obs_sum: Any, obs_sq_sum: Any) -> None:
+        """Store results at index (or indices) ``jobs``."""
+        self.returns[jobs], self.lengths[jobs] = returns, lengths
         if self.obs_sum is not None and self.obs_sq_sum is not None:
-            assert part.obs_sum is not None and part.obs_sq_sum is not None
-            self.obs_sum[jobs], self.obs_sq_sum[jobs] = part.obs_sum, part.obs_sq_sum
+            assert obs_sum is not None and obs_sq_sum is not None
+            self.obs_sum[jobs], self.obs_sq_sum[jobs] = obs_sum, obs_sq_sum
 
     def per_candidate(self, task: IterationTask) -> np.ndarray:
         """Returns as (n_candidates, max(n_episodes)), NaN where a candidate has fewer episodes."""
@@ -162,10 +172,7 @@ class ListSource:
     def finish(
         self, job: int, episode_return: float, length: int, obs_sum: np.ndarray | None, obs_sq_sum: np.ndarray | None
     ) -> None:
-        index = self.position[job]
-        self.results.returns[index], self.results.lengths[index] = episode_return, length
-        if self.results.obs_sum is not None and self.results.obs_sq_sum is not None:
-            self.results.obs_sum[index], self.results.obs_sq_sum[index] = obs_sum, obs_sq_sum
+        self.results.put_one(self.position[job], episode_return, length, obs_sum, obs_sq_sum)
 
 
 def run_jobs(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask, jobs: np.ndarray) -> JobResults:
@@ -233,7 +240,7 @@ def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask
             slot_return[slot] += float(reward)
             slot_length[slot] += 1
             if not (terminated or truncated):
-                obs[slot] = new_obs
+                obs[slot] = np.reshape(new_obs, -1)
                 still_active.append(slot)
                 continue
             finish(slot)

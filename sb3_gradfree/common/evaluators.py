@@ -1,8 +1,8 @@
 """Evaluation backends: where the jobs of an iteration run.
 
 Every backend takes an :class:`~sb3_gradfree.common.evaluation.IterationTask` and returns the
-:class:`~sb3_gradfree.common.evaluation.JobResults` of all its jobs, computed by the same engine
-(:func:`~sb3_gradfree.common.evaluation.run_jobs`), so theta after N iterations is bit-identical on every backend:
+:class:`~sb3_gradfree.common.evaluation.JobResults` of all its jobs. All but ``"vecenv"`` compute them with the same
+engine (:func:`~sb3_gradfree.common.evaluation.run_job_stream`), so theta after N iterations is bit-identical on them:
 
 - ``"batched"``: the main process steps the envs of a DummyVecEnv (K = ``n_envs``) in lockstep;
 - ``"processes"``: persistent worker processes on this machine, each with its own envs;
@@ -18,6 +18,8 @@ from __future__ import annotations
 import contextlib
 import multiprocessing as mp
 import os
+import signal
+import time
 import weakref
 from abc import ABC, abstractmethod
 from collections import deque
@@ -172,15 +174,22 @@ def _worker_main(conn: Connection, env_factory: CloudpickleWrapper, forward: Bat
     """Loop of a worker process.
 
     In: ``(task_id, task or None, chunk_id, jobs)`` (the task comes with a worker's first chunk of an iteration), or
-    None to stop. Out: ``("ok", task_id, chunk_id, JobResults)`` per chunk, or ``("error", task_id, None, exception)``.
+    None to stop. Out: ``("ok", task_id, chunk_id, JobResults)`` per chunk, ``("error", task_id, None, exception)``
+    when running a task failed (its later chunks are dropped), ``("start-error", ...)`` when the envs cannot be built.
     """
     import torch
 
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle; workers stay usable
     torch.set_num_threads(1)
-    envs = [env_factory.var() for _ in range(n_envs)]
+    try:
+        envs = [env_factory.var() for _ in range(n_envs)]
+    except Exception as error:
+        conn.send(("start-error", None, None, error))
+        return
     task: IterationTask | None = None
     source: PipeSource | None = None
     pending: Any = False
+    failed_task = None
     try:
         while True:
             try:
@@ -191,8 +200,13 @@ def _worker_main(conn: Connection, env_factory: CloudpickleWrapper, forward: Bat
             if message is None:
                 break
             task_id, new_task, chunk_id, jobs = message
+            if task_id == failed_task:
+                continue  # the main process abandons a task that failed: skip the chunks it had already sent
             if source is None or task_id != source.task_id:
-                assert new_task is not None, "a worker's first chunk of an iteration carries the task"
+                if new_task is None:
+                    conn.send(("error", task_id, None, WorkerError("protocol error: a chunk arrived without its task")))
+                    failed_task = task_id
+                    continue
                 task, source = new_task, PipeSource(conn, task_id, collected_obs_dim(new_task))
             assert task is not None
             source.add(chunk_id, jobs)
@@ -200,23 +214,26 @@ def _worker_main(conn: Connection, env_factory: CloudpickleWrapper, forward: Bat
                 run_job_stream(envs, forward, task, source)
             except Exception as error:  # e.g. NonFiniteError: re-raised in the main process
                 conn.send(("error", task_id, None, error))
-                source = None
-                continue
-            pending = source.stashed
+                failed_task = task_id
+            pending, source = source.stashed, (None if failed_task == task_id else source)
     finally:
         for env in envs:
             env.close()
 
 
-def _stop_workers(processes: list[Any], connections: list[Connection]) -> None:
+def _stop_workers(processes: list[Any], connections: list[Connection], graceful: bool = True) -> None:
+    """Stop the workers: ask them to finish (graceful) or terminate them at once; one shared deadline for all."""
     for connection in connections:
         with contextlib.suppress(OSError, ValueError):
             connection.send(None)
+    deadline = time.monotonic() + (2.0 if graceful else 0.0)
     for process in processes:
-        process.join(timeout=2)
+        process.join(timeout=max(0.0, deadline - time.monotonic()))
+    for process in processes:
         if process.is_alive():
             process.terminate()
-            process.join(timeout=2)
+    for process in processes:
+        process.join(timeout=2)
     for connection in connections:
         connection.close()
 
@@ -226,17 +243,21 @@ class ProcessEvaluator(Evaluator):
 
     Workers start once (here) and stop on :meth:`close`, on garbage collection or at interpreter exit; a worker whose
     main process disappears exits on its own (its pipe closes). A worker that dies raises :class:`WorkerError` in the
-    main process as soon as its process ends.
+    main process as soon as its process ends during an iteration, or at the start of the next one; all workers are
+    then stopped and the model builds fresh ones on its next ``learn``.
 
     :param env_factory: builds one env (picklable with cloudpickle, e.g. ``functools.partial(gym.make, env_id)``)
     :param forward: the batched forward pass of the policy
     :param n_workers: number of worker processes
-    :param envs_per_worker: env copies each worker steps in lockstep (also the number of jobs sent at a time)
+    :param envs_per_worker: env copies each worker steps in lockstep; jobs go out in chunks of ``envs_per_worker // 4``
+        (at least 1), enough of them queued at each worker that its envs never wait for the next job
     """
 
     def __init__(self, env_factory: EnvFactory, forward: BatchedMlp, n_workers: int, envs_per_worker: int = 1) -> None:
         self.envs_per_worker = envs_per_worker
         self._task_id = 0
+        self._sent_task: set[int] = set()
+        self._queued = [0] * n_workers
         context = mp.get_context("spawn")
         self.processes, self.connections = [], []
         saved = {name: os.environ.get(name) for name in SINGLE_THREAD_ENV}
@@ -267,55 +288,74 @@ class ProcessEvaluator(Evaluator):
     def healthy(self) -> bool:
         return self._healthy
 
+    def _lost(self, index: int, during: str, cause: BaseException | None = None) -> WorkerError:
+        """Stop every worker at once and describe the loss of worker ``index``."""
+        process = self.processes[index]
+        self._healthy = False
+        self._finalizer.detach()
+        _stop_workers(self.processes, self.connections, graceful=False)
+        return WorkerError(
+            f"worker process {index} (pid {process.pid}) {during} (exit code {process.exitcode}"
+            f"{f', {cause!r}' if cause is not None else ''}); the model keeps theta of the last completed iteration: "
+            "call learn() again to resume with fresh workers"
+        )
+
     def evaluate(self, task: IterationTask) -> JobResults:
         if not self._healthy:
             raise WorkerError("a worker process was lost earlier: this evaluator is closed")
+        for index, process in enumerate(self.processes):
+            if not process.is_alive():
+                raise self._lost(index, f"died before iteration {task.iteration}")
         self._task_id += 1
-        task_id, sent_task = self._task_id, set()
-        busy: dict[int, int] = {}  # worker -> chunks queued there
+        self._sent_task = set()
+        self._queued = [0] * len(self.processes)
 
         def submit(worker: Hashable, chunk_id: int, jobs: np.ndarray) -> None:
             index = int(worker)  # type: ignore[call-overload]
-            self.connections[index].send((task_id, None if index in sent_task else task, chunk_id, jobs))
-            sent_task.add(index)
-            busy[index] = busy.get(index, 0) + 1
-
-        def wait_any() -> tuple[Hashable, int, JobResults | None]:
-            while True:
-                watched = [index for index, count in busy.items() if count]
-                ready = wait([self.connections[i] for i in watched] + [self.processes[i].sentinel for i in watched])
-                for index in watched:  # results first: a worker may have answered and then exited
-                    if self.connections[index] in ready:
-                        try:
-                            status, message_task, chunk_id, payload = self.connections[index].recv()
-                        except (EOFError, OSError):
-                            return index, -1, None
-                        if message_task != task_id:
-                            continue  # left over from an iteration abandoned after an error
-                        if status == "error":
-                            raise payload
-                        busy[index] -= 1
-                        return index, chunk_id, payload
-                for index in watched:
-                    if self.processes[index].sentinel in ready:
-                        return index, -1, None
+            try:
+                self.connections[index].send((self._task_id, None if index in self._sent_task else task, chunk_id, jobs))
+            except OSError as error:  # its pipe broke: the process died
+                raise self._lost(index, f"died during iteration {task.iteration}", error) from None
+            self._sent_task.add(index)
+            self._queued[index] += 1
 
         def on_lost(worker: Hashable) -> None:
-            index = int(worker)  # type: ignore[call-overload]
-            process = self.processes[index]
-            self._healthy = False
-            self.close()
-            raise WorkerError(
-                f"worker process {index} (pid {process.pid}) died during iteration {task.iteration} "
-                f"(exit code {process.exitcode}); the model keeps theta of the last completed iteration: "
-                "call learn() again to resume with fresh workers"
-            )
+            raise self._lost(int(worker), f"died during iteration {task.iteration}")  # type: ignore[call-overload]
 
         # small chunks, many queued: a worker's envs take the next job as soon as one ends, across chunks
         size = max(1, self.envs_per_worker // 4)
         depth = -(-self.envs_per_worker // size) + 1
         workers: list[Hashable] = list(range(len(self.processes)))
-        return schedule_jobs(task, chunks_of(task.n_jobs, size), workers, depth, submit, wait_any, on_lost)
+        return schedule_jobs(task, chunks_of(task.n_jobs, size), workers, depth, submit, self._wait_any, on_lost)
+
+    def _wait_any(self) -> tuple[Hashable, int, JobResults | None]:
+        """The next finished chunk of the current task (or a lost worker, results None)."""
+        while True:
+            watched = [index for index, count in enumerate(self._queued) if count]
+            ready = wait([self.connections[i] for i in watched] + [self.processes[i].sentinel for i in watched])
+            for index in watched:  # results first: a worker may have answered and then exited
+                if self.connections[index] in ready:
+                    answer = self._receive(index)
+                    if answer is not None:
+                        return answer
+            for index in watched:
+                if self.processes[index].sentinel in ready and not self.connections[index].poll():
+                    return index, -1, None
+
+    def _receive(self, index: int) -> tuple[Hashable, int, JobResults | None] | None:
+        """Read one message of worker ``index``: a chunk of the current task, None for a stale one; raise errors."""
+        try:
+            status, task_id, chunk_id, payload = self.connections[index].recv()
+        except (EOFError, OSError):
+            return index, -1, None
+        if status == "start-error":
+            raise self._lost(index, "could not build its envs", payload) from payload
+        if task_id != self._task_id:
+            return None  # left over from an iteration abandoned after an error or an interrupt
+        if status == "error":
+            raise payload
+        self._queued[index] -= 1
+        return index, chunk_id, payload
 
     def close(self) -> None:
         self._finalizer()

@@ -1,7 +1,8 @@
-"""The Ray backend: the worker protocol of :class:`~sb3_gradfree.common.evaluators.ProcessEvaluator` on Ray actors.
+"""The Ray backend: the job protocol of :mod:`sb3_gradfree.common.evaluators` on Ray actors.
 
 Per iteration the task (theta, noise seed, sigma, ...) is put into Ray's object store once; each call asks an actor
-for one chunk of jobs and returns only their returns and lengths. An actor that is lost (its node died, its process
+for one chunk of jobs (run in lockstep on the actor's envs; two calls are kept queued per actor) and returns only
+their returns and lengths. An actor that is lost (its node died, its process
 was killed) is dropped and its chunk is run again by the others, so a node failure changes neither the result nor
 the count of any job. Install with ``pip install "sb3_gradfree[ray]"``.
 """
@@ -50,9 +51,11 @@ class RayEvaluator(Evaluator):
     :param env_factory: builds one env on an actor (serialised with cloudpickle)
     :param forward: the batched forward pass of the policy
     :param n_workers: number of actors (None: one per CPU of the cluster)
-    :param envs_per_worker: env copies each actor steps in lockstep (also the number of jobs sent at a time)
+    :param envs_per_worker: env copies each actor steps in lockstep; a call carries at most that many jobs
     :param address: Ray cluster address (None: ``RAY_ADDRESS`` if set, else a new local cluster); ignored when Ray is
         already initialised in this process
+    :param start_timeout: seconds to wait for the actors to start (an actor start raises errors such as a failing
+        ``env_factory``; an actor the cluster cannot place raises :class:`WorkerError` after this time)
     """
 
     def __init__(
@@ -62,6 +65,7 @@ class RayEvaluator(Evaluator):
         n_workers: int | None = None,
         envs_per_worker: int = 1,
         address: str | None = None,
+        start_timeout: float = 60.0,
     ) -> None:
         ray = import_ray()
         if not ray.is_initialized():
@@ -73,8 +77,24 @@ class RayEvaluator(Evaluator):
             actor_class.options(scheduling_strategy="SPREAD").remote(env_factory, forward, envs_per_worker)
             for _ in range(n_workers)
         ]
+        # an actor the cluster has no CPU for would wait forever: fail now, with the reason
+        started = [actor.node_id.remote() for actor in self.actors]
+        _, not_started = ray.wait(started, num_returns=n_workers, timeout=start_timeout)
+        if not_started:
+            self.close()
+            raise WorkerError(
+                f"{len(not_started)} of {n_workers} Ray actors (1 CPU each) did not start within {start_timeout:.0f} s; "
+                f"the cluster has {ray.cluster_resources().get('CPU', 0):.0f} CPUs: lower evaluator_kwargs['n_workers']"
+            )
         self.envs_per_worker = envs_per_worker
         self.lost = 0
+        self.last_loss: BaseException | None = None
+
+    @property
+    def healthy(self) -> bool:
+        """False once an actor was lost: training goes on with the others, and the model starts a full set of actors
+        on its next ``learn``."""
+        return self.lost == 0
 
     def evaluate(self, task: IterationTask) -> JobResults:
         ray = import_ray()
@@ -94,7 +114,8 @@ class RayEvaluator(Evaluator):
                 return worker, chunk_id, ray.get(ref)
             except ray.exceptions.RayTaskError as error:  # raised by our code in the actor: re-raise it here
                 raise error.as_instanceof_cause() from None
-            except ray.exceptions.RayError:  # actor or node lost
+            except ray.exceptions.RayError as error:  # actor or node lost
+                self.last_loss = error
                 for other in [other for other, (index, _) in refs.items() if index == worker]:
                     del refs[other]  # its other queued calls are re-run elsewhere too
                 return worker, chunk_id, None
@@ -109,6 +130,8 @@ class RayEvaluator(Evaluator):
         workers: list[Hashable] = list(range(len(self.actors)))
         try:
             return schedule_jobs(task, chunks_of(task.n_jobs, size), workers, 2, submit, wait_any, on_lost)
+        except WorkerError as error:
+            raise WorkerError(f"{error}; last loss: {self.last_loss!r}") from self.last_loss
         finally:
             for index in sorted(lost_workers, reverse=True):
                 with contextlib.suppress(Exception):
