@@ -16,7 +16,7 @@ from sb3_gradfree import PopulationES, ZerothOrder
 from tests.conftest import ENV_ID
 
 #: settings seen to learn on this env (the seed's defaults do not: sigma 0.5 is too large). Measured here with seed 0:
-#: ZerothOrder -124.7 -> -40.8 after 150,356 steps; PopulationES -124.7 -> -29.1 after 160,311 steps.
+#: ZerothOrder -124.7 -> 66.0 after 150,052 steps; PopulationES -124.7 -> 44.4 after 162,989 steps.
 LEARNING_RUNS = {
     ZerothOrder: (dict(sigma=0.1, n_eval_episodes=3), 150_000),
     PopulationES: (dict(sigma=0.1, n_eval_episodes=3), 160_000),
