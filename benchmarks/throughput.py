@@ -29,7 +29,6 @@ import argparse
 import json
 import multiprocessing as mp
 import os
-import platform
 import resource
 import statistics
 import subprocess
@@ -39,6 +38,7 @@ from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
+from provenance import provenance
 
 ENV_ID = "LunarLanderContinuous-v3"
 SEED = 0
@@ -263,28 +263,7 @@ def run_child(name: str, args: argparse.Namespace) -> dict:
 
 
 def environment() -> dict:
-    import Box2D
-    import ray
-    import sb3_contrib
-    import stable_baselines3
-    import torch
-
-    import sb3_gradfree
-
-    cpuinfo = Path("/proc/cpuinfo").read_text().splitlines()
-    cpu = next((line.split(":", 1)[1].strip() for line in cpuinfo if line.startswith("model name")), "?")
-    commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=RESULTS.parent).stdout.strip()
-    return {
-        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-        "git_commit": commit,
-        "machine": f"{os.cpu_count()} cores, {cpu}, {platform.system()} {platform.release()}",
-        "versions": {
-            "python": platform.python_version(), "sb3_gradfree": sb3_gradfree.__version__, "numpy": np.__version__,
-            "torch": torch.__version__, "gymnasium": gym.__version__, "box2d": Box2D.__version__,
-            "stable_baselines3": stable_baselines3.__version__, "sb3_contrib": sb3_contrib.__version__,
-            "ray": ray.__version__,
-        },
-    }
+    return {"date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **provenance()}
 
 
 def summarise(runs: dict[str, list[dict]], memory: dict[str, dict]) -> dict:
