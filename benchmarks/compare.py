@@ -120,13 +120,14 @@ def cpu_seconds() -> float:
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
-def evaluate(model: Any, env: gym.Env, seeds: list[int]) -> list[float]:
-    """Return of the deterministic policy on one episode per env seed (random actions when model is None)."""
+def evaluate(model: Any, env: gym.Env, seeds: list[int], run_seed: int) -> list[float]:
+    """Return of the deterministic policy on one episode per env seed (random actions when model is None: drawn
+    from the action space seeded with the run's seed, so that each seed of the random baseline differs)."""
     normalizer = model.get_vec_normalize_env() if model is not None else None
+    env.action_space.seed(run_seed)
     returns = []
     for seed in seeds:
         obs, _ = env.reset(seed=seed)
-        env.action_space.seed(seed)
         done, total = False, 0.0
         while not done:
             if model is None:
@@ -148,6 +149,7 @@ class Protocol:
         self.env = make_env(env_id)
         self.every, self.episodes = evaluation["every_steps"], evaluation["episodes"]
         self.seeds = [evaluation["periodic_seed_offset"] + 1000 * seed + i for i in range(self.episodes)]
+        self.run_seed = seed
         self.budget_seconds = budget_seconds
         self.curve: list[dict] = []
         self.eval_wall = self.eval_cpu = 0.0
@@ -163,7 +165,7 @@ class Protocol:
             return
         wall, cpu = self.train_clock()
         start_wall, start_cpu = time.perf_counter(), cpu_seconds()
-        returns = evaluate(model, self.env, self.seeds)
+        returns = evaluate(model, self.env, self.seeds, self.run_seed)
         self.eval_wall += time.perf_counter() - start_wall
         self.eval_cpu += cpu_seconds() - start_cpu
         self.curve.append({"steps": steps, "train_wall_s": wall, "train_cpu_s": cpu, "mean": float(np.mean(returns)),
@@ -210,7 +212,7 @@ def run_one(config: dict, name: str, seed: int) -> dict:
             protocol.maybe_evaluate(model, steps, force=True)
     train_wall, train_cpu = protocol.train_clock()
     final_seeds = [evaluation["final_seed_offset"] + i for i in range(evaluation["final_episodes"])]
-    final_returns = evaluate(model, protocol.env, final_seeds)
+    final_returns = evaluate(model, protocol.env, final_seeds, seed)
     return {
         "name": name, "algo": spec["algo"], "seed": seed, "settings": spec, "evaluation": evaluation, "env": env_id,
         "env_steps": steps, "train_wall_s": train_wall, "train_cpu_s": train_cpu,
