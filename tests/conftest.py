@@ -73,3 +73,19 @@ def make_corrupt_env(after: int, value: float = float("nan"), target: str = "rew
 
 def failing_env_factory() -> gym.Env:
     raise RuntimeError("no such simulator here")
+
+
+class TwoPartError(Exception):
+    """An exception whose pickled form cannot be rebuilt (its __init__ takes two arguments)."""
+
+    def __init__(self, part: str, other: str) -> None:
+        super().__init__(f"{part}/{other}")
+
+
+class RaiseOnStep(gym.Wrapper):
+    def step(self, action):
+        raise TwoPartError("broken", "simulator")
+
+
+def make_raising_env() -> gym.Env:
+    return RaiseOnStep(gym.make(ENV_ID))

@@ -25,7 +25,7 @@ from sb3_gradfree import NonFiniteError, PopulationES
 from sb3_gradfree.common.evaluation import IterationTask, ObsNormalization, run_jobs
 from sb3_gradfree.common.evaluators import WorkerError
 from sb3_gradfree.common.timeline import lockstep_timeline
-from tests.conftest import ENV_ID, Recorder, failing_env_factory, make_corrupt_env, make_model
+from tests.conftest import ENV_ID, Recorder, failing_env_factory, make_corrupt_env, make_model, make_raising_env
 from tests.netns import REPO_ROOT
 
 TIMESTEPS = 8_000
@@ -305,3 +305,28 @@ def test_workers_exit_when_the_main_process_is_killed(tmp_path):
     parent.kill()
     parent.wait()
     assert _wait_dead(pids)
+
+
+def test_an_error_that_cannot_be_pickled_still_reaches_the_user():
+    model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"n_workers": 1, "env_factory": make_raising_env})
+    with pytest.raises(WorkerError, match=r"TwoPartError: broken/simulator \(raised in a worker\)"):
+        model.learn(1_000)
+    model.close()
+
+
+def test_refused_set_env_leaves_the_model_as_it_was():
+    model = make_model(PopulationES, seed=0)
+    with pytest.raises(ValueError, match="Observation spaces do not match"):
+        model.set_env("Pendulum-v1")
+    assert model.env_id == ENV_ID
+    model.learn(500)
+
+
+def test_load_with_an_env_id_and_without_env(tmp_path):
+    make_model(PopulationES, evaluator="processes", evaluator_kwargs={"n_workers": 1}, seed=0).save(tmp_path / "m.zip")
+    model = PopulationES.load(tmp_path / "m.zip", env=ENV_ID)
+    assert model.env_id == ENV_ID and model.evaluator == "processes"
+    model.learn(500)
+    model.close()
+    with pytest.raises(ValueError, match="has no env to learn on"):
+        PopulationES.load(tmp_path / "m.zip").learn(500)

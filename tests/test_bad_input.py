@@ -169,6 +169,7 @@ def test_learn_accepts_integral_float(algo):
         ("processes", {"envs_per_worker": 1.5}, r"evaluator_kwargs\['envs_per_worker'\] must be an int >= 1"),
         ("processes", {"env_factory": "LunarLander"}, r"evaluator_kwargs\['env_factory'\] must be a callable"),
         ("ray", {"address": 6379}, r"evaluator_kwargs\['address'\] must be a Ray address string or None"),
+        ("ray", {"start_timeout": 0}, r"evaluator_kwargs\['start_timeout'\] must be a finite number > 0"),
     ],
 )
 def test_bad_evaluator_settings(algo, evaluator, evaluator_kwargs, message):

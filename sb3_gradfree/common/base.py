@@ -24,7 +24,7 @@ from stable_baselines3.common.callbacks import BaseCallback, CallbackList, Conve
 from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
-from stable_baselines3.common.utils import FloatSchedule, safe_mean
+from stable_baselines3.common.utils import FloatSchedule, check_for_correct_spaces, safe_mean
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecEnvWrapper, VecNormalize
 
 from sb3_gradfree.common.evaluation import IterationTask, JobResults, NonFiniteError, ObsNormalization
@@ -56,7 +56,7 @@ EVALUATOR_KWARGS: dict[str, tuple[str, ...]] = {
     "batched": ("envs_per_worker", "env_factory"),
     "vecenv": (),
     "processes": ("n_workers", "envs_per_worker", "env_factory"),
-    "ray": ("n_workers", "envs_per_worker", "env_factory", "address"),
+    "ray": ("n_workers", "envs_per_worker", "env_factory", "address", "start_timeout"),
 }
 
 
@@ -89,6 +89,8 @@ def check_evaluator(evaluator: str, evaluator_kwargs: dict[str, Any], env_id: st
         check_positive_int("evaluator_kwargs['n_workers']", kwargs["n_workers"])
     if "envs_per_worker" in kwargs:
         check_positive_int("evaluator_kwargs['envs_per_worker']", kwargs["envs_per_worker"])
+    if "start_timeout" in kwargs:
+        check_positive_float("evaluator_kwargs['start_timeout']", kwargs["start_timeout"])
     if "address" in kwargs and not (kwargs["address"] is None or isinstance(kwargs["address"], str)):
         raise ValueError(f"evaluator_kwargs['address'] must be a Ray address string or None, got {kwargs['address']!r}")
     factory = kwargs.get("env_factory")
@@ -154,7 +156,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
     :param evaluator_kwargs: options of the evaluator: ``env_factory`` (a picklable callable that builds one env;
         default ``gym.make(env)`` when env is an id), ``envs_per_worker`` (env copies per process built from
         ``env_factory``, default 8), ``n_workers`` (processes: default the CPUs this process may use; ray:
-        default one per cluster CPU), ``address`` (ray: cluster address; default ``RAY_ADDRESS`` or a new local cluster)
+        default one per cluster CPU), ``address`` (ray: cluster address; default ``RAY_ADDRESS`` or a new local cluster),
+        ``start_timeout`` (ray: seconds to wait for the actors to start, default 60)
     :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``)
     :param stats_window_size: episodes averaged for ``rollout/ep_rew_mean`` and ``rollout/ep_len_mean``
     :param tensorboard_log: TensorBoard log directory (None: no TensorBoard)
@@ -263,6 +266,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
     def set_env(self, env: GymEnv, force_reset: bool = True) -> None:
         """As SB3's; the evaluator is rebuilt for the new env on the next ``learn`` (an env id is remembered as such)."""
         vec_env = self._wrap_env(maybe_make_env(env, self.verbose), self.verbose)
+        check_for_correct_spaces(vec_env, self.observation_space, self.action_space)  # before anything changes
         self._adopt_env(env if isinstance(env, str) else None, vec_env)
         super().set_env(vec_env, force_reset)
 
@@ -283,7 +287,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         cls: type[SelfPopulationBasedAlgorithm], path: Any, env: GymEnv | str | None = None, **kwargs: Any
     ) -> SelfPopulationBasedAlgorithm:
         """SB3's ``load``; a given ``env`` replaces the saved env id, and the saved evaluator settings are checked."""
-        model = super().load(path, env=env, **kwargs)  # type: ignore[arg-type]  # SB3 makes envs from ids too
+        env_object = maybe_make_env(env, kwargs.get("verbose", 0)) if isinstance(env, str) else env
+        model = super().load(path, env=env_object, **kwargs)
         env_id = env if isinstance(env, str) else (model.env_id if env is None else None)
         model._adopt_env(env_id, model.env)
         return model
@@ -313,7 +318,14 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
             from sb3_gradfree.common.ray_evaluator import RayEvaluator
 
             assert factory is not None
-            return RayEvaluator(factory, forward, kwargs.get("n_workers"), envs_per_worker, kwargs.get("address"))
+            return RayEvaluator(
+                factory,
+                forward,
+                kwargs.get("n_workers"),
+                envs_per_worker,
+                kwargs.get("address"),
+                kwargs.get("start_timeout", 60.0),
+            )
         if self.uses_vec_env_steps:
             return VecEnvEvaluator(self.env, forward)
         envs = [factory() for _ in range(envs_per_worker)] if factory is not None else lean_envs(self.env)
@@ -379,6 +391,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         if isinstance(total_timesteps, float) and float(total_timesteps).is_integer():
             total_timesteps = int(total_timesteps)  # SB3 accepts learn(1e5)
         check_positive_int("total_timesteps", total_timesteps)
+        if self.env is None:
+            raise ValueError(f"{type(self).__name__} has no env to learn on: pass env to load() or call set_env(env)")
         if self._evaluator is not None and not self._evaluator.healthy:
             self.close()  # a worker was lost: start afresh (within a learn call, Ray goes on with the other actors)
         total_timesteps, callback = self._setup_learn(

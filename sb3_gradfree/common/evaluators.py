@@ -18,8 +18,10 @@ from __future__ import annotations
 import contextlib
 import multiprocessing as mp
 import os
+import pickle
 import signal
 import time
+import traceback
 import weakref
 from abc import ABC, abstractmethod
 from collections import deque
@@ -170,6 +172,17 @@ class PipeSource:
             self.conn.send(("ok", self.task_id, chunk_id, self.chunks.pop(chunk_id).results))
 
 
+def portable(error: Exception) -> Exception:
+    """The error itself if it survives pickling (so the main process re-raises it as is), else a WorkerError that
+    carries its type, message and traceback."""
+    try:
+        pickle.loads(pickle.dumps(error))
+        return error
+    except Exception:
+        trace = "".join(traceback.format_exception(error))
+        return WorkerError(f"{type(error).__name__}: {error} (raised in a worker)\n{trace}")
+
+
 def _worker_main(conn: Connection, env_factory: CloudpickleWrapper, forward: BatchedMlp, n_envs: int) -> None:
     """Loop of a worker process.
 
@@ -184,7 +197,7 @@ def _worker_main(conn: Connection, env_factory: CloudpickleWrapper, forward: Bat
     try:
         envs = [env_factory.var() for _ in range(n_envs)]
     except Exception as error:
-        conn.send(("start-error", None, None, error))
+        conn.send(("start-error", None, None, portable(error)))
         return
     task: IterationTask | None = None
     source: PipeSource | None = None
@@ -213,7 +226,7 @@ def _worker_main(conn: Connection, env_factory: CloudpickleWrapper, forward: Bat
             try:
                 run_job_stream(envs, forward, task, source)
             except Exception as error:  # e.g. NonFiniteError: re-raised in the main process
-                conn.send(("error", task_id, None, error))
+                conn.send(("error", task_id, None, portable(error)))
                 failed_task = task_id
             pending, source = source.stashed, (None if failed_task == task_id else source)
     finally:
@@ -291,14 +304,19 @@ class ProcessEvaluator(Evaluator):
     def _lost(self, index: int, during: str, cause: BaseException | None = None) -> WorkerError:
         """Stop every worker at once and describe the loss of worker ``index``."""
         process = self.processes[index]
-        self._healthy = False
-        self._finalizer.detach()
-        _stop_workers(self.processes, self.connections, graceful=False)
+        process.join(timeout=0.5)  # its own exit code, before the others are terminated
+        self._halt()
         return WorkerError(
             f"worker process {index} (pid {process.pid}) {during} (exit code {process.exitcode}"
             f"{f', {cause!r}' if cause is not None else ''}); the model keeps theta of the last completed iteration: "
             "call learn() again to resume with fresh workers"
         )
+
+    def _halt(self) -> None:
+        """Terminate every worker at once; the evaluator is unusable afterwards (the model builds a new one)."""
+        self._healthy = False
+        self._finalizer.detach()
+        _stop_workers(self.processes, self.connections, graceful=False)
 
     def evaluate(self, task: IterationTask) -> JobResults:
         if not self._healthy:
@@ -316,6 +334,9 @@ class ProcessEvaluator(Evaluator):
                 self.connections[index].send((self._task_id, None if index in self._sent_task else task, chunk_id, jobs))
             except OSError as error:  # its pipe broke: the process died
                 raise self._lost(index, f"died during iteration {task.iteration}", error) from None
+            except BaseException:  # e.g. Ctrl-C in the middle of a message: that pipe can no longer be trusted
+                self._halt()
+                raise
             self._sent_task.add(index)
             self._queued[index] += 1
 

@@ -80,6 +80,12 @@ class RayEvaluator(Evaluator):
         # an actor the cluster has no CPU for would wait forever: fail now, with the reason
         started = [actor.node_id.remote() for actor in self.actors]
         _, not_started = ray.wait(started, num_returns=n_workers, timeout=start_timeout)
+        if not not_started:
+            try:
+                ray.get(started)
+            except ray.exceptions.RayError as error:  # e.g. env_factory raised in the actor
+                self.close()
+                raise WorkerError(f"a Ray actor could not start: {error}") from error
         if not_started:
             self.close()
             raise WorkerError(
