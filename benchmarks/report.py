@@ -28,6 +28,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+import yaml
 
 ROOT = Path(__file__).resolve().parent
 SOLVED = 200.0
@@ -106,7 +107,7 @@ def plot_curves(runs: dict[str, list[dict]], x_key: str, label: str, path: Path)
     for name, records in runs.items():
         if all(len(record["curve"]) < 2 for record in records):
             continue
-        end = max(record["curve"][-1][x_key] for record in records)
+        end = min(record["curve"][-1][x_key] for record in records)  # the range every seed covers
         grid = np.linspace(0, end, 100)
         mean, low, high = curve_band(records, x_key, grid)
         axis.plot(grid, mean, label=f"{name} ({len(records)} seeds)")
@@ -136,7 +137,7 @@ def fmt(value: float | None, pattern: str = "{:,.0f}") -> str:
     return "-" if value is None else pattern.format(value)
 
 
-def write_report(runs: dict[str, list[dict]], out: Path, command: str) -> Path:
+def write_report(runs: dict[str, list[dict]], out: Path, command: str, planned: dict[str, int] | None = None) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     plot_curves(runs, "steps", "env steps", out / "curves_steps.png")
     plot_curves(runs, "train_wall_s", "training wall-clock seconds (evaluations excluded)", out / "curves_wall.png")
@@ -144,13 +145,19 @@ def write_report(runs: dict[str, list[dict]], out: Path, command: str) -> Path:
     plot_finals(runs, out / "final_returns.png")
     rows = [summary_row(name, records) for name, records in runs.items()]
     some = next(iter(runs.values()))[0]
-    lines = [
+    lines: list[str] = [
         "# Benchmark report: LunarLanderContinuous-v3",
         "",
         f"Produced by `{command}` from the records of `benchmarks/compare.py` (one JSON per run).  ",
         f"Machine: {some['machine']}; versions: " + ", ".join(f"{k} {v}" for k, v in some["versions"].items()) + "  ",
         f"Solved = mean return >= {SOLVED:.0f}. Energy assumes {WATTS_PER_CORE:.0f} W per busy core (not measured).",
         "",
+    ]
+    missing = [f"{name} ({count - len(runs.get(name, []))} of {count} seeds)" for name, count in (planned or {}).items()
+               if len(runs.get(name, [])) < count]
+    if missing:
+        lines += [f"**Incomplete: runs of the config without records yet:** {', '.join(missing)}.", ""]
+    lines += [
         "| run | seeds | env steps | final mean ± std | IQM [95% CI] | success rate | solved | steps / wall s / CPU s "
         "to first solve | train wall s | train CPU s | energy Wh |",
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
@@ -182,16 +189,27 @@ def write_report(runs: dict[str, list[dict]], out: Path, command: str) -> Path:
     return report
 
 
+def shown(path: Path) -> str:
+    """A path as the reproducing command should show it: relative to the repository when inside it."""
+    try:
+        return str(path.resolve().relative_to(ROOT.parent))
+    except ValueError:
+        return str(path)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--results", type=Path, default=ROOT / "results" / "compare")
     parser.add_argument("--out", type=Path, default=ROOT / "results")
+    parser.add_argument("--config", type=Path, default=ROOT / "configs" / "compare.yml", help="to list runs not done yet")
     args = parser.parse_args()
     runs = load(args.results)
     if not runs:
         raise SystemExit(f"no records in {args.results}: run benchmarks/compare.py first")
-    command = f"python benchmarks/report.py --results {args.results} --out {args.out}"
-    print(f"wrote {write_report(runs, args.out, command)}")
+    config = yaml.safe_load(args.config.read_text())
+    planned = {name: len(config["seeds"]) for name in config["runs"]}
+    command = f"python benchmarks/report.py --results {shown(args.results)} --out {shown(args.out)}"
+    print(f"wrote {write_report(runs, args.out, command, planned)}")
 
 
 if __name__ == "__main__":
