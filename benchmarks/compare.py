@@ -19,6 +19,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import fcntl
 import json
 import os
 import resource
@@ -48,6 +49,9 @@ def load_config(path: Path, quick: bool) -> dict:
         config["evaluation"].update(quick_settings["evaluation"])
         for spec in config["runs"].values():
             spec["budget_steps"] = quick_settings["budget_steps"][spec["algo"]]
+            spec.pop("evaluation", None)  # the quick evaluation settings apply to every run
+            if "budget_iterations" in spec:
+                spec["budget_iterations"] = quick_settings["budget_iterations"]
             if "learning_starts" in spec.get("hyperparams", {}):
                 spec["hyperparams"]["learning_starts"] = quick_settings["learning_starts"]
     return config
@@ -114,6 +118,15 @@ def build_model(spec: dict, env_id: str, seed: int) -> Any:
     raise ValueError(f"unknown algo {algo!r} (accepted: random, zeroth_order, population_es, ddpg, sac, ars)")
 
 
+def extra_callbacks(spec: dict) -> list:
+    """The run's own callbacks: ``sigma_annealing`` (the seed's rolling-average annealing) with its keyword arguments."""
+    if "sigma_annealing" not in spec:
+        return []
+    from sb3_gradfree import SigmaAnnealingCallback
+
+    return [SigmaAnnealingCallback(**spec["sigma_annealing"])]
+
+
 # ------------------------------------------------------------------------------------------------ protocol
 def cpu_seconds() -> float:
     own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -145,13 +158,15 @@ def evaluate(model: Any, env: gym.Env, seeds: list[int], run_seed: int) -> list[
 class Protocol:
     """The learning curve: evaluations every ``every_steps`` env steps, with the clock of training alone."""
 
-    def __init__(self, env_id: str, evaluation: dict, seed: int, budget_seconds: float | None) -> None:
+    def __init__(self, env_id: str, evaluation: dict, seed: int, spec: dict) -> None:
         self.env = make_env(env_id)
         self.every, self.episodes = evaluation["every_steps"], evaluation["episodes"]
         self.seeds = [evaluation["periodic_seed_offset"] + 1000 * seed + i for i in range(self.episodes)]
         self.run_seed = seed
-        self.budget_seconds = budget_seconds
+        self.budget_wall, self.budget_cpu = spec.get("budget_seconds"), spec.get("budget_cpu_seconds")
         self.curve: list[dict] = []
+        self.train_curve: list[dict] = []  # ours: one entry per iteration
+        self.iterations_done = False
         self.eval_wall = self.eval_cpu = 0.0
         self.start_wall, self.start_cpu = time.perf_counter(), cpu_seconds()
         self.next_eval = 0
@@ -173,17 +188,29 @@ class Protocol:
         self.next_eval = (steps // self.every + 1) * self.every
 
     def out_of_time(self) -> bool:
-        return self.budget_seconds is not None and self.train_clock()[0] >= self.budget_seconds
+        wall, cpu = self.train_clock()
+        over_wall = self.budget_wall is not None and wall >= self.budget_wall
+        return over_wall or (self.budget_cpu is not None and cpu >= self.budget_cpu)
 
 
-def protocol_callback(protocol: Protocol):
-    """An SB3 callback that evaluates at the protocol's steps and stops at the wall-clock budget."""
+def protocol_callback(protocol: Protocol, budget_iterations: int | None):
+    """An SB3 callback that evaluates at the protocol's steps and stops at the wall-clock / CPU budget. For ours it also
+    records every iteration's training reward (the seed report's curves) and stops after ``budget_iterations``."""
     from stable_baselines3.common.callbacks import BaseCallback
 
     class ProtocolCallback(BaseCallback):
         def _on_step(self) -> bool:
+            if protocol.iterations_done:
+                return False  # the iteration that has just been evaluated is discarded: theta stays as it was
             protocol.maybe_evaluate(self.model, self.model.num_timesteps)
             return not protocol.out_of_time()
+
+        def _on_rollout_end(self) -> None:
+            if not hasattr(self.model, "last_iteration_reward"):
+                return
+            protocol.train_curve.append({"iteration": self.model.iteration, "steps": self.model.num_timesteps,
+                                         "reward": self.model.last_iteration_reward, "sigma": self.locals["sigma"]})
+            protocol.iterations_done = budget_iterations is not None and self.model.iteration >= budget_iterations
 
     return ProtocolCallback()
 
@@ -200,14 +227,17 @@ def run_one(config: dict, name: str, seed: int) -> dict:
     import torch
 
     torch.set_num_threads(config.get("threads", 1))
-    spec, evaluation, env_id = config["runs"][name], config["evaluation"], config["env"]
-    protocol = Protocol(env_id, evaluation, seed, spec.get("budget_seconds"))
+    spec, env_id = config["runs"][name], config["env"]
+    evaluation = {**config["evaluation"], **spec.get("evaluation", {})}  # a run may evaluate less often (long runs)
+    protocol = Protocol(env_id, evaluation, seed, spec)
     model = build_model(spec, env_id, seed)
     protocol.maybe_evaluate(model, 0, force=True)
     steps = 0
     if model is not None and spec["budget_steps"] > 0:
-        model.learn(spec["budget_steps"], callback=protocol_callback(protocol))
-        steps = int(model.num_timesteps)
+        callbacks = [protocol_callback(protocol, spec.get("budget_iterations")), *extra_callbacks(spec)]
+        model.learn(spec["budget_steps"], callback=callbacks)
+        # after an iteration budget, the steps of the discarded next iteration's first lockstep step are not counted
+        steps = protocol.train_curve[-1]["steps"] if protocol.iterations_done else int(model.num_timesteps)
         if protocol.curve[-1]["steps"] != steps:
             protocol.maybe_evaluate(model, steps, force=True)
     train_wall, train_cpu = protocol.train_clock()
@@ -218,8 +248,11 @@ def run_one(config: dict, name: str, seed: int) -> dict:
         "env_steps": steps, "train_wall_s": train_wall, "train_cpu_s": train_cpu,
         "total_wall_s": time.perf_counter() - protocol.start_wall, "total_cpu_s": cpu_seconds() - protocol.start_cpu,
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
-        "curve": protocol.curve, "final_returns": final_returns, "final_mean": float(np.mean(final_returns)),
-        "final_std": float(np.std(final_returns)), "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        # of exited children only (every run here evaluates in-process; the processes/ray backends would need more)
+        "peak_rss_children_mb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024,
+        "curve": protocol.curve, "train_curve": protocol.train_curve, "final_returns": final_returns,
+        "final_mean": float(np.mean(final_returns)), "final_std": float(np.std(final_returns)),
+        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         **environment(),
     }
 
@@ -240,12 +273,54 @@ def planned_runs(config: dict, only: list[str] | None, seeds: list[int] | None) 
     return [(name, seed) for name in names for seed in (seeds if seeds is not None else config["seeds"])]
 
 
+def claim(out: Path, name: str, seed: int) -> int | None:
+    """An open descriptor of the run's claim file, exclusively locked, or None when another driver holds it. The lock
+    lasts while any process holds the descriptor (this driver and the run's child inherit it), so two drivers on one
+    folder never run the same run twice, and a run whose processes have all died is free again."""
+    out.mkdir(parents=True, exist_ok=True)
+    descriptor = os.open(record_path(out, name, seed).with_suffix(".claim"), os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        os.close(descriptor)
+        return None
+    holder = os.pread(descriptor, 32, 0).decode().strip()
+    if holder.isdigit() and int(holder) != os.getpid() and process_alive(int(holder)):
+        os.close(descriptor)  # claimed by a driver that writes its pid without locking (before this version)
+        return None
+    os.ftruncate(descriptor, 0)
+    os.pwrite(descriptor, str(os.getpid()).encode(), 0)
+    return descriptor
+
+
+def process_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
 def launch(args: argparse.Namespace, name: str, seed: int) -> str:
     """Run one (name, seed) in a child process (its own CPU and memory accounting)."""
+    descriptor = claim(args.out, name, seed)
+    if descriptor is None:
+        return f"skipped {name} seed {seed}: running in another driver"
+    try:
+        if record_path(args.out, name, seed).exists():
+            return f"skipped {name} seed {seed}: finished by another driver"
+        return run_child(args, name, seed, descriptor)
+    finally:
+        os.close(descriptor)
+
+
+def run_child(args: argparse.Namespace, name: str, seed: int, claim_descriptor: int) -> str:
     command = [sys.executable, __file__, "--config", str(args.config), "--out", str(args.out), "--single", name, str(seed)]
     if args.quick:
         command.append("--quick")
-    completed = subprocess.run(command, capture_output=True, text=True, check=False)
+    completed = subprocess.run(command, capture_output=True, text=True, check=False, pass_fds=(claim_descriptor,))
     if completed.returncode != 0:
         return f"FAILED {name} seed {seed}:\n{completed.stderr[-3000:]}"
     record = json.loads(record_path(args.out, name, seed).read_text())

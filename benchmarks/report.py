@@ -2,8 +2,8 @@
 
 Usage::
 
-    python benchmarks/report.py                                   # benchmarks/results/compare -> benchmarks/results/
-    python benchmarks/report.py --results /tmp/quick --out /tmp/quick-report
+    python benchmarks/report.py          # benchmarks/results/{compare,studies} -> benchmarks/results/REPORT.md + PNGs
+    python benchmarks/report.py --results /tmp/quick --studies /tmp/quick-studies --out /tmp/quick-report
 
 Statistics, per run setting (one record per seed):
 
@@ -13,7 +13,10 @@ Statistics, per run setting (one record per seed):
   is >= 200;
 - time to first solve: the first periodic evaluation (10 episodes) with mean >= 200, in env steps and in training
   wall / CPU seconds (evaluation time excluded); median over the seeds that got there;
-- energy: training CPU seconds x WATTS_PER_CORE (an assumption, stated in the report; no power was measured).
+- energy: training CPU seconds x WATTS_PER_CORE (an assumption, stated in the report; no power was measured);
+- equal CPU: each run's last periodic evaluation at or before T training CPU seconds, mean over seeds;
+- the seed's studies (benchmarks/configs/studies.yml): the same table, the training curves of the iteration rewards
+  (the seed's figures) and each seed claim of benchmarks/configs/claims.yml tested with a bootstrap CI over seeds.
 """
 
 from __future__ import annotations
@@ -137,7 +140,232 @@ def fmt(value: float | None, pattern: str = "{:,.0f}") -> str:
     return "-" if value is None else pattern.format(value)
 
 
-def write_report(runs: dict[str, list[dict]], out: Path, command: str, planned: dict[str, int] | None = None) -> Path:
+def table_lines(rows: list[dict]) -> list[str]:
+    lines = [
+        "| run | seeds | env steps | final mean ± std | IQM [95% CI] | success rate | solved | steps / wall s / CPU s "
+        "to first solve | train wall s | train CPU s | energy Wh |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for row in rows:
+        low, high = row["iqm_ci"]
+        lines.append(
+            f"| {row['name']} | {row['seeds']} | {row['env_steps']:,} | {row['final_mean']:.1f} ± {row['final_std']:.1f} "
+            f"| {row['iqm']:.1f} [{low:.1f}, {high:.1f}] | {row['success_rate']:.0%} | {row['solved']}/{row['seeds']} "
+            f"| {fmt(row['solve_steps'])} / {fmt(row['solve_wall_s'])} / {fmt(row['solve_cpu_s'])} "
+            f"| {row['train_wall_s']:,.0f} | {row['train_cpu_s']:,.0f} | {row['energy_wh']:.2f} |"
+        )
+    return lines
+
+
+# ------------------------------------------------------------------------------------------------ equal CPU seconds
+EQUAL_CPU_SECONDS = (40, 150)
+
+
+def around_cpu_seconds(record: dict, seconds: float) -> tuple[dict, dict | None] | None:
+    """The last periodic evaluation at or before ``seconds`` of training CPU and the next one (None at the end of the
+    curve); None if the run trained for less than ``seconds``."""
+    if record["train_cpu_s"] < seconds and record["env_steps"] > 0:
+        return None
+    before = [point for point in record["curve"] if point["train_cpu_s"] <= seconds]
+    after = [point for point in record["curve"] if point["train_cpu_s"] > seconds]
+    return before[-1], (after[0] if after else None)
+
+
+def equal_cpu_lines(runs: dict[str, list[dict]]) -> list[str]:
+    header = " | ".join(f"at {t} CPU s: last evaluation (its steps, CPU s) → next one" for t in EQUAL_CPU_SECONDS)
+    lines = [f"| run | {header} |", "|---|" + "---|" * len(EQUAL_CPU_SECONDS)]
+    for name, records in runs.items():
+        cells = []
+        for seconds in EQUAL_CPU_SECONDS:
+            brackets = [around_cpu_seconds(record, seconds) for record in records]
+            if any(bracket is None for bracket in brackets):
+                cells.append(f"trained only {min(record['train_cpu_s'] for record in records):.0f} s")
+                continue
+            before = [bracket[0] for bracket in brackets if bracket is not None]
+            after = [bracket[1] for bracket in brackets if bracket is not None and bracket[1] is not None]
+            cell = (f"{np.mean([p['mean'] for p in before]):.1f} ({np.median([p['steps'] for p in before]):,.0f}, "
+                    f"{np.median([p['train_cpu_s'] for p in before]):.0f} s)")
+            if len(after) == len(before):
+                cell += (f" → {np.mean([p['mean'] for p in after]):.1f} ({np.median([p['steps'] for p in after]):,.0f}, "
+                         f"{np.median([p['train_cpu_s'] for p in after]):.0f} s)")
+            cells.append(cell)
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    return lines
+
+
+# ------------------------------------------------------------------------------------------------ the seed's studies
+def per_seed(records: list[dict], metric: str) -> np.ndarray:
+    """One value of ``metric`` per seed (see benchmarks/configs/claims.yml)."""
+    values = []
+    for record in records:
+        finals, rewards = np.array(record["final_returns"]), np.array([p["reward"] for p in record.get("train_curve", [])])
+        if metric == "final_mean":
+            values.append(finals.mean())
+        elif metric == "final_median":
+            values.append(np.median(finals))
+        elif metric == "final_spread":
+            values.append(finals.std())
+        elif metric == "success_share":
+            values.append((finals >= SOLVED).mean())
+        elif metric == "solved_share":
+            values.append(float(finals.mean() >= SOLVED))
+        elif metric == "last100_mean":
+            values.append(rewards[-100:].mean())
+        elif metric == "last100_std":
+            values.append(rewards[-100:].std())
+        elif metric == "first_success":
+            reached = np.flatnonzero(rewards >= SOLVED)
+            values.append(reached[0] + 1 if len(reached) else len(rewards) + 1)
+        else:
+            raise ValueError(f"unknown metric {metric!r}")
+    return np.array(values, dtype=float)
+
+
+def difference_ci(better: list[dict], worse: list[dict], metric: str, seed: int = 0) -> tuple[float, float]:
+    """95 % percentile-bootstrap CI of mean(metric of better) - mean(metric of worse) over seeds. When both have the
+    same seeds the per-seed differences are resampled (runs of one seed share noise and episode seeds), otherwise the
+    seeds of each group independently."""
+    rng = np.random.default_rng(seed)
+    a, b = per_seed(better, metric), per_seed(worse, metric)
+    if [r["seed"] for r in better] == [r["seed"] for r in worse]:
+        differences = a - b
+        samples = [rng.choice(differences, len(differences)).mean() for _ in range(BOOTSTRAP)]
+    else:
+        samples = [rng.choice(a, len(a)).mean() - rng.choice(b, len(b)).mean() for _ in range(BOOTSTRAP)]
+    low, high = np.percentile(samples, [2.5, 97.5])
+    return float(low), float(high)
+
+
+MIN_SEEDS = 3
+
+
+def verdict(claim: dict, runs: dict[str, list[dict]]) -> tuple[str, str]:
+    """(what we measured, verdict) for one claim of claims.yml."""
+    metric = claim["metric"]
+    names = [claim[key] for key in ("run", "better", "worse") if key in claim]
+    missing = [name for name in names if len(runs.get(name, [])) < MIN_SEEDS]
+    if missing:
+        return f"fewer than {MIN_SEEDS} seeds of {', '.join(missing)}", "not tested"
+    if "run" in claim:
+        values = per_seed(runs[claim["run"]], metric)
+        low, high = bootstrap_ci(values, np.mean)
+        value, relation = claim["value"], claim["relation"]
+        measured = f"{claim['run']}: {metric} {values.mean():.2f} [{low:.2f}, {high:.2f}] (seed: {value})"
+        if relation == "in_range":  # the seed's number is one run: compare it with the spread of our single runs
+            measured += f"; per seed {values.min():.1f} to {values.max():.1f}"
+            return measured, "agrees" if values.min() <= value <= values.max() else "disagrees"
+        agree, disagree = (low >= value, high < value) if relation == ">=" else (high <= value, low > value)
+        return measured, "agrees" if agree else "disagrees" if disagree else "not shown"
+    better, worse = sorted(runs[claim["better"]], key=seed_of), sorted(runs[claim["worse"]], key=seed_of)
+    a, b = per_seed(better, metric), per_seed(worse, metric)
+    measured = f"{metric}: {claim['better']} {a.mean():.1f} vs {claim['worse']} {b.mean():.1f}"
+    if [r.get("train_curve") for r in better] == [r.get("train_curve") for r in worse]:
+        return measured + " (the runs are identical, seed by seed)", "not tested"
+    low, high = difference_ci(better, worse, metric)
+    measured += f", difference [{low:.1f}, {high:.1f}]"
+    return measured, "agrees" if low > 0 else "disagrees" if high < 0 else "not shown"
+
+
+def seed_of(record: dict) -> int:
+    return record["seed"]
+
+
+STUDY_FIGURES = {
+    "study_hidden.png": ("Fig. 2: hidden units (ZerothOrder)", ["zo-base", "zo-hidden64"]),
+    "study_sigma.png": ("Fig. 3: sigma (ZerothOrder)", ["zo-sigma0.1", "zo-base", "zo-sigma1"]),
+    "study_lr_sigma.png": ("Fig. 4: lr / sigma (ZerothOrder)", ["zo-base", "zo-sigma0.05-lr0.1"]),
+    "study_zo_adaptive.png": ("Fig. 5: adaptive vs constant sigma (ZerothOrder)", ["zo-base", "zo-adaptive"]),
+    "study_pes_adaptive.png": ("Fig. 6: adaptive vs constant sigma (PopulationES)", ["pes-base", "pes-adaptive"]),
+    "study_zo_adaptive_1M.png": ("Fig. 5 at 1M steps (ZerothOrder)", ["zo-base-1M", "zo-adaptive-1M"]),
+    "study_pes_adaptive_1M.png": ("Fig. 6 at 1M steps (PopulationES)", ["pes-base-1M", "pes-adaptive-1M"]),
+}
+
+
+def plot_training_curves(runs: dict[str, list[dict]], title: str, names: list[str], path: Path) -> None:
+    """The seed's figures: iteration reward against iteration, mean and 95 % bootstrap CI over seeds."""
+    figure, axis = plt.subplots(figsize=(7, 4))
+    for name in names:
+        records = [r for r in runs.get(name, []) if r.get("train_curve")]
+        if not records:
+            continue
+        length = min(len(r["train_curve"]) for r in records)
+        table = np.array([[p["reward"] for p in r["train_curve"][:length]] for r in records])
+        bands = np.array([bootstrap_ci(column, np.mean) for column in table.T]) if len(records) > 1 else None
+        iterations = np.arange(1, length + 1)
+        axis.plot(iterations, table.mean(axis=0), label=f"{name} ({len(records)} seeds)", linewidth=1)
+        if bands is not None:
+            axis.fill_between(iterations, bands[:, 0], bands[:, 1], alpha=0.2)
+    axis.axhline(SOLVED, color="grey", linestyle="--", linewidth=1)
+    axis.set_title(title, fontsize=10)
+    axis.set_xlabel("iteration")
+    axis.set_ylabel("iteration reward (training)")
+    if axis.get_legend_handles_labels()[0]:
+        axis.legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
+
+
+def sigma_lines(runs: dict[str, list[dict]]) -> list[str]:
+    """How far the annealing moved sigma, per annealed run."""
+    lines = []
+    for name, records in runs.items():
+        if not any("sigma_annealing" in r["settings"] for r in records):
+            continue
+        sigma0 = records[0]["settings"]["hyperparams"]["sigma"]
+        smallest = [min(p["sigma"] for p in r["train_curve"]) for r in records if r.get("train_curve")]
+        fired = sum(value < sigma0 for value in smallest)
+        lines.append(f"- {name}: sigma went below sigma0 = {sigma0} in {fired} of {len(smallest)} seeds "
+                     f"(smallest sigma per seed: {', '.join(f'{v:.3f}' for v in smallest)})")
+    return lines
+
+
+def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path, planned: dict[str, int]) -> list[str]:
+    for file_name, (title, names) in STUDY_FIGURES.items():
+        plot_training_curves(studies, title, names, out / file_name)
+    plot_finals(studies, out / "study_final_returns.png")
+    lines = ["## The seed's studies", "",
+             "Settings: `benchmarks/configs/studies.yml` (the seed's settings; 500 iterations, and 1M env steps for the "
+             "`*-1M` runs); the claims and the rule for each verdict: `benchmarks/configs/claims.yml`. The iteration "
+             "reward is the training curve the seed plots; the final return is our protocol (100 held-out episodes of "
+             "the unperturbed policy).", ""]
+    missing = [f"{name} ({count - len(studies.get(name, []))} of {count} seeds)" for name, count in planned.items()
+               if len(studies.get(name, [])) < count]
+    if missing:
+        lines += [f"**Incomplete: runs of studies.yml without records yet:** {', '.join(missing)}.", ""]
+    lines += table_lines([summary_row(name, records) for name, records in studies.items()])
+    lines += ["", "The seed's own measures, from the iteration rewards (mean over seeds, 95 % bootstrap CI):", "",
+              "| run | iterations | last-100 iteration reward | its std | first iteration with reward >= 200 (median; "
+              "never = iterations + 1) |", "|---|---:|---:|---:|---:|"]
+    for name, records in studies.items():
+        if not all(record.get("train_curve") for record in records):
+            continue
+        means, spreads = per_seed(records, "last100_mean"), per_seed(records, "last100_std")
+        low, high = bootstrap_ci(means, np.mean)
+        iterations = int(np.median([len(record["train_curve"]) for record in records]))
+        lines.append(f"| {name} | {iterations:,} | {means.mean():.1f} [{low:.1f}, {high:.1f}] | {spreads.mean():.1f} "
+                     f"| {np.median(per_seed(records, 'first_success')):.0f} |")
+    lines += ["", *(f"![{title}]({name})" for name, (title, _) in STUDY_FIGURES.items())]
+    lines += ["![Fig. 7: final returns of every study run](study_final_returns.png)", "", "Sigma annealing:", ""]
+    lines += [*sigma_lines(studies), "", "| figure | seed's claim | what we measured (mean over seeds, 95 % CI) | verdict |",
+              "|---|---|---|---|"]
+    for claim in claims:
+        measured, result = verdict(claim, studies)
+        why = f" {claim['why']}" if claim.get("why") else ""
+        lines.append(f"| {claim['figure']} | {claim['claim']} | {measured} | **{result}**{why} |")
+    return [*lines, ""]
+
+
+def write_report(
+    runs: dict[str, list[dict]],
+    out: Path,
+    command: str,
+    planned: dict[str, int] | None = None,
+    studies: dict[str, list[dict]] | None = None,
+    claims: list[dict] | None = None,
+    notes: str | None = None,
+    studies_planned: dict[str, int] | None = None,
+) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     plot_curves(runs, "steps", "env steps", out / "curves_steps.png")
     plot_curves(runs, "train_wall_s", "training wall-clock seconds (evaluations excluded)", out / "curves_wall.png")
@@ -157,19 +385,7 @@ def write_report(runs: dict[str, list[dict]], out: Path, command: str, planned: 
                if len(runs.get(name, [])) < count]
     if missing:
         lines += [f"**Incomplete: runs of the config without records yet:** {', '.join(missing)}.", ""]
-    lines += [
-        "| run | seeds | env steps | final mean ± std | IQM [95% CI] | success rate | solved | steps / wall s / CPU s "
-        "to first solve | train wall s | train CPU s | energy Wh |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
-    ]
-    for row in rows:
-        low, high = row["iqm_ci"]
-        lines.append(
-            f"| {row['name']} | {row['seeds']} | {row['env_steps']:,} | {row['final_mean']:.1f} ± {row['final_std']:.1f} "
-            f"| {row['iqm']:.1f} [{low:.1f}, {high:.1f}] | {row['success_rate']:.0%} | {row['solved']}/{row['seeds']} "
-            f"| {fmt(row['solve_steps'])} / {fmt(row['solve_wall_s'])} / {fmt(row['solve_cpu_s'])} "
-            f"| {row['train_wall_s']:,.0f} | {row['train_cpu_s']:,.0f} | {row['energy_wh']:.2f} |"
-        )
+    lines += table_lines(rows)
     lines += [
         "",
         "![learning curves against env steps](curves_steps.png)",
@@ -181,8 +397,20 @@ def write_report(runs: dict[str, list[dict]], out: Path, command: str, planned: 
         "",
     ]
     for name, records in runs.items():
-        per_seed = ", ".join(f"seed {r['seed']}: {r['final_mean']:.1f}" for r in sorted(records, key=lambda r: r["seed"]))
-        lines.append(f"- {name}: {per_seed}")
+        listing = ", ".join(f"seed {r['seed']}: {r['final_mean']:.1f}" for r in sorted(records, key=lambda r: r["seed"]))
+        lines.append(f"- {name}: {listing}")
+    lines += ["", "## Equal CPU seconds", "",
+              "Every run's learning curve read at the same training CPU seconds T (evaluations excluded): the mean over "
+              "seeds of its last periodic evaluation (10 episodes) at or before T, with the env steps and CPU seconds "
+              "of that evaluation (medians over seeds), then the same for the first evaluation after T. The protocol "
+              "evaluates every 10k env steps (100k for the `*-150s` runs), which is seconds of training for ours and "
+              "ARS but about 2 min for DDPG and SAC: the pair brackets what they had at T. A run that trained for less "
+              "than T says so.", ""]
+    lines += [*equal_cpu_lines(runs), ""]
+    if studies:
+        lines += studies_lines(studies, claims or [], out, studies_planned or {})
+    if notes:
+        lines += [notes.strip(), ""]
     report = out / "REPORT.md"
     report.write_text("\n".join(lines) + "\n")
     (out / "summary.json").write_text(json.dumps(rows, indent=1) + "\n")
@@ -202,14 +430,27 @@ def main() -> None:
     parser.add_argument("--results", type=Path, default=ROOT / "results" / "compare")
     parser.add_argument("--out", type=Path, default=ROOT / "results")
     parser.add_argument("--config", type=Path, default=ROOT / "configs" / "compare.yml", help="to list runs not done yet")
+    parser.add_argument("--studies", type=Path, default=ROOT / "results" / "studies", help="records of studies.yml")
+    parser.add_argument("--studies-config", type=Path, default=ROOT / "configs" / "studies.yml")
+    parser.add_argument("--claims", type=Path, default=ROOT / "configs" / "claims.yml")
+    parser.add_argument("--notes", type=Path, default=ROOT / "configs" / "report_notes.md", help="discussion, appended")
     args = parser.parse_args()
     runs = load(args.results)
     if not runs:
         raise SystemExit(f"no records in {args.results}: run benchmarks/compare.py first")
     config = yaml.safe_load(args.config.read_text())
     planned = {name: len(config["seeds"]) for name in config["runs"]}
-    command = f"python benchmarks/report.py --results {shown(args.results)} --out {shown(args.out)}"
-    print(f"wrote {write_report(runs, args.out, command, planned)}")
+    runs = {name: runs[name] for name in sorted(runs, key=list(config["runs"]).index)} if set(runs) <= set(planned) else runs
+    studies = load(args.studies) if args.studies.is_dir() else {}
+    studies_config = yaml.safe_load(args.studies_config.read_text())
+    if set(studies) <= set(studies_config["runs"]):
+        studies = {name: studies[name] for name in sorted(studies, key=list(studies_config["runs"]).index)}  # config order
+    studies_planned = {name: len(studies_config["seeds"]) for name in studies_config["runs"]}
+    claims = yaml.safe_load(args.claims.read_text())["claims"]
+    notes = args.notes.read_text() if args.notes.exists() else None
+    command = (f"python benchmarks/report.py --results {shown(args.results)} --studies {shown(args.studies)} "
+               f"--out {shown(args.out)}")
+    print(f"wrote {write_report(runs, args.out, command, planned, studies, claims, notes, studies_planned)}")
 
 
 if __name__ == "__main__":

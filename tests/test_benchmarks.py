@@ -11,6 +11,7 @@ import yaml
 from tests.netns import REPO_ROOT
 
 COMPARE, REPORT = REPO_ROOT / "benchmarks" / "compare.py", REPO_ROOT / "benchmarks" / "report.py"
+STUDIES = REPO_ROOT / "benchmarks" / "configs" / "studies.yml"
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
@@ -32,9 +33,33 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
     again = run(str(COMPARE), "--quick", "--out", str(records))
     assert again.returncode == 0, again.stderr
     assert "1 runs to do" in again.stdout and "done sac-zoo seed 0" in again.stdout
-    reported = run(str(REPORT), "--results", str(records), "--out", str(report))
+    studies = tmp_path / "studies"
+    studied = run(str(COMPARE), "--quick", "--jobs", "2", "--config", str(STUDIES), "--out", str(studies))
+    assert studied.returncode == 0, studied.stdout + studied.stderr
+    for path in studies.glob("*.json"):
+        record = json.loads(path.read_text())
+        if record["settings"].get("budget_iterations") and record["algo"] == "zeroth_order":
+            iterations = record["settings"]["budget_iterations"]
+            assert [point["iteration"] for point in record["train_curve"]] == list(range(1, iterations + 1))
+            assert record["env_steps"] == record["train_curve"][-1]["steps"] == record["curve"][-1]["steps"]
+    reported = run(str(REPORT), "--results", str(records), "--studies", str(studies), "--out", str(report))
     assert reported.returncode == 0, reported.stderr
     text = (report / "REPORT.md").read_text()
     assert all(f"| {name} |" in text for name in names)
-    for figure in ("curves_steps.png", "curves_wall.png", "curves_cpu.png", "final_returns.png"):
+    claims = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "claims.yml").read_text())["claims"]
+    assert all(f"| {claim['claim']} |" in text for claim in claims)  # every claim of the seed gets a verdict
+    assert "## Equal CPU seconds" in text and "sigma went below sigma0" in text
+    for figure in ("curves_steps.png", "curves_wall.png", "curves_cpu.png", "final_returns.png", "study_sigma.png",
+                   "study_zo_adaptive.png", "study_final_returns.png"):
         assert (report / figure).stat().st_size > 1_000
+
+
+def test_two_drivers_share_a_results_folder_without_running_a_run_twice(tmp_path):
+    names = ["random", "zeroth_order-seed", "zeroth_order-best", "population_es-seed", "population_es-best"]
+    command = [sys.executable, str(COMPARE), "--quick", "--out", str(tmp_path), "--only", *names]
+    drivers = [subprocess.Popen(command, stdout=subprocess.PIPE, text=True, cwd=REPO_ROOT) for _ in range(2)]
+    outputs = [driver.communicate(timeout=300)[0] for driver in drivers]
+    assert all(driver.returncode == 0 for driver in drivers), outputs
+    done = [line for output in outputs for line in output.splitlines() if line.startswith("done ")]
+    assert sorted(line.split(":")[0] for line in done) == sorted(f"done {name} seed 0" for name in names)
+    assert sorted(path.name for path in tmp_path.glob("*.json")) == sorted(f"{name}__seed0.json" for name in names)

@@ -1,5 +1,8 @@
 # Settings of benchmarks/compare.py (issue 4): every run = one algorithm setting x one seed.
-# Budgets are in env steps (and optionally wall seconds: a run stops at whichever comes first).
+# Budgets are in env steps, and optionally in training wall seconds (budget_seconds) or training CPU seconds
+# (budget_cpu_seconds; process + children, evaluations excluded): a run stops at whichever comes first.
+# The equal-CPU comparison of REPORT.md reads every run's learning curve at the same training CPU seconds; the *-150s
+# runs give ours (which finish 1M steps in about a minute) the 150 CPU seconds that DDPG, SAC and ARS get there.
 # Hyperparameters of DDPG, SAC and ARS are rl-baselines3-zoo's tuned ones for LunarLanderContinuous (copied from
 # DLR-RM/rl-baselines3-zoo hyperparams/{ddpg,sac,ars}.yml; stored copies at commits 1159e28, c94924e, c6c209e,
 # where the entries are named LunarLanderContinuous-v2 for DDPG/SAC; the zoo renamed them to -v3 without changes).
@@ -33,9 +36,21 @@ runs:
     algo: population_es
     budget_steps: 1000000
     hyperparams: {n_perturbations: 10, sigma: 0.1, n_eval_episodes: 3}
-  ddpg-zoo:
+  zeroth_order-best-150s:
+    algo: zeroth_order
+    budget_steps: 100000000
+    budget_cpu_seconds: 150
+    evaluation: {every_steps: 100000}   # 150 s is about 3M steps: evaluating every 10k would take longer than training
+    hyperparams: {sigma: 0.1, learning_rate: 0.01, n_eval_episodes: 3}
+  population_es-best-150s:
+    algo: population_es
+    budget_steps: 100000000
+    budget_cpu_seconds: 150
+    evaluation: {every_steps: 100000}
+    hyperparams: {n_perturbations: 10, sigma: 0.1, n_eval_episodes: 3}
+  ddpg-zoo:                 # the zoo trains 300k steps: about 70 min per seed here (72 steps/s); 60k steps fit this issue
     algo: ddpg
-    budget_steps: 300000
+    budget_steps: 60000
     hyperparams:
       gamma: 0.98
       buffer_size: 200000
@@ -45,9 +60,9 @@ runs:
       train_freq: [1, episode]
       learning_rate: 0.001
       policy_kwargs: {net_arch: [400, 300]}
-  sac-zoo:
+  sac-zoo:                  # the zoo trains 500k steps: about 2.7 h per seed here (51 steps/s); 50k steps fit this issue
     algo: sac
-    budget_steps: 500000
+    budget_steps: 50000       # lin_7.3e-4 decays to 0 over this budget, as the zoo's does over its 500k
     hyperparams:
       batch_size: 256
       learning_rate: lin_7.3e-4
