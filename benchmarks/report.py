@@ -111,12 +111,15 @@ def plot_curves(runs: dict[str, list[dict]], x_key: str, label: str, path: Path)
         if all(len(record["curve"]) < 2 for record in records):
             continue
         end = min(record["curve"][-1][x_key] for record in records)  # the range every seed covers
-        grid = np.linspace(0, end, 100)
+        grid = np.unique(np.concatenate([np.linspace(0, end, 100), np.geomspace(min(1.0, end), end, 100)]))
         mean, low, high = curve_band(records, x_key, grid)
         axis.plot(grid, mean, label=f"{name} ({len(records)} seeds)")
         axis.fill_between(grid, low, high, alpha=0.2)
     axis.axhline(SOLVED, color="grey", linestyle="--", linewidth=1)
-    axis.set_xlabel(label)
+    if x_key != "steps":  # ours train for a minute, DDPG / SAC for many: seconds on a log scale (linear below 10 s)
+        axis.set_xscale("symlog", linthresh=10)
+        axis.set_xlim(left=0)
+    axis.set_xlabel(label + (" (log scale above 10 s)" if x_key != "steps" else ""))
     axis.set_ylabel("evaluation return (10 episodes, deterministic policy)")
     axis.legend(fontsize=7)
     figure.tight_layout()

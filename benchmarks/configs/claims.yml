@@ -1,5 +1,5 @@
 # The seed report's claims (../shared/reference/seed-report.txt, sections 2.2-3) and how benchmarks/report.py tests
-# each on the records of benchmarks/configs/studies.yml (5 seeds, 500 iterations). Metrics, one value per seed:
+# each on the records of benchmarks/configs/studies.yml (5 seeds; 500 iterations, and 1M steps for *-1M). Metrics, per seed:
 #   final_mean         mean of the 100 held-out episodes of the final (unperturbed) policy
 #   final_median       median of those 100 episodes; final_spread: their std
 #   last100_mean       mean of the last 100 iteration rewards (the seed's "average of the last 100 episodes";
@@ -8,6 +8,7 @@
 #   first_success      first iteration whose iteration reward is >= 200 (runs that never get there count as the
 #                      budget + 1, so the comparison is conservative)
 #   solved_share       1 if the final mean is >= 200, else 0; success_share: share of the 100 episodes >= 200
+#   why                the explanation shown with the verdict (written after looking at the records)
 # A comparison claim (better: A, worse: B, metric M) "agrees" when the 95 % bootstrap CI of mean(M of A) - mean(M of B)
 # over seeds lies above 0, "disagrees" when it lies below 0, and is "not shown" otherwise; runs with the same seeds
 # are compared seed by seed (paired: one seed's runs share noise and episode seeds). Two runs that are identical seed
@@ -19,137 +20,163 @@
 claims:
   - figure: Fig. 2
     claim: "128 hidden units learn a policy that leads to success in most cases (above 200); 64 struggles"
+    why: "Neither network learns in 500 iterations (about 70k env steps of one-episode, sigma-0.5 candidates)."
     better: zo-base
     worse: zo-hidden64
     metric: last100_mean
   - figure: Fig. 2
     claim: "128 hidden units: most episodes score above 200 (tested on the 100 held-out episodes)"
+    why: "Almost no held-out episode reaches 200 after 500 iterations; the seed's curve is one run and we cannot reproduce it."
     run: zo-base
     metric: success_share
     relation: ">="
     value: 0.5
   - figure: Fig. 2
     claim: "perturbations of the bigger network give a higher variance of the rewards"
+    why: "No difference we can show with 5 seeds."
     better: zo-base
     worse: zo-hidden64
     metric: last100_std
   - figure: Fig. 3
     claim: "sigma = 1 is never able to learn the right policy"
+    why: "True, but not specific to sigma 1: at 500 iterations sigma 0.5 and 0.1 do not solve either."
     run: zo-sigma1
     metric: solved_share
     relation: "<="
     value: 0.0
   - figure: Fig. 3
     claim: "sigma = 1 learns worse than sigma 0.5"
+    why: "Sigma 0.5 is no better than sigma 1 here (one sigma-0.5 seed diverges far below)."
     better: zo-base
     worse: zo-sigma1
     metric: last100_mean
   - figure: Fig. 3
     claim: "sigma 0.5 finds successful episodes earlier (around episode 200) than sigma 0.1"
+    why: "The reverse tendency: no sigma-0.5 run has an iteration reward of 200 within 500 iterations, some sigma-0.1 runs do."
     better: zo-sigma0.1     # a larger first_success is later: sigma 0.1 should have the larger value
     worse: zo-base
     metric: first_success
   - figure: Fig. 3
     claim: "a smaller sigma gives lower variation in the rewards"
+    why: "The training curves of sigma 0.1 vary as much or more."
     better: zo-base         # the larger spread
     worse: zo-sigma0.1
     metric: last100_std
   - figure: Fig. 4
     claim: "high sigma / low lr and low sigma / high lr both approach optima, the higher sigma reverts more often"
+    why: "Low sigma with high lr is the unstable one here: its curve varies most and its policies end far below the others."
     better: zo-base         # the larger spread
     worse: zo-sigma0.05-lr0.1
     metric: last100_std
   - figure: Fig. 5
     claim: "ZerothOrder with adaptive sigma has a higher last-100 average than constant sigma (272 vs 172)"
+    why: "The rolling mean of R+ and R- never reaches the target 100 in 500 iterations, so sigma never moves: the two runs are the same run."
     better: zo-adaptive
     worse: zo-base
     metric: last100_mean
   - figure: Fig. 5
     claim: "ZerothOrder adaptive sigma: last-100 average 272"
+    why: "No seed comes near; see the line above for why annealing cannot help here."
     run: zo-adaptive
     metric: last100_mean
     relation: in_range
     value: 272
   - figure: Fig. 5
     claim: "ZerothOrder constant sigma: last-100 average 172"
+    why: "No seed comes near: the seed's run is far better than any of our 5 runs of its settings (one run; we cannot tell why)."
     run: zo-base
     metric: last100_mean
     relation: in_range
     value: 172
   - figure: Fig. 6
     claim: "PopulationES with adaptive sigma has a higher last-100 average (225.32) than constant sigma"
+    why: "PopulationES's iteration reward is its best candidate's return, which reaches 100 early, so sigma does shrink (to the floor on most seeds)."
     better: pes-adaptive
     worse: pes-base
     metric: last100_mean
   - figure: Fig. 6
     claim: "PopulationES adaptive sigma: last-100 average 225.32"
+    why: "Above all 5 of our runs, though the best comes close: a lucky single run, not the typical outcome."
     run: pes-adaptive
     metric: last100_mean
     relation: in_range
     value: 225.32
   - figure: Fig. 6
     claim: "adaptive sigma takes more time to reach successful episodes than constant sigma"
+    why: "The two runs of a seed are identical until the rolling mean first reaches 100, so the first success is at the same iteration. As the seed suspected, stochasticity, not annealing."
     better: pes-adaptive    # the later first success
     worse: pes-base
     metric: first_success
   - figure: Sec. 2.3
     claim: "population methods converge to successful policies in fewer iterations than zeroth-order"
+    why: "Agrees, with the seed's caveat: one PopulationES iteration runs 10 episodes against ZerothOrder's 2, and its iteration reward is a best-of-10 (optimistic) against a mean of 2."
     better: zo-base         # the later first success
     worse: pes-base
     metric: first_success
   - figure: Fig. 7
     claim: "ZerothOrder after 500 iterations is better than the random baseline (100 test episodes)"
+    why: "At 500 iterations one seed diverges far below random; at 1M steps ZerothOrder is better (below)."
     better: zo-base
     worse: random
     metric: final_mean
   - figure: Fig. 7
     claim: "PopulationES after 500 iterations is better than the random baseline (100 test episodes)"
+    why: "The kept candidate is the best of 10 noisy single episodes; the centre policy it leaves is often worse than random."
     better: pes-base
     worse: random
     metric: final_mean
   - figure: Fig. 7
     claim: "PopulationES has a better median than ZerothOrder"
+    why: "The medians of both are far below 200 and vary too much across seeds."
     better: pes-base
     worse: zo-base
     metric: final_median
   - figure: Fig. 7
     claim: "PopulationES has a higher standard deviation than ZerothOrder"
+    why: "Agrees: PopulationES's final policies vary much more from episode to episode."
     better: pes-base
     worse: zo-base
     metric: final_spread
   # the same claims at the longer budget (1M env steps), where the annealing has the time to fire
   - figure: Fig. 5, 1M steps
     claim: "ZerothOrder with adaptive sigma has a higher last-100 average than constant sigma (1M steps)"
+    why: "Annealing fired on 2 of 5 seeds only, late in training; on those seeds it helped, the other seeds are identical runs, so the paired CI touches 0."
     better: zo-adaptive-1M
     worse: zo-base-1M
     metric: last100_mean
   - figure: Fig. 5, 1M steps
     claim: "ZerothOrder with adaptive sigma ends with a better policy than constant sigma (1M steps, 100 test episodes)"
+    why: "As above: better where it fired, identical elsewhere; 5 seeds cannot show it."
     better: zo-adaptive-1M
     worse: zo-base-1M
     metric: final_mean
   - figure: Fig. 6, 1M steps
     claim: "PopulationES with adaptive sigma has a higher last-100 average than constant sigma (1M steps)"
+    why: "Agrees: the best-candidate return is higher with a sigma shrunk to the floor."
     better: pes-adaptive-1M
     worse: pes-base-1M
     metric: last100_mean
   - figure: Fig. 6, 1M steps
     claim: "PopulationES with adaptive sigma ends with a better policy than constant sigma (1M steps, 100 test episodes)"
+    why: "The training curve (best of 10 noisy candidates) improves more than the policy itself: the held-out return of the centre policy is not significantly better."
     better: pes-adaptive-1M
     worse: pes-base-1M
     metric: final_mean
   - figure: Fig. 7, 1M steps
     claim: "ZerothOrder is better than the random baseline (1M steps, 100 test episodes)"
+    why: "Agrees at the longer budget."
     better: zo-base-1M
     worse: random
     metric: final_mean
   - figure: Fig. 7, 1M steps
     claim: "PopulationES is better than the random baseline (1M steps, 100 test episodes)"
+    why: "Agrees at the longer budget, narrowly."
     better: pes-base-1M
     worse: random
     metric: final_mean
   - figure: Fig. 7, 1M steps
     claim: "PopulationES has a better median than ZerothOrder (1M steps)"
+    why: "ZerothOrder has the better median at equal env steps: PopulationES keeps the best noisy single-episode candidate even when it is worse than the current policy."
     better: pes-base-1M
     worse: zo-base-1M
     metric: final_median
