@@ -284,23 +284,7 @@ def claim(out: Path, name: str, seed: int) -> int | None:
     except BlockingIOError:
         os.close(descriptor)
         return None
-    holder = os.pread(descriptor, 32, 0).decode().strip()
-    if holder.isdigit() and int(holder) != os.getpid() and process_alive(int(holder)):
-        os.close(descriptor)  # claimed by a driver that writes its pid without locking (before this version)
-        return None
-    os.ftruncate(descriptor, 0)
-    os.pwrite(descriptor, str(os.getpid()).encode(), 0)
     return descriptor
-
-
-def process_alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
 
 
 def launch(args: argparse.Namespace, name: str, seed: int) -> str:
