@@ -143,6 +143,13 @@ def fmt(value: float | None, pattern: str = "{:,.0f}") -> str:
     return "-" if value is None else pattern.format(value)
 
 
+def incomplete_lines(runs: dict[str, list[dict]], planned: dict[str, int], config: str) -> list[str]:
+    """A warning naming the planned runs that have fewer records than seeds (none when all are there)."""
+    missing = [f"{name} ({count - len(runs.get(name, []))} of {count} seeds)" for name, count in planned.items()
+               if len(runs.get(name, [])) < count]
+    return [f"**Incomplete: runs of {config} without records yet:** {', '.join(missing)}.", ""] if missing else []
+
+
 def table_lines(rows: list[dict]) -> list[str]:
     lines = [
         "| run | seeds | env steps | final mean ± std | IQM [95% CI] | success rate | solved | steps / wall s / CPU s "
@@ -224,15 +231,12 @@ def per_seed(records: list[dict], metric: str) -> np.ndarray:
     return np.array(values, dtype=float)
 
 
-def difference_ci(better: list[dict], worse: list[dict], metric: str, seed: int = 0) -> tuple[float, float]:
-    """95 % percentile-bootstrap CI of mean(metric of better) - mean(metric of worse) over seeds. When both have the
-    same seeds the per-seed differences are resampled (runs of one seed share noise and episode seeds), otherwise the
-    seeds of each group independently."""
+def difference_ci(a: np.ndarray, b: np.ndarray, paired: bool, seed: int = 0) -> tuple[float, float]:
+    """95 % percentile-bootstrap CI of mean(a) - mean(b) over seeds: the per-seed differences are resampled when
+    ``paired`` (same seeds, whose runs share noise and episode seeds), otherwise each group's seeds independently."""
     rng = np.random.default_rng(seed)
-    a, b = per_seed(better, metric), per_seed(worse, metric)
-    if [r["seed"] for r in better] == [r["seed"] for r in worse]:
-        differences = a - b
-        samples = [rng.choice(differences, len(differences)).mean() for _ in range(BOOTSTRAP)]
+    if paired:
+        samples = [rng.choice(a - b, len(a)).mean() for _ in range(BOOTSTRAP)]
     else:
         samples = [rng.choice(a, len(a)).mean() - rng.choice(b, len(b)).mean() for _ in range(BOOTSTRAP)]
     low, high = np.percentile(samples, [2.5, 97.5])
@@ -264,7 +268,7 @@ def verdict(claim: dict, runs: dict[str, list[dict]]) -> tuple[str, str]:
     measured = f"{metric}: {claim['better']} {a.mean():.1f} vs {claim['worse']} {b.mean():.1f}"
     if [r.get("train_curve") for r in better] == [r.get("train_curve") for r in worse]:
         return measured + " (the runs are identical, seed by seed)", "not tested"
-    low, high = difference_ci(better, worse, metric)
+    low, high = difference_ci(a, b, paired=[r["seed"] for r in better] == [r["seed"] for r in worse])
     measured += f", difference [{low:.1f}, {high:.1f}]"
     return measured, "agrees" if low > 0 else "disagrees" if high < 0 else "not shown"
 
@@ -332,10 +336,7 @@ def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path,
              "`*-1M` runs); the claims and the rule for each verdict: `benchmarks/configs/claims.yml`. The iteration "
              "reward is the training curve the seed plots; the final return is our protocol (100 held-out episodes of "
              "the unperturbed policy).", ""]
-    missing = [f"{name} ({count - len(studies.get(name, []))} of {count} seeds)" for name, count in planned.items()
-               if len(studies.get(name, [])) < count]
-    if missing:
-        lines += [f"**Incomplete: runs of studies.yml without records yet:** {', '.join(missing)}.", ""]
+    lines += incomplete_lines(studies, planned, "studies.yml")
     lines += table_lines([summary_row(name, records) for name, records in studies.items()])
     lines += ["", "The seed's own measures, from the iteration rewards (mean over seeds, 95 % bootstrap CI):", "",
               "| run | iterations | last-100 iteration reward | its std | first iteration with reward >= 200 (median; "
@@ -384,10 +385,7 @@ def write_report(
         f"Solved = mean return >= {SOLVED:.0f}. Energy assumes {WATTS_PER_CORE:.0f} W per busy core (not measured).",
         "",
     ]
-    missing = [f"{name} ({count - len(runs.get(name, []))} of {count} seeds)" for name, count in (planned or {}).items()
-               if len(runs.get(name, [])) < count]
-    if missing:
-        lines += [f"**Incomplete: runs of the config without records yet:** {', '.join(missing)}.", ""]
+    lines += incomplete_lines(runs, planned or {}, "the config")
     lines += table_lines(rows)
     lines += [
         "",
