@@ -50,6 +50,7 @@ def load_config(path: Path, quick: bool) -> dict:
         for spec in config["runs"].values():
             spec["budget_steps"] = quick_settings["budget_steps"][spec["algo"]]
             spec.pop("evaluation", None)  # the quick evaluation settings apply to every run
+            spec.pop("seeds", None)  # and the quick seeds
             if "budget_iterations" in spec:
                 spec["budget_iterations"] = quick_settings["budget_iterations"]
             if "learning_starts" in spec.get("hyperparams", {}):
@@ -95,6 +96,8 @@ def build_model(spec: dict, env_id: str, seed: int) -> Any:
         from sb3_gradfree import PopulationES, ZerothOrder
 
         algo_class = ZerothOrder if algo == "zeroth_order" else PopulationES
+        if "preset" in spec:  # the package's preset, with the run's hyperparams on top
+            return algo_class.from_preset(spec["preset"], env_id, seed=seed, **hyperparams)
         return algo_class("MlpPolicy", env_id, seed=seed, **hyperparams)
     venv = make_vec_env(env_id, seed)
     if algo in ("ddpg", "sac"):
@@ -270,7 +273,12 @@ def planned_runs(config: dict, only: list[str] | None, seeds: list[int] | None) 
     unknown = sorted(set(names) - set(config["runs"]))
     if unknown:
         raise SystemExit(f"--only: unknown runs {unknown}; accepted: {', '.join(config['runs'])}")
-    return [(name, seed) for name in names for seed in (seeds if seeds is not None else config["seeds"])]
+    # a run may have its own seeds (e.g. ablations on fewer seeds than the main runs); --seeds picks among them
+    planned = []
+    for name in names:
+        own = config["runs"][name].get("seeds", config["seeds"])
+        planned += [(name, seed) for seed in own if seeds is None or seed in seeds]
+    return planned
 
 
 def claim(out: Path, name: str, seed: int) -> int | None:

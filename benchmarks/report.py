@@ -360,6 +360,114 @@ def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path,
     return [*lines, ""]
 
 
+# ------------------------------------------------------------------------------------------------ presets (issue 5)
+#: the issue-5 targets: (solved seeds out of 10, median training wall seconds to the first evaluation >= 200,
+#: median final return); None: no target
+PRESET_TARGETS = {"population_es-preset": (9, 60.0, 250.0), "zeroth_order-preset": (8, None, None)}
+
+
+def per_seed_solve(record: dict) -> str:
+    point = first_solve(record)
+    return "never" if point is None else f"{point['train_wall_s']:.0f} s ({point['steps']:,} steps)"
+
+
+def preset_target_lines(presets: dict[str, list[dict]]) -> list[str]:
+    lines = ["| preset | seeds | solved (final >= 200) | median wall s to first evaluation >= 200 | median final | "
+             "target | met |", "|---|---:|---:|---:|---:|---|---|"]
+    for name, (seeds_target, seconds_target, final_target) in PRESET_TARGETS.items():
+        records = presets.get(name, [])
+        if not records:
+            continue
+        finals = np.array([r["final_mean"] for r in records])
+        # a seed that never reached 200 counts as infinitely slow in the median
+        times = [p["train_wall_s"] if (p := first_solve(r)) else np.inf for r in records]
+        solved, median_time, median_final = int((finals >= SOLVED).sum()), float(np.median(times)), float(np.median(finals))
+        met = solved >= seeds_target * len(records) / 10
+        target = f">= {seeds_target}/10 solved"
+        if seconds_target is not None:
+            target += f", median <= {seconds_target:.0f} s"
+            met = met and median_time <= seconds_target
+        if final_target is not None:
+            target += f", median final >= {final_target:.0f}"
+            met = met and median_final >= final_target
+        lines.append(f"| {name} | {len(records)} | {solved}/{len(records)} | {median_time:.1f} | {median_final:.1f} | "
+                     f"{target} | {'yes' if met else 'no'} |")
+    return lines
+
+
+def preset_seed_lines(presets: dict[str, list[dict]]) -> list[str]:
+    names = [name for name in PRESET_TARGETS if name in presets]
+    by_seed = {name: {r["seed"]: r for r in presets[name]} for name in names}
+    seeds = sorted({seed for table in by_seed.values() for seed in table})
+    header = " | ".join(f"{name}: final mean ± std (100 episodes) | first evaluation >= 200" for name in names)
+    lines = [f"| seed | {header} |", "|---:|" + "---:|---:|" * len(names)]
+    for seed in seeds:
+        cells = []
+        for name in names:
+            record = by_seed[name].get(seed)
+            cells += ["-", "-"] if record is None else [f"{record['final_mean']:.1f} ± {record['final_std']:.1f}",
+                                                        per_seed_solve(record)]
+        lines.append(f"| {seed} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def ablation_change(spec: dict) -> str:
+    changes = [f"{key}={json.dumps(value)}" for key, value in spec.get("hyperparams", {}).items()]
+    if "sigma_annealing" in spec:
+        changes.append(f"SigmaAnnealingCallback({', '.join(f'{k}={v}' for k, v in spec['sigma_annealing'].items())})")
+    return ", ".join(changes)
+
+
+def ablation_lines(presets: dict[str, list[dict]]) -> list[str]:
+    lines = ["| variant | change against the preset | seeds | final per seed | mean | solved | median wall s to "
+             "first >= 200 | difference of the mean vs preset [paired 95% CI] | verdict |",
+             "|---|---|---:|---|---:|---:|---:|---:|---|"]
+    for name, records in presets.items():
+        if name in PRESET_TARGETS:
+            continue
+        records = sorted(records, key=seed_of)
+        baseline_name = f"{records[0]['algo']}-preset-1M"
+        finals = np.array([r["final_mean"] for r in records])
+        times = [p["train_wall_s"] if (p := first_solve(r)) else np.inf for r in records]
+        row = (f"| {name} | {ablation_change(records[0]['settings']) or '(the preset)'} | {len(records)} | "
+               f"{' '.join(f'{f:.0f}' for f in finals)} | {finals.mean():.1f} | {int((finals >= SOLVED).sum())}"
+               f"/{len(records)} | {np.median(times):.0f} |")
+        baseline = {r["seed"]: r["final_mean"] for r in presets.get(baseline_name, [])}
+        if name == baseline_name or not all(r["seed"] in baseline for r in records):
+            lines.append(row + (" (baseline) | |" if name == baseline_name else " baseline seeds missing | not tested |"))
+            continue
+        differences = finals - np.array([baseline[r["seed"]] for r in records])
+        low, high = difference_ci(finals, finals - differences, paired=True)
+        verdict_text = ("the preset is better" if high < 0 else "the variant is better" if low > 0 else "not shown")
+        lines.append(row + f" {differences.mean():+.1f} [{low:+.1f}, {high:+.1f}] | {verdict_text} |")
+    return lines
+
+
+def presets_lines(presets: dict[str, list[dict]], out: Path, planned: dict[str, int]) -> list[str]:
+    main_runs = {name: records for name, records in presets.items() if name in PRESET_TARGETS}
+    lines = ["## Presets: the defaults of PopulationES and ZerothOrder (issue 5)", "",
+             "Made from the records of `python benchmarks/compare.py --jobs 2 --config benchmarks/configs/presets.yml "
+             "--out benchmarks/results/presets`. The presets are `sb3_gradfree/hyperparams/*.yml` (the constructor "
+             "defaults), chosen by `benchmarks/search.py` on seeds 100-102 (benchmarks/results/search/); the seeds "
+             "here (0-9) did not choose them. Each run trains 2M env steps on one core (two runs at a time on the "
+             "2-core machine), evaluating the unperturbed policy on 10 fixed-seed episodes every 25k steps; the final "
+             "policy plays 100 held-out episodes. Time to solve: training wall-clock seconds (evaluations excluded) "
+             "at the first periodic evaluation with mean >= 200.", ""]
+    lines += incomplete_lines(presets, planned, "presets.yml")
+    lines += [*preset_target_lines(main_runs), "", *table_lines([summary_row(n, r) for n, r in main_runs.items()]), ""]
+    if main_runs:
+        plot_curves(main_runs, "train_wall_s", "training wall-clock seconds (one core, evaluations excluded)",
+                    out / "presets_wall.png")
+        lines += ["![preset learning curves against wall-clock seconds](presets_wall.png)", "", "Per seed:", "",
+                  *preset_seed_lines(main_runs), ""]
+    lines += ["### Ablations", "",
+              "Each variant changes one option of the preset (turns it off, or turns on one the preset leaves off) "
+              "and trains 1M env steps on seeds 0-4, against the preset at the same budget (`*-preset-1M`, same "
+              "seeds). The difference is paired by seed (same initial policy and noise seed); the verdict needs the "
+              "95 % CI to exclude 0.", "", *ablation_lines(presets), ""]
+    return lines
+
+
 def write_report(
     runs: dict[str, list[dict]],
     out: Path,
@@ -369,6 +477,8 @@ def write_report(
     claims: list[dict] | None = None,
     notes: str | None = None,
     studies_planned: dict[str, int] | None = None,
+    presets: dict[str, list[dict]] | None = None,
+    presets_planned: dict[str, int] | None = None,
 ) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     plot_curves(runs, "steps", "env steps", out / "curves_steps.png")
@@ -385,6 +495,9 @@ def write_report(
         f"Solved = mean return >= {SOLVED:.0f}. Energy assumes {WATTS_PER_CORE:.0f} W per busy core (not measured).",
         "",
     ]
+    if presets:
+        lines += presets_lines(presets, out, presets_planned or {})
+        lines += ["## Side-by-side comparison (issue 4): the seed's settings, DDPG, SAC, ARS", ""]
     lines += incomplete_lines(runs, planned or {}, "the config")
     lines += table_lines(rows)
     lines += [
@@ -418,6 +531,11 @@ def write_report(
     return report
 
 
+def planned_seeds(config: dict) -> dict[str, int]:
+    """How many seeds each run of a config plans (a run may list its own)."""
+    return {name: len(spec.get("seeds", config["seeds"])) for name, spec in config["runs"].items()}
+
+
 def shown(path: Path) -> str:
     """A path as the reproducing command should show it: relative to the repository when inside it."""
     try:
@@ -433,6 +551,8 @@ def main() -> None:
     parser.add_argument("--config", type=Path, default=ROOT / "configs" / "compare.yml", help="to list runs not done yet")
     parser.add_argument("--studies", type=Path, default=ROOT / "results" / "studies", help="records of studies.yml")
     parser.add_argument("--studies-config", type=Path, default=ROOT / "configs" / "studies.yml")
+    parser.add_argument("--presets", type=Path, default=ROOT / "results" / "presets", help="records of presets.yml")
+    parser.add_argument("--presets-config", type=Path, default=ROOT / "configs" / "presets.yml")
     parser.add_argument("--claims", type=Path, default=ROOT / "configs" / "claims.yml")
     parser.add_argument("--notes", type=Path, default=ROOT / "configs" / "report_notes.md", help="discussion, appended")
     args = parser.parse_args()
@@ -440,18 +560,24 @@ def main() -> None:
     if not runs:
         raise SystemExit(f"no records in {args.results}: run benchmarks/compare.py first")
     config = yaml.safe_load(args.config.read_text())
-    planned = {name: len(config["seeds"]) for name in config["runs"]}
+    planned = planned_seeds(config)
     runs = {name: runs[name] for name in sorted(runs, key=list(config["runs"]).index)} if set(runs) <= set(planned) else runs
     studies = load(args.studies) if args.studies.is_dir() else {}
     studies_config = yaml.safe_load(args.studies_config.read_text())
     if set(studies) <= set(studies_config["runs"]):
         studies = {name: studies[name] for name in sorted(studies, key=list(studies_config["runs"]).index)}  # config order
-    studies_planned = {name: len(studies_config["seeds"]) for name in studies_config["runs"]}
+    studies_planned = planned_seeds(studies_config)
+    presets = load(args.presets) if args.presets.is_dir() else {}
+    presets_config = yaml.safe_load(args.presets_config.read_text())
+    if set(presets) <= set(presets_config["runs"]):
+        presets = {name: presets[name] for name in sorted(presets, key=list(presets_config["runs"]).index)}
     claims = yaml.safe_load(args.claims.read_text())["claims"]
     notes = args.notes.read_text() if args.notes.exists() else None
     command = (f"python benchmarks/report.py --results {shown(args.results)} --studies {shown(args.studies)} "
-               f"--out {shown(args.out)}")
-    print(f"wrote {write_report(runs, args.out, command, planned, studies, claims, notes, studies_planned)}")
+               f"--presets {shown(args.presets)} --out {shown(args.out)}")
+    report = write_report(runs, args.out, command, planned, studies, claims, notes, studies_planned, presets,
+                          planned_seeds(presets_config))
+    print(f"wrote {report}")
 
 
 if __name__ == "__main__":

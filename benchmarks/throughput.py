@@ -109,7 +109,8 @@ def measure_ceiling(n_steps: int, n_processes: int) -> dict:
 def make_model(evaluator: str, evaluator_kwargs: dict):
     from sb3_gradfree import PopulationES
 
-    return PopulationES("MlpPolicy", ENV_ID, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs, **TRAIN_KWARGS)
+    return PopulationES.from_preset("seed-report", ENV_ID, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs,
+                                    **TRAIN_KWARGS)
 
 
 def worker_pids(model) -> list[int]:
@@ -166,7 +167,7 @@ def measure_workload(n_steps: int) -> dict:
 
     log: list = []
     factory = lambda: RecordEpisodes(gym.make(ENV_ID), log)  # noqa: E731 (in-process only: never pickled)
-    model = PopulationES("MlpPolicy", ENV_ID, evaluator_kwargs={"env_factory": factory}, **TRAIN_KWARGS)
+    model = PopulationES.from_preset("seed-report", ENV_ID, evaluator_kwargs={"env_factory": factory}, **TRAIN_KWARGS)
     model.learn(WARMUP_STEPS)
     log.clear()
     model.learn(n_steps, reset_num_timesteps=False)
@@ -211,8 +212,8 @@ def measure_memory(backend: str, n_iterations: int) -> dict:
     from sb3_gradfree import PopulationES
 
     evaluator, kwargs = LEARN_BACKENDS[backend]
-    model = PopulationES("MlpPolicy", ENV_ID, n_perturbations=2, sigma=0.1, seed=SEED, evaluator=evaluator,
-                         evaluator_kwargs=kwargs)
+    model = PopulationES.from_preset("seed-report", ENV_ID, n_perturbations=2, sigma=0.1, seed=SEED, evaluator=evaluator,
+                                     evaluator_kwargs=kwargs)
     samples: list[tuple[int, float]] = []
 
     class SampleMemory(BaseCallback):

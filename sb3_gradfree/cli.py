@@ -1,4 +1,4 @@
-"""Command line: ``sb3-gradfree train ...`` and ``sb3-gradfree evaluate ...`` (also ``python -m sb3_gradfree``)."""
+"""Command line: ``sb3-gradfree train|evaluate|record ...`` (also ``python -m sb3_gradfree``)."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from typing import Any, cast
 
 import gymnasium as gym
+import numpy as np
 from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.monitor import Monitor
@@ -19,6 +20,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
 from sb3_gradfree.common.base import PopulationBasedAlgorithm
 from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
+from sb3_gradfree.hyperparams import load_preset, preset_names
 from sb3_gradfree.population_es import PopulationES
 from sb3_gradfree.zeroth_order import ZerothOrder
 
@@ -59,6 +61,16 @@ def parse_hyperparameters(pairs: Sequence[str], algo: type[PopulationBasedAlgori
     return hyperparameters
 
 
+def preset_name(algo: type[PopulationBasedAlgorithm], preset: str, env_id: str) -> str | None:
+    """The preset to use: ``auto`` is the env's own if one is shipped, ``none`` none (the constructor defaults)."""
+    names = preset_names(algo.preset_algorithm)
+    if preset == "none" or (preset == "auto" and env_id not in names):
+        return None
+    if preset != "auto" and preset not in names:
+        raise SystemExit(f"--preset: unknown preset {preset!r} of {algo.__name__}; accepted: auto, none, {', '.join(names)}")
+    return env_id if preset == "auto" else preset
+
+
 def evaluate(model: PopulationBasedAlgorithm, env_id: str, n_episodes: int, seed: int) -> tuple[float, float]:
     env = Monitor(gym.make(env_id))
     env.reset(seed=seed)
@@ -69,7 +81,12 @@ def evaluate(model: PopulationBasedAlgorithm, env_id: str, n_episodes: int, seed
 
 def train(args: argparse.Namespace) -> None:
     algo = args.algo
+    preset = preset_name(algo, args.preset, args.env)
     hyperparameters = parse_hyperparameters(args.hp, algo)
+    if args.verbose:
+        settings = load_preset(algo.preset_algorithm, preset) if preset else "the constructor defaults"
+        print(f"{algo.__name__} on {args.env}: preset {preset}: {settings}; --hp: {hyperparameters}")
+    make_model = functools.partial(algo.from_preset, preset) if preset else functools.partial(algo, "MlpPolicy")
     evaluator = "vecenv" if args.subproc else args.evaluator
     # The model's own VecEnv (for SB3's API) has one env, or the SubprocVecEnv to step through. The engine builds its
     # envs with gym.make: SB3's make_vec_env uses render_mode="rgb_array", which makes LunarLander steps much dearer.
@@ -84,8 +101,7 @@ def train(args: argparse.Namespace) -> None:
         evaluator_kwargs["address"] = args.ray_address
     try:
         callbacks = [SigmaAnnealingCallback(*args.anneal)] if args.anneal else []
-        model = algo(
-            "MlpPolicy",
+        model = make_model(
             env,
             evaluator=evaluator,
             evaluator_kwargs=evaluator_kwargs,
@@ -120,6 +136,42 @@ def evaluate_command(args: argparse.Namespace) -> None:
     print(f"evaluation over {args.episodes} episodes: mean return {mean:.1f} +/- {std:.1f}")
 
 
+def record_command(args: argparse.Namespace) -> None:
+    """Play the saved model's deterministic policy and write the frames as an animated GIF."""
+    from PIL import Image
+
+    if args.episodes < 1 or args.frame_skip < 1 or not args.scale > 0:
+        raise SystemExit("sb3-gradfree record: --episodes and --frame-skip must be >= 1 and --scale > 0")
+    model = args.algo.load(args.path, device="cpu")
+    env = gym.make(args.env, render_mode="rgb_array")
+    frames: list[Image.Image] = []
+    returns: list[float] = []
+
+    def frame() -> Image.Image:
+        image = Image.fromarray(cast(np.ndarray, env.render()))
+        size = (round(image.width * args.scale), round(image.height * args.scale))
+        return image.resize(size, Image.Resampling.LANCZOS).convert("P", palette=Image.Palette.ADAPTIVE)
+
+    for episode in range(args.episodes):
+        obs, _ = env.reset(seed=args.seed + episode)
+        done, total, step = False, 0.0, 0
+        while not done:
+            if step % args.frame_skip == 0:
+                frames.append(frame())
+            step += 1
+            action, _ = model.predict(obs, deterministic=True)
+            obs, reward, terminated, truncated, _ = env.step(action)
+            total += float(reward)
+            done = terminated or truncated
+        frames.append(frame())
+        returns.append(total)
+    env.close()
+    fps = env.metadata.get("render_fps", 50) / args.frame_skip
+    frames[0].save(args.output, save_all=True, append_images=frames[1:], duration=round(1000 / fps), loop=0, optimize=True)
+    seeds = ", ".join(f"seed {args.seed + i}: {r:.1f}" for i, r in enumerate(returns))
+    print(f"wrote {len(frames)} frames to {args.output}; returns {seeds}")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="sb3-gradfree", description=__doc__)
     commands = parser.add_subparsers(dest="command", required=True)
@@ -136,6 +188,11 @@ def build_parser() -> argparse.ArgumentParser:
     train_parser.add_argument("--n-workers", type=int, default=None, help="worker processes / Ray actors")
     train_parser.add_argument("--ray-address", default=None, help="Ray cluster address (default: RAY_ADDRESS or local)")
     train_parser.add_argument("--subproc", action="store_true", help="step a SubprocVecEnv of --n-envs envs instead")
+    train_parser.add_argument(
+        "--preset",
+        default="auto",
+        help="preset of sb3_gradfree/hyperparams (auto: the env's own if shipped; none: the constructor defaults)",
+    )
     train_parser.add_argument("--hp", nargs="*", default=[], metavar="NAME=VALUE", help="hyperparameters, e.g. sigma=0.1")
     train_parser.add_argument(
         "--anneal", nargs=3, type=annealing_value, metavar=("WINDOW", "DECAY", "TARGET"), help="add SigmaAnnealingCallback"
@@ -155,6 +212,17 @@ def build_parser() -> argparse.ArgumentParser:
     eval_parser.add_argument("--episodes", type=int, default=100)
     eval_parser.add_argument("--seed", type=int, default=EVAL_SEED_OFFSET)
     eval_parser.set_defaults(func=evaluate_command)
+
+    record_parser = commands.add_parser("record", help="play a saved model and write an animated GIF of its episodes")
+    record_parser.add_argument("path", help="saved model (.zip)")
+    record_parser.add_argument("--algo", type=algorithm_class, default=PopulationES, help="population_es or zeroth_order")
+    record_parser.add_argument("--env", default="LunarLanderContinuous-v3")
+    record_parser.add_argument("--output", default="lander.gif", help="path of the GIF")
+    record_parser.add_argument("--episodes", type=int, default=1)
+    record_parser.add_argument("--seed", type=int, default=EVAL_SEED_OFFSET, help="env seed of the first episode")
+    record_parser.add_argument("--frame-skip", type=int, default=2, help="keep every n-th frame (smaller GIF)")
+    record_parser.add_argument("--scale", type=float, default=0.5, help="size of the frames relative to the env's render")
+    record_parser.set_defaults(func=record_command)
     return parser
 
 

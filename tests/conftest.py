@@ -9,8 +9,11 @@ from sb3_gradfree import PopulationES, ZerothOrder
 
 ENV_ID = "LunarLanderContinuous-v3"
 ALGOS = [ZerothOrder, PopulationES]
-#: small, fast settings: 2 candidates for PopulationES keep the tests short
-FAST_KWARGS = {ZerothOrder: dict(sigma=0.1), PopulationES: dict(sigma=0.1, n_perturbations=2)}
+#: small, fast settings on top of the defaults (the LunarLanderContinuous-v3 preset): 2 directions / 2 candidates
+FAST_KWARGS = {
+    ZerothOrder: dict(sigma=0.1, n_directions=2, top_directions=None),
+    PopulationES: dict(sigma=0.1, n_perturbations=2, top_k=1),
+}
 
 
 def make_model(algo, env=ENV_ID, **kwargs):

@@ -114,7 +114,7 @@ def test_engine_returns_and_moments_are_sb3s():
 
 
 def test_episode_seeds_depend_only_on_the_job():
-    model = make_model(PopulationES, seed=1, n_eval_episodes=3)
+    model = make_model(PopulationES, seed=1, n_eval_episodes=3, common_random_numbers=False)
     task = _task(model)
     seeds = task.seeds_of(np.arange(task.n_jobs))
     assert len(set(seeds.tolist())) == task.n_jobs
@@ -288,7 +288,7 @@ ORPHAN_SCRIPT = """
 import sys, time
 from sb3_gradfree import PopulationES
 if __name__ == "__main__":
-    model = PopulationES("MlpPolicy", "LunarLanderContinuous-v3", n_perturbations=2, evaluator="processes",
+    model = PopulationES("MlpPolicy", "LunarLanderContinuous-v3", n_perturbations=2, top_k=1, evaluator="processes",
                          evaluator_kwargs={"n_workers": 2}).learn(1_000)
     print(*model._evaluator.pids, flush=True)
     time.sleep(600)

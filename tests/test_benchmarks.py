@@ -12,6 +12,7 @@ from tests.netns import REPO_ROOT
 
 COMPARE, REPORT = REPO_ROOT / "benchmarks" / "compare.py", REPO_ROOT / "benchmarks" / "report.py"
 STUDIES = REPO_ROOT / "benchmarks" / "configs" / "studies.yml"
+PRESETS = REPO_ROOT / "benchmarks" / "configs" / "presets.yml"
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
@@ -42,15 +43,25 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
             iterations = record["settings"]["budget_iterations"]
             assert [point["iteration"] for point in record["train_curve"]] == list(range(1, iterations + 1))
             assert record["env_steps"] == record["train_curve"][-1]["steps"] == record["curve"][-1]["steps"]
-    reported = run(str(REPORT), "--results", str(records), "--studies", str(studies), "--out", str(report))
+    presets = tmp_path / "presets"
+    preset_runs = run(str(COMPARE), "--quick", "--jobs", "2", "--config", str(PRESETS), "--out", str(presets))
+    assert preset_runs.returncode == 0, preset_runs.stdout + preset_runs.stderr
+    preset_names = yaml.safe_load(PRESETS.read_text())["runs"]
+    assert sorted(path.name for path in presets.glob("*.json")) == sorted(f"{name}__seed0.json" for name in preset_names)
+    reported = run(
+        str(REPORT), "--results", str(records), "--studies", str(studies), "--presets", str(presets), "--out", str(report)
+    )
     assert reported.returncode == 0, reported.stderr
     text = (report / "REPORT.md").read_text()
     assert all(f"| {name} |" in text for name in names)
     claims = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "claims.yml").read_text())["claims"]
     assert all(f"| {claim['claim']} |" in text for claim in claims)  # every claim of the seed gets a verdict
     assert "## Equal CPU seconds" in text and "sigma went below sigma0" in text
+    assert "| population_es-preset | 1 |" in text and "| zeroth_order-preset | 1 |" in text  # the targets table
+    assert all(f"| {name} |" in text for name in preset_names if not name.endswith("-preset"))  # every ablation
+    assert "SigmaAnnealingCallback(window=3, decay=0.95, target=200, reward=center)" in text
     for figure in ("curves_steps.png", "curves_wall.png", "curves_cpu.png", "final_returns.png", "study_sigma.png",
-                   "study_zo_adaptive.png", "study_final_returns.png"):
+                   "study_zo_adaptive.png", "study_final_returns.png", "presets_wall.png"):
         assert (report / figure).stat().st_size > 1_000
 
 

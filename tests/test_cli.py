@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 import pytest
+from PIL import Image
 
 from sb3_gradfree.cli import main
 
@@ -24,6 +25,7 @@ def test_train_then_evaluate(tmp_path):
         "--hp",
         "sigma=0.1",
         "n_perturbations=2",
+        "top_k=1",
         "--output",
         str(path),
         "--eval-episodes",
@@ -40,6 +42,26 @@ def test_train_then_evaluate(tmp_path):
     evaluated = run("evaluate", str(path), "--episodes", "3")
     assert evaluated.returncode == 0, evaluated.stderr
     assert re.search(r"evaluation over 3 episodes: mean return", evaluated.stdout)
+    gif = tmp_path / "lander.gif"
+    recorded = run("record", str(path), "--output", str(gif), "--episodes", "2", "--seed", "5")
+    assert recorded.returncode == 0, recorded.stderr
+    frames = re.search(r"wrote (\d+) frames to .*; returns seed 5: -?\d+\.\d, seed 6: -?\d+\.\d", recorded.stdout)
+    assert frames, recorded.stdout
+    with Image.open(gif) as image:
+        assert 10 < image.n_frames <= int(frames.group(1))  # the GIF optimiser may merge identical frames
+        assert image.size == (300, 200)  # half the env's 600 x 400 render
+
+
+def test_train_uses_the_env_preset_and_accepts_others(capsys):
+    main(["train", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar", "--hp", "n_perturbations=4"])
+    assert "preset LunarLanderContinuous-v3: {'n_perturbations': 16" in capsys.readouterr().out
+    main(["train", "--preset", "seed-report", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar"])
+    assert "preset seed-report: {'n_perturbations': 10, 'sigma': 0.5" in capsys.readouterr().out
+    main(["train", "--env", "Pendulum-v1", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar",
+          "--hp", "top_k=1"])
+    assert "preset None: the constructor defaults" in capsys.readouterr().out
+    with pytest.raises(SystemExit, match="unknown preset 'fast' of PopulationES; accepted: auto, none, seed-report"):
+        main(["train", "--preset", "fast"])
 
 
 def test_train_zeroth_order_in_process(tmp_path, capsys):
@@ -78,7 +100,7 @@ def test_bad_algorithm_name(capsys):
 @pytest.mark.parametrize("flags", [["--evaluator", "processes", "--n-workers", "2"], ["--subproc", "--n-envs", "2"]])
 def test_train_on_other_evaluators(flags):
     trained = run(
-        "train", "--timesteps", "2000", "--hp", "sigma=0.1", "n_perturbations=2", "--eval-episodes", "1",
+        "train", "--timesteps", "2000", "--hp", "sigma=0.1", "n_perturbations=2", "top_k=1", "--eval-episodes", "1",
         "--no-progress-bar", "--verbose", "0", *flags,
     )  # fmt: skip
     assert trained.returncode == 0, trained.stderr

@@ -1,7 +1,8 @@
-"""Learning regression: with a fixed seed and a fixed env-step budget, each algorithm clearly improves its policy.
+"""Learning regression: with a fixed seed and a fixed env-step budget, the shipped presets (the constructor defaults)
+solve LunarLanderContinuous-v3, and the seed's plain algorithms still clearly improve.
 
 Deterministic (fixed seeds for the policy, the noise, the training envs and the evaluation envs), so it cannot flake;
-a change that breaks learning makes it fail.
+a change that breaks solving or learning makes it fail.
 """
 
 from __future__ import annotations
@@ -15,15 +16,21 @@ from stable_baselines3.common.monitor import Monitor
 from sb3_gradfree import PopulationES, ZerothOrder
 from tests.conftest import ENV_ID
 
-#: settings seen to learn on this env (the seed's defaults do not: sigma 0.5 is too large). Measured here with seed 0:
-#: ZerothOrder -124.7 -> 66.0 after 150,052 steps; PopulationES -124.7 -> 44.4 after 162,989 steps.
-LEARNING_RUNS = {
-    ZerothOrder: (dict(sigma=0.1, n_eval_episodes=3), 150_000),
-    PopulationES: (dict(sigma=0.1, n_eval_episodes=3), 160_000),
-}
-MIN_IMPROVEMENT = 75.0
+SOLVED = 200.0
 EVAL_SEED = 2_000_000
 N_EVAL_EPISODES = 20
+
+#: (seed, env-step budget) of each preset's run: benchmark seeds whose periodic evaluations are >= 200 from well
+#: before the budget on (benchmarks/results/presets/); measured here (held-out 20-episode mean):
+#: PopulationES 259.4 after 1,006,632 steps; ZerothOrder 262.6 after 512,453 steps. benchmarks/results/REPORT.md
+#: has the 10-seed picture.
+PRESET_RUNS = {PopulationES: (5, 1_000_000), ZerothOrder: (6, 500_000)}
+
+#: the seed-report presets (every option off) with sigma 0.1 and 3 episodes, settings seen to learn (the seed's
+#: sigma 0.5 is too large). Measured here with seed 0: ZerothOrder -124.7 -> 66.0 after 150,052 steps; PopulationES
+#: -124.7 -> 44.4 after 162,989 steps.
+PLAIN_RUNS = {ZerothOrder: 150_000, PopulationES: 160_000}
+MIN_IMPROVEMENT = 75.0
 
 
 def held_out_return(model) -> float:
@@ -34,12 +41,22 @@ def held_out_return(model) -> float:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("algo", list(LEARNING_RUNS), ids=lambda algo: algo.__name__)
-def test_improves_clearly(algo):
-    kwargs, budget = LEARNING_RUNS[algo]
-    model = algo("MlpPolicy", ENV_ID, seed=0, **kwargs)
-    before = held_out_return(model)
+@pytest.mark.parametrize("algo", list(PRESET_RUNS), ids=lambda algo: algo.__name__)
+def test_preset_solves(algo):
+    seed, budget = PRESET_RUNS[algo]
+    model = algo("MlpPolicy", ENV_ID, seed=seed)
     model.learn(budget)
+    after = held_out_return(model)
+    print(f"{algo.__name__} preset: held-out return {after:.1f} after {model.num_timesteps} steps")
+    assert after >= SOLVED
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("algo", list(PLAIN_RUNS), ids=lambda algo: algo.__name__)
+def test_seed_algorithm_improves_clearly(algo):
+    model = algo.from_preset("seed-report", ENV_ID, seed=0, sigma=0.1, n_eval_episodes=3)
+    before = held_out_return(model)
+    model.learn(PLAIN_RUNS[algo])
     after = held_out_return(model)
     print(f"{algo.__name__}: held-out return {before:.1f} -> {after:.1f} after {model.num_timesteps} steps")
     assert np.isfinite(after)

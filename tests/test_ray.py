@@ -55,5 +55,5 @@ def test_ray_node_failure_changes_nothing(ray_result, reference):
     assert killed["lost_actors"] == 1
     assert len(killed["surviving_actor_nodes"]) == 1
     assert {key: killed[key] for key in reference} == reference
-    n_episodes_per_iteration = 4 * 2 + 1
+    n_episodes_per_iteration = (4 + 1) * 2 + 1  # 4 candidates and the elitist theta, 2 episodes each; the centre
     assert killed["episodes"] == killed["iterations"] * n_episodes_per_iteration

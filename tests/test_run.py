@@ -76,8 +76,7 @@ def test_exact_timestep_accounting_with_several_envs(algo, vec_env_cls):
     env = make_vec_env(ENV_ID, n_envs=3, seed=0, vec_env_cls=vec_env_cls)
     model = make_model(algo, env=env, seed=0, n_eval_episodes=2, stats_window_size=10_000)
     model.learn(3_000)
-    n_candidates = 2 if algo is ZerothOrder else model.n_perturbations
-    assert len(model.ep_info_buffer) == model.iteration * n_candidates * 2
+    assert len(model.ep_info_buffer) == model.iteration * model.n_candidates * 2
     assert model.num_timesteps == sum(episode["l"] for episode in model.ep_info_buffer)
     env.close()
 
@@ -103,8 +102,7 @@ def test_stats_window_size(algo):
 
 def test_center_episodes_are_evaluated_and_counted(algo):
     model = make_model(algo, seed=0, n_center_episodes=2, stats_window_size=10_000).learn(1_000)
-    n_candidates = 2 if algo is ZerothOrder else model.n_perturbations
-    assert len(model.ep_info_buffer) == model.iteration * (n_candidates + 2)
+    assert len(model.ep_info_buffer) == model.iteration * (model.n_candidates * model.n_eval_episodes + 2)
     assert model.num_timesteps == sum(episode["l"] for episode in model.ep_info_buffer)
 
 

@@ -22,28 +22,34 @@ runs:
     budget_steps: 0
   zeroth_order-seed:        # the seed report's Algorithm 1 settings: sigma 0.5, lr 0.01, m 1, hidden 128
     algo: zeroth_order
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000
     hyperparams: {sigma: 0.5, learning_rate: 0.01, n_eval_episodes: 1}
   zeroth_order-best:        # settings seen to learn (issue 2/3 measurements): sigma 0.1, m 3
     algo: zeroth_order
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000
     hyperparams: {sigma: 0.1, learning_rate: 0.01, n_eval_episodes: 3}
   population_es-seed:       # the seed report's Algorithm 2 settings: n 10, sigma 0.5, m 1
     algo: population_es
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000
     hyperparams: {n_perturbations: 10, sigma: 0.5, n_eval_episodes: 1}
   population_es-best:
     algo: population_es
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000
     hyperparams: {n_perturbations: 10, sigma: 0.1, n_eval_episodes: 3}
   zeroth_order-best-150s:
     algo: zeroth_order
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 100000000
     budget_cpu_seconds: 150
     evaluation: {every_steps: 100000}   # 150 s is about 3M steps: evaluating every 10k would take longer than training
     hyperparams: {sigma: 0.1, learning_rate: 0.01, n_eval_episodes: 3}
   population_es-best-150s:
     algo: population_es
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 100000000
     budget_cpu_seconds: 150
     evaluation: {every_steps: 100000}

@@ -27,42 +27,50 @@ runs:
     budget_steps: 0
   zo-base:
     algo: zeroth_order
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 100000000   # a cap only: the budget is the 500 iterations
     budget_iterations: 500
     hyperparams: {sigma: 0.5, learning_rate: 0.01, n_eval_episodes: 1}
   zo-hidden64:
     algo: zeroth_order
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 100000000
     budget_iterations: 500
     hyperparams: {sigma: 0.5, learning_rate: 0.01, n_eval_episodes: 1, policy_kwargs: {net_arch: [64]}}
   zo-sigma0.1:
     algo: zeroth_order
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 100000000
     budget_iterations: 500
     hyperparams: {sigma: 0.1, learning_rate: 0.01, n_eval_episodes: 1}
   zo-sigma1:
     algo: zeroth_order
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 100000000
     budget_iterations: 500
     hyperparams: {sigma: 1.0, learning_rate: 0.01, n_eval_episodes: 1}
   zo-sigma0.05-lr0.1:
     algo: zeroth_order
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 100000000
     budget_iterations: 500
     hyperparams: {sigma: 0.05, learning_rate: 0.1, n_eval_episodes: 1}
   zo-adaptive:
     algo: zeroth_order
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 100000000
     budget_iterations: 500
     hyperparams: {sigma: 0.5, learning_rate: 0.01, n_eval_episodes: 1}
     sigma_annealing: {window: 3, decay: 0.95, target: 100, min_ratio: 0.05}
   pes-base:
     algo: population_es
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 100000000
     budget_iterations: 500
     hyperparams: {n_perturbations: 10, sigma: 0.5, n_eval_episodes: 1}
   pes-adaptive:
     algo: population_es
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 100000000
     budget_iterations: 500
     hyperparams: {n_perturbations: 10, sigma: 0.5, n_eval_episodes: 1}
@@ -71,22 +79,26 @@ runs:
   # annealing has the time to fire; evaluated every 100k steps
   zo-base-1M:
     algo: zeroth_order
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000
     evaluation: {every_steps: 100000}
     hyperparams: {sigma: 0.5, learning_rate: 0.01, n_eval_episodes: 1}
   zo-adaptive-1M:
     algo: zeroth_order
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000
     evaluation: {every_steps: 100000}
     hyperparams: {sigma: 0.5, learning_rate: 0.01, n_eval_episodes: 1}
     sigma_annealing: {window: 3, decay: 0.95, target: 100, min_ratio: 0.05}
   pes-base-1M:
     algo: population_es
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000
     evaluation: {every_steps: 100000}
     hyperparams: {n_perturbations: 10, sigma: 0.5, n_eval_episodes: 1}
   pes-adaptive-1M:
     algo: population_es
+    preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000
     evaluation: {every_steps: 100000}
     hyperparams: {n_perturbations: 10, sigma: 0.5, n_eval_episodes: 1}

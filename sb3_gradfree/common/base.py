@@ -25,11 +25,11 @@ from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
 from stable_baselines3.common.utils import FloatSchedule, check_for_correct_spaces, safe_mean
-from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecEnvWrapper, VecNormalize
+from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecEnvWrapper, VecNormalize, unwrap_vec_normalize
 
 from sb3_gradfree.common.evaluation import IterationTask, JobResults, NonFiniteError, ObsNormalization
 from sb3_gradfree.common.evaluators import BatchedEvaluator, Evaluator, ProcessEvaluator, VecEnvEvaluator
-from sb3_gradfree.common.noise import draw_noise_seed
+from sb3_gradfree.common.noise import draw_noise_seed, iteration_noise
 from sb3_gradfree.common.policies import MlpPolicy, check_spaces
 from sb3_gradfree.common.timeline import lockstep_timeline
 
@@ -48,6 +48,38 @@ def check_positive_float(name: str, value: float | Schedule) -> None:
 def check_positive_int(name: str, value: int, minimum: int = 1) -> None:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
         raise ValueError(f"{name} must be an int >= {minimum}, got {value!r}")
+
+
+def check_bool(name: str, value: bool) -> None:
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {value!r}")
+
+
+def check_choice(name: str, value: str, accepted: tuple[str, ...]) -> None:
+    if value not in accepted:
+        raise ValueError(f"{name} must be one of {', '.join(map(repr, accepted))}, got {value!r}")
+
+
+#: the accepted values of ``fitness_shaping``
+FITNESS_SHAPINGS = ("none", "centered_ranks")
+
+
+def shape_fitness(returns: np.ndarray, shaping: str) -> np.ndarray:
+    """The returns as the update sees them: unchanged (``"none"``) or centred ranks in [-0.5, 0.5] (ties: stable order).
+
+    Centred ranks make the update invariant to any increasing transformation of the returns (OpenAI ES).
+    """
+    if shaping == "none" or len(returns) < 2:
+        return returns
+    ranks = np.empty(len(returns))
+    ranks[np.argsort(returns, kind="stable")] = np.arange(len(returns))
+    return ranks / (len(returns) - 1) - 0.5
+
+
+def check_unit_interval(name: str, value: float) -> None:
+    """Reject a value outside [0, 1) (a fraction that must stay below one)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)) or not 0.0 <= value < 1.0:
+        raise ValueError(f"{name} must be a number in [0, 1), got {value!r}")
 
 
 #: evaluator name -> the ``evaluator_kwargs`` it accepts
@@ -148,6 +180,14 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
     :param n_eval_episodes: episodes per candidate (m); a candidate's return is the mean over them
     :param n_center_episodes: episodes of the unperturbed policy theta per iteration, logged as ``train/center_return``
         (0: none). Their steps count in ``num_timesteps``.
+    :param common_random_numbers: every candidate of an iteration plays the same env seeds (episode i of each candidate
+        starts from the same initial state), so candidates differ by their parameters only: common random numbers, the
+        classic variance reduction for comparing simulated systems (e.g. Kleinman et al., 1999,
+        https://doi.org/10.1287/mnsc.45.4.563); False: each candidate episode has its own seed (the seed report)
+    :param noise_correlation: rho of autocorrelated AR(1) perturbation noise, the seed report's future-work idea:
+        noise_t = rho * noise_(t-1) + sqrt(1 - rho^2) * eps_t (each row keeps unit variance); 0: independent noise
+    :param weight_decay: lambda of decoupled weight decay, theta <- (1 - lambda) * theta after each update (Loshchilov
+        & Hutter, 2019, https://arxiv.org/abs/1711.05101; OpenAI ES uses an L2 penalty, Salimans et al., 2017); 0: none
     :param evaluator: where candidate episodes run (:mod:`sb3_gradfree.common.evaluators`): ``"batched"`` (the lean
         engine in this process: K env copies stepped in lockstep, either built by ``env_factory`` or the K envs of the
         given DummyVecEnv), ``"processes"`` (persistent worker processes), ``"ray"`` (Ray actors), ``"vecenv"`` (any
@@ -158,7 +198,9 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         ``env_factory``, default 8), ``n_workers`` (processes: default the CPUs this process may use; ray:
         default one per cluster CPU), ``address`` (ray: cluster address; default ``RAY_ADDRESS`` or a new local cluster),
         ``start_timeout`` (ray: seconds to wait for the actors to start, default 60)
-    :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``)
+    :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``, ``normalize_obs``, ``clip_obs``).
+        Without ``normalize_obs``, the policy normalises observations itself unless the env is a VecNormalize that
+        already does (``norm_obs=True``)
     :param stats_window_size: episodes averaged for ``rollout/ep_rew_mean`` and ``rollout/ep_len_mean``
     :param tensorboard_log: TensorBoard log directory (None: no TensorBoard)
     :param verbose: 0 silent, 1 training info, 2 debug
@@ -169,6 +211,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
 
     policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": MlpPolicy}
     policy: MlpPolicy
+    #: the name of the algorithm's presets (``sb3_gradfree/hyperparams/<name>.yml``)
+    preset_algorithm: ClassVar[str]
 
     def __init__(
         self,
@@ -178,6 +222,9 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         sigma: float | Schedule,
         n_eval_episodes: int = 1,
         n_center_episodes: int = 0,
+        common_random_numbers: bool = False,
+        noise_correlation: float = 0.0,
+        weight_decay: float = 0.0,
         evaluator: str = "auto",
         evaluator_kwargs: dict[str, Any] | None = None,
         policy_kwargs: dict[str, Any] | None = None,
@@ -193,6 +240,9 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         check_positive_int("n_eval_episodes", n_eval_episodes)
         check_positive_int("n_center_episodes", n_center_episodes, minimum=0)
         check_positive_int("stats_window_size", stats_window_size)
+        check_bool("common_random_numbers", common_random_numbers)
+        check_unit_interval("noise_correlation", noise_correlation)
+        check_unit_interval("weight_decay", weight_decay)
         self.evaluator = evaluator
         self.evaluator_kwargs = dict(evaluator_kwargs or {})
         #: the env id the model was made with (its envs are rebuilt from it); None when it was given an env object
@@ -220,15 +270,39 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         self.sigma = sigma
         self.n_eval_episodes = n_eval_episodes
         self.n_center_episodes = n_center_episodes
+        self.common_random_numbers = bool(common_random_numbers)
+        self.noise_correlation = float(noise_correlation)
+        self.weight_decay = float(weight_decay)
+        #: the last iteration's standard-normal noise (AR(1) state, with noise_correlation > 0), saved with the model
+        self.noise_state: np.ndarray | None = None
         #: multiplies the sigma schedule; changed by SigmaAnnealingCallback, saved with the model
         self.sigma_factor = 1.0
         #: completed iterations (theta updates); also the index of the next iteration's noise
         self.iteration = 0
         #: the reward of the last iteration that feeds annealing and logs (see each algorithm's docstring)
         self.last_iteration_reward = math.nan
+        #: the last iteration's mean return of the unperturbed theta (NaN if the iteration did not evaluate it)
+        self.last_center_return = math.nan
         self.noise_seed = seed if seed is not None else draw_noise_seed()
         if _init_setup_model:
             self._setup_model()
+
+    @classmethod
+    def from_preset(
+        cls: type[SelfPopulationBasedAlgorithm], name: str, env: GymEnv | str, policy: str = "MlpPolicy", **kwargs: Any
+    ) -> SelfPopulationBasedAlgorithm:
+        """A model with the hyperparameters of preset ``name`` (see :mod:`sb3_gradfree.hyperparams`), ``kwargs``
+        overriding them (a given ``policy_kwargs`` updates the preset's). ``name="auto"``: the preset named after
+        ``env`` (an env id), e.g. ``PopulationES.from_preset("seed-report", "LunarLanderContinuous-v3", seed=0)``."""
+        from sb3_gradfree.hyperparams import load_preset
+
+        if name == "auto":
+            if not isinstance(env, str):
+                raise ValueError('from_preset("auto", env) needs env as an env id (str) to pick the preset by')
+            name = env
+        hyperparameters = load_preset(cls.preset_algorithm, name)
+        policy_kwargs = {**hyperparameters.get("policy_kwargs", {}), **(kwargs.pop("policy_kwargs", None) or {})}
+        return cls(policy, env, **{**hyperparameters, **kwargs, "policy_kwargs": policy_kwargs})
 
     # ----------------------------------------------------------------------------------------------- set-up
     def _setup_model(self) -> None:
@@ -236,18 +310,31 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         self.sigma_schedule = FloatSchedule(self.sigma)
         # not self.set_random_seed: on load, that would overwrite the saved noise_seed
         super().set_random_seed(self.seed)
+        if "normalize_obs" not in self.policy_kwargs:
+            normalizer = None if self.env is None else unwrap_vec_normalize(self.env)
+            normalize_obs = not (normalizer is not None and normalizer.norm_obs)
+            self.policy_kwargs = {**self.policy_kwargs, "normalize_obs": normalize_obs}  # not the caller's dict
         self.policy = self.policy_class(  # type: ignore[assignment]
             self.observation_space, self.action_space, **self.policy_kwargs
         )
         self.policy = self.policy.to(self.device)
         self.policy.set_training_mode(False)
+        self._check_single_obs_normalization(self.env)
+
+    def _check_single_obs_normalization(self, env: VecEnv | None) -> None:
+        normalizer = None if env is None else unwrap_vec_normalize(env)
+        if self.policy.normalize_obs and normalizer is not None and normalizer.norm_obs:
+            raise ValueError(
+                "observations would be normalised twice: policy_kwargs normalize_obs=True and a VecNormalize with "
+                "norm_obs=True; keep one (VecNormalize(norm_obs=False) still normalises rewards)"
+            )
 
     def _check_env_fits_evaluator(self, env: VecEnv) -> None:
         if self.evaluator == "batched" and self.env_factory is None and lean_envs(env) is None:
             raise ValueError(
                 'evaluator="batched" steps the envs of a DummyVecEnv (optionally wrapped in VecNormalize), '
                 f"got {type(env).__name__}: pass evaluator_kwargs={{'env_factory': ...}}, or use evaluator=\"vecenv\" "
-                "(or \"auto\") for this VecEnv"
+                '(or "auto") for this VecEnv'
             )
 
     @property
@@ -277,6 +364,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         try:
             if env is not None:
                 self._check_env_fits_evaluator(env)
+                self._check_single_obs_normalization(env)
         except ValueError:
             self.env_id = previous_id
             raise
@@ -422,10 +510,14 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         returns = results.per_candidate(task)
         candidate_returns = returns[: self.n_candidates, : self.n_eval_episodes].mean(axis=1)
         new_theta, self.last_iteration_reward = self._update(theta, task.deltas(), candidate_returns)
+        self.last_center_return = self._center_return(returns, candidate_returns)
+        if self.weight_decay:
+            new_theta = ((1.0 - self.weight_decay) * new_theta).astype(np.float32)
         if not np.isfinite(new_theta).all():
             raise FloatingPointError(f"iteration {self.iteration} produced non-finite parameters; theta was left unchanged")
         # count the iteration first: an interrupt between the two lines then only skips one noise index
         self.iteration += 1
+        self.noise_state = task.noise
         self.policy.load_parameters_vector(new_theta)
         self._record_iteration(sigma, candidate_returns, returns, theta, new_theta)
         callback.update_locals(locals())
@@ -436,6 +528,28 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
     def n_candidates(self) -> int:
         """Perturbed candidates per iteration (without the unperturbed theta of ``n_center_episodes``)."""
         return len(self._candidate_layout()[0])
+
+    def _center_return(self, returns: np.ndarray, candidate_returns: np.ndarray) -> float:
+        """The unperturbed theta's mean return this iteration: its ``n_center_episodes``, else a candidate that is theta."""
+        if self.n_center_episodes:
+            return float(returns[-1, : self.n_center_episodes].mean())
+        center = np.flatnonzero(self._candidate_layout()[0] < 0)
+        return float(candidate_returns[center[0]]) if len(center) else math.nan
+
+    @property
+    def evaluates_center(self) -> bool:
+        """Whether every iteration evaluates the unperturbed theta (``last_center_return`` is then a number)."""
+        return bool(self.n_center_episodes) or bool((self._candidate_layout()[0] < 0).any())
+
+    def _noise(self) -> np.ndarray | None:
+        """This iteration's AR(1) noise from the saved state (None: independent noise, regenerated by every worker)."""
+        if not self.noise_correlation:
+            return None
+        fresh = iteration_noise(self.noise_seed, self.iteration, self.n_perturbations, self.policy.n_params)
+        if self.noise_state is None or self.noise_state.shape != fresh.shape:
+            return fresh
+        rho = self.noise_correlation
+        return (rho * self.noise_state + math.sqrt(1.0 - rho * rho) * fresh).astype(np.float32)
 
     def _iteration_task(self, theta: np.ndarray, sigma: float) -> IterationTask:
         noise_rows, signs = self._candidate_layout()
@@ -453,10 +567,16 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
             signs=signs.astype(np.float32),
             n_episodes=n_episodes,
             obs_normalization=self._obs_normalization(),
+            noise=self._noise(),
+            common_random_numbers=self.common_random_numbers,
         )
 
     def _obs_normalization(self) -> ObsNormalization | None:
-        """VecNormalize's observation normalisation, done by the lean engine (a VecEnv path normalises by itself)."""
+        """The policy's observation normalisation (``normalize_obs``), else VecNormalize's, done by the lean engine (a
+        VecEnv path applies VecNormalize's by itself)."""
+        own = self.policy.obs_normalization(update=True)
+        if own is not None:
+            return own
         normalizer = self.get_vec_normalize_env()
         if normalizer is None or not normalizer.norm_obs or self.uses_vec_env_steps:
             return None
@@ -466,15 +586,19 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         return ObsNormalization(mean, var, normalizer.epsilon, normalizer.clip_obs, normalizer.training)
 
     def _update_obs_statistics(self, task: IterationTask, results: JobResults) -> None:
-        """Merge the observations of the iteration's episodes into VecNormalize's running statistics, in job order."""
-        normalizer = self.get_vec_normalize_env()
-        if task.obs_normalization is None or not task.obs_normalization.update or normalizer is None:
+        """Merge the observations of the iteration's episodes into the running statistics (the policy's own, else
+        VecNormalize's), in job order."""
+        if task.obs_normalization is None or not task.obs_normalization.update:
             return
         assert results.obs_sum is not None and results.obs_sq_sum is not None
-        assert isinstance(normalizer.obs_rms, RunningMeanStd)
-        shape = normalizer.obs_rms.mean.shape
+        normalizer = None if self.policy.normalize_obs else self.get_vec_normalize_env()
         for count, obs_sum, obs_sq_sum in zip(results.lengths, results.obs_sum, results.obs_sq_sum):
             mean, var = obs_sum / count, np.maximum(obs_sq_sum / count - (obs_sum / count) ** 2, 0.0)
+            if normalizer is None:
+                self.policy.update_obs_statistics(int(count), mean, var)
+                continue
+            assert isinstance(normalizer.obs_rms, RunningMeanStd)
+            shape = normalizer.obs_rms.mean.shape
             normalizer.obs_rms.update_from_moments(mean.reshape(shape), var.reshape(shape), int(count))
 
     def _evaluate(self, task: IterationTask) -> JobResults:
@@ -549,8 +673,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         self.logger.record("train/candidate_return_std", float(candidate_returns.std()))
         self.logger.record("train/param_norm", float(np.linalg.norm(new_theta)))
         self.logger.record("train/step_norm", float(np.linalg.norm(new_theta - theta)))
-        if self.n_center_episodes:
-            self.logger.record("train/center_return", float(returns[-1, : self.n_center_episodes].mean()))
+        if self.evaluates_center:
+            self.logger.record("train/center_return", self.last_center_return)
 
     def dump_logs(self) -> None:
         """Write the logs of the last iteration (stdout / TensorBoard / CSV, as the logger is configured)."""

@@ -8,7 +8,7 @@ from collections import deque
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm, check_positive_int
+from sb3_gradfree.common.base import PopulationBasedAlgorithm, check_choice, check_positive_int
 
 
 class SigmaAnnealingCallback(BaseCallback):
@@ -20,6 +20,11 @@ class SigmaAnnealingCallback(BaseCallback):
     stays within [min_ratio * sigma0, max_ratio * sigma0], sigma0 being the model's ``sigma`` (or its schedule's
     value). The seed's reference run: window 3, decay 0.95, target 100, sigma0 0.5, floor sigma0 / 20 = 0.025.
 
+    With ``reward="center"`` the window holds the unperturbed theta's return instead (``model.last_center_return``,
+    ``train/center_return``: the model needs ``n_center_episodes`` > 0, or PopulationES's ``elitism``). The seed keys
+    the annealing to the perturbed candidates' reward, which a lucky perturbation inflates (best of n) and a noisy
+    one deflates (ZerothOrder's mean of R+ and R-); the centre's return measures the policy being trained.
+
     The factor lives on the model (``model.sigma_factor``), so it is saved and restored with it; the window is the
     callback's and starts empty in each ``learn``.
 
@@ -28,6 +33,7 @@ class SigmaAnnealingCallback(BaseCallback):
     :param target: the rolling mean at or above which sigma shrinks
     :param min_ratio: lower bound of sigma / sigma0, > 0
     :param max_ratio: upper bound of sigma / sigma0, >= min_ratio
+    :param reward: ``"iteration"`` (the seed's: ``model.last_iteration_reward``) or ``"center"``
     :param verbose: 1 prints every change of sigma
     """
 
@@ -38,6 +44,7 @@ class SigmaAnnealingCallback(BaseCallback):
         target: float = 100.0,
         min_ratio: float = 0.05,
         max_ratio: float = 1.0,
+        reward: str = "iteration",
         verbose: int = 0,
     ) -> None:
         super().__init__(verbose)
@@ -51,7 +58,8 @@ class SigmaAnnealingCallback(BaseCallback):
                 raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
         if min_ratio > max_ratio:
             raise ValueError(f"the bounds are reversed: min_ratio={min_ratio} must be <= max_ratio={max_ratio}")
-        self.window, self.decay, self.target = window, decay, target
+        check_choice("reward", reward, ("iteration", "center"))
+        self.window, self.decay, self.target, self.reward = window, decay, target, reward
         self.min_ratio, self.max_ratio = min_ratio, max_ratio
         self.rewards: deque[float] = deque(maxlen=window)
 
@@ -59,6 +67,11 @@ class SigmaAnnealingCallback(BaseCallback):
         if not isinstance(self.model, PopulationBasedAlgorithm):
             raise TypeError(
                 f"SigmaAnnealingCallback works with ZerothOrder and PopulationES models, got {type(self.model).__name__}"
+            )
+        if self.reward == "center" and not self.model.evaluates_center:
+            raise ValueError(
+                'SigmaAnnealingCallback(reward="center") needs a model that evaluates the unperturbed theta every '
+                "iteration: n_center_episodes > 0 (or PopulationES elitism=True)"
             )
         self.rewards.clear()
 
@@ -68,7 +81,7 @@ class SigmaAnnealingCallback(BaseCallback):
     def _on_rollout_end(self) -> None:
         model = self.model
         assert isinstance(model, PopulationBasedAlgorithm)
-        self.rewards.append(model.last_iteration_reward)
+        self.rewards.append(model.last_center_return if self.reward == "center" else model.last_iteration_reward)
         rolling_mean = float(np.mean(self.rewards))
         factor = model.sigma_factor * self.decay if rolling_mean >= self.target else model.sigma_factor / self.decay
         factor = float(np.clip(factor, self.min_ratio, self.max_ratio))

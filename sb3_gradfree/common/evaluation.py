@@ -24,7 +24,7 @@ import numpy as np
 from stable_baselines3.common.vec_env import VecEnv
 
 from sb3_gradfree.common.noise import episode_seeds, iteration_noise
-from sb3_gradfree.common.policies import BatchedMlp
+from sb3_gradfree.common.policies import BatchedMlp, ObsNormalization
 
 
 class NonFiniteError(FloatingPointError):
@@ -38,26 +38,12 @@ NON_FINITE_MESSAGE = (
 
 
 @dataclass(frozen=True)
-class ObsNormalization:
-    """VecNormalize's observation normalisation with statistics frozen for one iteration (SB3's formula:
-    ``clip((obs - mean) / sqrt(var + epsilon), -clip_obs, clip_obs)`` as float32)."""
-
-    mean: np.ndarray
-    var: np.ndarray
-    epsilon: float
-    clip_obs: float
-    #: whether the engine must return the moments of the observations it saw (VecNormalize's ``training``)
-    update: bool
-
-    def __call__(self, obs: np.ndarray) -> np.ndarray:
-        return np.clip((obs - self.mean) / np.sqrt(self.var + self.epsilon), -self.clip_obs, self.clip_obs).astype(np.float32)
-
-
-@dataclass(frozen=True)
 class IterationTask:
     """Everything needed to evaluate one iteration's candidates; sent once per iteration to each worker.
 
-    Candidate c is ``theta + signs[c] * sigma * noise[noise_rows[c]]`` (``noise_rows[c] == -1``: theta itself).
+    Candidate c is ``theta + signs[c] * sigma * noise[noise_rows[c]]`` (``noise_rows[c] == -1``: theta itself). The noise
+    is regenerated from ``(noise_seed, iteration)`` unless ``noise`` carries it (autocorrelated noise depends on the
+    iterations before). With ``common_random_numbers`` every candidate plays the same episode seeds.
     """
 
     theta: np.ndarray
@@ -69,6 +55,8 @@ class IterationTask:
     signs: np.ndarray
     n_episodes: np.ndarray
     obs_normalization: ObsNormalization | None = None
+    noise: np.ndarray | None = None
+    common_random_numbers: bool = False
 
     @property
     def n_candidates(self) -> int:
@@ -92,7 +80,10 @@ class IterationTask:
 
     @functools.cached_property
     def _deltas(self) -> np.ndarray:
-        return self.sigma * iteration_noise(self.noise_seed, self.iteration, self.n_perturbations, self.theta.size)
+        noise = self.noise
+        if noise is None:
+            noise = iteration_noise(self.noise_seed, self.iteration, self.n_perturbations, self.theta.size)
+        return (self.sigma * noise).astype(np.float32, copy=False)
 
     def candidate_params(self, candidates: np.ndarray, deltas: np.ndarray | None = None) -> np.ndarray:
         """The parameter vectors of the given candidates, one per row (float32); ``deltas``: :meth:`deltas`, if known."""
@@ -105,7 +96,8 @@ class IterationTask:
         return params
 
     def seeds_of(self, jobs: np.ndarray) -> np.ndarray:
-        return episode_seeds(self.noise_seed, self.iteration, self.job_candidates[jobs], self.job_episodes[jobs])
+        candidates = np.zeros(len(jobs), dtype=np.int64) if self.common_random_numbers else self.job_candidates[jobs]
+        return episode_seeds(self.noise_seed, self.iteration, candidates, self.job_episodes[jobs])
 
 
 @dataclass
@@ -259,7 +251,9 @@ def run_jobs_on_vec_env(venv: VecEnv, forward: BatchedMlp, task: IterationTask) 
     reward normalisation), otherwise the sum of the VecEnv's rewards.
     """
     n_envs, n_jobs = venv.num_envs, task.n_jobs
-    results = JobResults.empty(n_jobs, None)
+    normalization = task.obs_normalization  # the policy's own (a VecNormalize in venv normalises by itself)
+    collect = collected_obs_dim(task) is not None
+    results = JobResults.empty(n_jobs, collected_obs_dim(task))
     params = task.candidate_params(task.job_candidates)
     slot_params = np.zeros((n_envs, task.theta.size), dtype=np.float32)
     layers = forward.bind(slot_params)
@@ -273,7 +267,12 @@ def run_jobs_on_vec_env(venv: VecEnv, forward: BatchedMlp, task: IterationTask) 
         if not np.isfinite(obs).all():
             raise NonFiniteError(NON_FINITE_MESSAGE)
         active = slot_job >= 0
-        new_obs, rewards, dones, infos = venv.step(forward(obs, layers))
+        if collect:
+            assert results.obs_sum is not None and results.obs_sq_sum is not None
+            active_obs = obs[active].reshape(int(active.sum()), -1)
+            np.add.at(results.obs_sum, slot_job[active], active_obs)
+            np.add.at(results.obs_sq_sum, slot_job[active], np.square(active_obs, dtype=np.float64))
+        new_obs, rewards, dones, infos = venv.step(forward(obs if normalization is None else normalization(obs), layers))
         obs = cast(np.ndarray, new_obs)
         if not np.isfinite(rewards).all():
             raise NonFiniteError(NON_FINITE_MESSAGE)

@@ -7,6 +7,7 @@ the actions of K environments at once, each with its own parameter vector.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from itertools import pairwise
 from typing import Any
 
@@ -15,6 +16,7 @@ import torch as th
 from gymnasium import spaces
 from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.preprocessing import is_image_space
+from stable_baselines3.common.running_mean_std import RunningMeanStd
 from torch import nn
 
 #: activation functions supported by both the torch module and the batched numpy forward pass
@@ -35,6 +37,22 @@ def check_spaces(observation_space: spaces.Space, action_space: spaces.Space, al
             )
     elif not isinstance(action_space, spaces.Discrete):
         raise ValueError(f"{algorithm} supports Box and Discrete action spaces, got action_space={action_space}")
+
+
+@dataclass(frozen=True)
+class ObsNormalization:
+    """VecNormalize's observation normalisation with statistics frozen for one iteration (SB3's formula:
+    ``clip((obs - mean) / sqrt(var + epsilon), -clip_obs, clip_obs)`` as float32)."""
+
+    mean: np.ndarray
+    var: np.ndarray
+    epsilon: float
+    clip_obs: float
+    #: whether the engine must return the moments of the observations it saw (VecNormalize's ``training``)
+    update: bool
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        return np.clip((obs - self.mean) / np.sqrt(self.var + self.epsilon), -self.clip_obs, self.clip_obs).astype(np.float32)
 
 
 class BatchedMlp:
@@ -99,6 +117,13 @@ class BatchedMlp:
 class MlpPolicy(BasePolicy):
     """Deterministic MLP policy: ``obs -> [Linear -> activation] * len(net_arch) -> Linear -> tanh``.
 
+    With ``normalize_obs`` the policy first normalises each observation with running statistics that it holds itself,
+    ``clip((obs - mean) / sqrt(var + 1e-8), -clip_obs, clip_obs)`` as in SB3's VecNormalize. The statistics are torch
+    buffers (saved and loaded with the policy); the algorithm updates them from every observation of the candidate
+    episodes during ``learn`` and nowhere else, so ``predict``, ``evaluate_policy`` and a loaded model use them frozen.
+    This is the observation normalisation of ARS V2 (Mania et al., 2018, https://arxiv.org/abs/1803.07055) and of
+    OpenAI ES (Salimans et al., 2017, https://arxiv.org/abs/1703.03864), kept inside the policy as EvoTorch does.
+
     Box actions: the tanh output in [-1, 1] is rescaled onto the action bounds by SB3's ``unscale_action``.
     Discrete actions: the action is the argmax of the outputs (one per action), as in sb3-contrib's ARS.
     With the defaults on LunarLanderContinuous-v3 the network is 8 -> 128 ReLU -> 2 tanh: 1,410 parameters.
@@ -107,8 +132,13 @@ class MlpPolicy(BasePolicy):
     :param action_space: Box (finite bounds) or Discrete action space
     :param net_arch: hidden layer sizes
     :param activation_fn: hidden activation, one of ``nn.ReLU``, ``nn.Tanh``, ``nn.Identity``
+    :param normalize_obs: normalise observations with the policy's own running statistics (see above)
+    :param clip_obs: bound of the normalised observations (with ``normalize_obs``)
     :param normalize_images: SB3's flag (image observations are rejected, so it has no effect)
     """
+
+    #: added to the variance before the square root, as VecNormalize's default epsilon
+    obs_epsilon = 1e-8
 
     def __init__(
         self,
@@ -116,6 +146,8 @@ class MlpPolicy(BasePolicy):
         action_space: spaces.Space,
         net_arch: list[int] | None = None,
         activation_fn: type[nn.Module] = nn.ReLU,
+        normalize_obs: bool = False,
+        clip_obs: float = 10.0,
         normalize_images: bool = True,
     ) -> None:
         check_spaces(observation_space, action_space, "MlpPolicy")
@@ -125,6 +157,10 @@ class MlpPolicy(BasePolicy):
         net_arch = [128] if net_arch is None else list(net_arch)
         if not all(isinstance(size, int) and size > 0 for size in net_arch):
             raise ValueError(f"net_arch must be a list of positive ints (hidden layer sizes), got {net_arch}")
+        if not isinstance(normalize_obs, bool):
+            raise ValueError(f"normalize_obs must be True or False, got {normalize_obs!r}")
+        if isinstance(clip_obs, bool) or not isinstance(clip_obs, (int, float)) or not clip_obs > 0:
+            raise ValueError(f"clip_obs must be a number > 0, got {clip_obs!r}")
         super().__init__(
             observation_space,
             action_space,
@@ -141,14 +177,47 @@ class MlpPolicy(BasePolicy):
             if index < len(net_arch):
                 modules.append(activation_fn())
         self.net = nn.Sequential(*modules)
+        self.normalize_obs, self.clip_obs = normalize_obs, float(clip_obs)
+        obs_dim = self.layer_sizes[0]
+        # VecNormalize's initial statistics (mean 0, var 1, count 1e-4); float64 buffers are not parameters (theta)
+        self.obs_mean: th.Tensor
+        self.obs_var: th.Tensor
+        self.obs_count: th.Tensor
+        self.register_buffer("obs_mean", th.zeros(obs_dim, dtype=th.float64))
+        self.register_buffer("obs_var", th.ones(obs_dim, dtype=th.float64))
+        self.register_buffer("obs_count", th.tensor(1e-4, dtype=th.float64))
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
         data = super()._get_constructor_parameters()
-        data.update(net_arch=self.net_arch, activation_fn=self.activation_fn)
+        data.update(
+            net_arch=self.net_arch, activation_fn=self.activation_fn, normalize_obs=self.normalize_obs, clip_obs=self.clip_obs
+        )
         return data
 
+    def obs_normalization(self, update: bool) -> ObsNormalization | None:
+        """The policy's observation normalisation for the evaluation engine (None without ``normalize_obs``)."""
+        if not self.normalize_obs:
+            return None
+        mean, var = self.obs_mean.cpu().numpy().copy(), self.obs_var.cpu().numpy().copy()
+        return ObsNormalization(mean, var, self.obs_epsilon, self.clip_obs, update)
+
+    def update_obs_statistics(self, count: int, mean: np.ndarray, var: np.ndarray) -> None:
+        """Merge the moments of ``count`` observations into the running statistics (as SB3's RunningMeanStd)."""
+        statistics = RunningMeanStd(shape=mean.shape)
+        statistics.mean, statistics.var = self.obs_mean.cpu().numpy().copy(), self.obs_var.cpu().numpy().copy()
+        statistics.count = float(self.obs_count)
+        statistics.update_from_moments(mean, var, count)
+        with th.no_grad():
+            self.obs_mean.copy_(th.as_tensor(statistics.mean))
+            self.obs_var.copy_(th.as_tensor(statistics.var))
+            self.obs_count.fill_(float(statistics.count))
+
     def forward(self, obs: th.Tensor) -> th.Tensor:
-        out = self.net(obs.float().reshape(len(obs), -1))
+        obs = obs.reshape(len(obs), -1)
+        if self.normalize_obs:  # in float64, then float32: the formula of the engine's ObsNormalization
+            scale = th.sqrt(self.obs_var + self.obs_epsilon)
+            obs = th.clamp((obs.double() - self.obs_mean) / scale, -self.clip_obs, self.clip_obs)
+        out = self.net(obs.float())
         if isinstance(self.action_space, spaces.Discrete):
             return out.argmax(dim=1) + int(self.action_space.start)
         return th.tanh(out)

@@ -8,7 +8,7 @@ import numpy as np
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm, check_positive_int
+from sb3_gradfree.common.base import PopulationBasedAlgorithm, check_bool, check_positive_int
 from sb3_gradfree.common.policies import MlpPolicy
 
 
@@ -20,15 +20,32 @@ class PopulationES(PopulationBasedAlgorithm):
     report: a (1, n) evolution strategy (Beyer & Schwefel, 2002, https://doi.org/10.1023/A:1015059928466) without
     elitism, so theta always moves, even when every candidate is worse than theta.
 
+    Options: ``elitism`` makes theta itself a candidate, re-evaluated every iteration on ``n_eval_episodes`` fresh
+    episodes, and theta stays where it is when no perturbed candidate beats it: the "plus" selection of a (1 + n)
+    evolution strategy, with re-evaluation so that one lucky evaluation cannot hold theta forever (Beyer & Schwefel,
+    2002). ``top_k`` = k > 1 moves theta by the mean of the k best perturbations, the (mu/mu_I, lambda) recombination of
+    the same survey (and the truncation selection of Conti et al.'s and Such et al.'s population methods). With
+    ``common_random_numbers`` all candidates, theta included, play the same episode seeds.
+
     The iteration reward (``train/iteration_reward``, fed to :class:`~sb3_gradfree.SigmaAnnealingCallback`) is the best
-    candidate's mean return max_j R_j. ``train/candidate_return_*`` log the best, mean and std of the R_j.
+    candidate's mean return max_j R_j (theta included with ``elitism``); theta's own return is
+    ``train/center_return``. ``train/candidate_return_*`` log the best, mean and std of the R_j.
+
+    The defaults are the ``LunarLanderContinuous-v3`` preset (:mod:`sb3_gradfree.hyperparams`), found by
+    ``benchmarks/search.py``. The seed report's Algorithm 2 is ``PopulationES.from_preset("seed-report", env)``:
+    n 10, sigma 0.5, one episode, no other option.
 
     :param policy: policy class or alias (``"MlpPolicy"``)
     :param env: env or env id (a VecEnv with K envs evaluates K candidate episodes in lockstep)
     :param n_perturbations: n, candidates per iteration
     :param sigma: standard deviation of the perturbations (float or Schedule)
     :param n_eval_episodes: m, episodes per candidate
+    :param elitism: theta competes with the candidates, re-evaluated each iteration, and stays if none beats it
+    :param top_k: k, the step is the mean of the k best perturbations (1: the best one, the seed report)
     :param n_center_episodes: episodes of the unperturbed theta per iteration, logged as ``train/center_return``
+    :param common_random_numbers: all candidates of an iteration play the same env seeds
+    :param noise_correlation: rho of AR(1)-correlated noise across iterations (0: independent)
+    :param weight_decay: lambda of decoupled weight decay, theta <- (1 - lambda) theta after each update
     :param evaluator: where candidate episodes run: ``"auto"``, ``"batched"``, ``"processes"``, ``"ray"`` or
         ``"vecenv"`` (see :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`); theta is bit-identical on
         ``"batched"`` (any ``n_envs``), ``"processes"`` and ``"ray"``
@@ -42,14 +59,21 @@ class PopulationES(PopulationBasedAlgorithm):
     :param _init_setup_model: whether to build the policy at construction
     """
 
+    preset_algorithm = "population_es"
+
     def __init__(
         self,
         policy: str | type[MlpPolicy],
         env: GymEnv | str,
-        n_perturbations: int = 10,
-        sigma: float | Schedule = 0.5,
-        n_eval_episodes: int = 1,
+        n_perturbations: int = 16,
+        sigma: float | Schedule = 0.05,
+        n_eval_episodes: int = 3,
+        elitism: bool = True,
+        top_k: int = 4,
         n_center_episodes: int = 0,
+        common_random_numbers: bool = True,
+        noise_correlation: float = 0.0,
+        weight_decay: float = 0.0,
         evaluator: str = "auto",
         evaluator_kwargs: dict[str, Any] | None = None,
         policy_kwargs: dict[str, Any] | None = None,
@@ -61,7 +85,11 @@ class PopulationES(PopulationBasedAlgorithm):
         _init_setup_model: bool = True,
     ) -> None:
         check_positive_int("n_perturbations", n_perturbations)
-        self._n_perturbations = n_perturbations
+        check_bool("elitism", elitism)
+        check_positive_int("top_k", top_k)
+        if top_k > n_perturbations:
+            raise ValueError(f"top_k must be <= n_perturbations={n_perturbations}, got {top_k}")
+        self._n_perturbations, self.elitism, self.top_k = n_perturbations, bool(elitism), top_k
         super().__init__(
             policy,
             env,
@@ -69,6 +97,9 @@ class PopulationES(PopulationBasedAlgorithm):
             sigma=sigma,
             n_eval_episodes=n_eval_episodes,
             n_center_episodes=n_center_episodes,
+            common_random_numbers=common_random_numbers,
+            noise_correlation=noise_correlation,
+            weight_decay=weight_decay,
             evaluator=evaluator,
             evaluator_kwargs=evaluator_kwargs,
             policy_kwargs=policy_kwargs,
@@ -85,8 +116,20 @@ class PopulationES(PopulationBasedAlgorithm):
         return self._n_perturbations
 
     def _candidate_layout(self) -> tuple[np.ndarray, np.ndarray]:
-        return np.arange(self.n_perturbations), np.ones(self.n_perturbations)  # theta + delta_j
+        rows, signs = np.arange(self.n_perturbations), np.ones(self.n_perturbations)  # theta + delta_j
+        if self.elitism:  # theta itself, last
+            rows, signs = np.append(rows, -1), np.append(signs, 0.0)
+        return rows, signs
 
     def _update(self, theta: np.ndarray, deltas: np.ndarray, candidate_returns: np.ndarray) -> tuple[np.ndarray, float]:
-        best = int(np.argmax(candidate_returns))
-        return theta + deltas[best], float(candidate_returns[best])
+        perturbed = candidate_returns[: self.n_perturbations]
+        best_reward = float(candidate_returns.max())
+        if self.elitism and candidate_returns[-1] >= perturbed.max():
+            self.logger.record("train/kept_theta", 1.0)
+            return theta.copy(), best_reward
+        if self.elitism:
+            self.logger.record("train/kept_theta", 0.0)
+        # stable sort: ties go to the lower index, as np.argmax does
+        best = np.argsort(-perturbed, kind="stable")[: self.top_k]
+        step = deltas[best[0]] if self.top_k == 1 else deltas[best].mean(axis=0)
+        return theta + step, best_reward

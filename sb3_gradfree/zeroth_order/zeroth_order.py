@@ -8,7 +8,15 @@ import numpy as np
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm, check_positive_float
+from sb3_gradfree.common.base import (
+    FITNESS_SHAPINGS,
+    PopulationBasedAlgorithm,
+    check_bool,
+    check_choice,
+    check_positive_float,
+    check_positive_int,
+    shape_fitness,
+)
 from sb3_gradfree.common.policies import MlpPolicy
 
 
@@ -20,18 +28,35 @@ class ZerothOrder(PopulationBasedAlgorithm):
     theta <- theta + learning_rate * g. This is Algorithm 1 of the seed report; the same two-point estimator is the
     basis of Basic Random Search (Mania et al., 2018, https://arxiv.org/abs/1803.07055).
 
-    The iteration reward (``train/iteration_reward``, fed to :class:`~sb3_gradfree.SigmaAnnealingCallback`) is the
-    mean of R+ and R-. ``train/candidate_return_*`` log R+ and R-.
+    With ``n_directions`` = N > 1 an iteration samples N perturbations and averages their two-point estimates,
+    g = 1/(2N) sum_k (R+_k - R-_k) delta_k: Basic Random Search. The options of Augmented Random Search (ARS, Mania et
+    al., 2018, https://arxiv.org/abs/1803.07055; sb3-contrib's ``ARS``) are each a setting here: ``top_directions`` b
+    keeps the b directions with the largest max(R+_k, R-_k) (ARS V1-t/V2-t), ``normalize_step`` divides g by the
+    standard deviation of the 2b returns used (ARS's sigma_R), and the policy's ``normalize_obs`` is ARS V2's state
+    normalisation. ``fitness_shaping="centered_ranks"`` replaces every return by its centred rank in [-0.5, 0.5] before
+    the estimate (Salimans et al., 2017, https://arxiv.org/abs/1703.03864; Wierstra et al., 2014).
 
-    The defaults are the seed report's reference run (learning_rate 0.01, sigma 0.5, one episode, hidden 128). They
-    do not solve LunarLanderContinuous-v3; sigma 0.1 with 3 episodes per candidate learns (see README).
+    The iteration reward (``train/iteration_reward``, fed to :class:`~sb3_gradfree.SigmaAnnealingCallback`) is the
+    mean of all R+ and R- (the raw returns, before shaping). ``train/candidate_return_*`` log them.
+
+    The defaults are the ``LunarLanderContinuous-v3`` preset (:mod:`sb3_gradfree.hyperparams`), found by
+    ``benchmarks/search.py``. The seed report's Algorithm 1 is ``ZerothOrder.from_preset("seed-report", env)``:
+    learning_rate 0.01, sigma 0.5, one direction, one episode, no other option.
 
     :param policy: policy class or alias (``"MlpPolicy"``)
     :param env: env or env id (a VecEnv with K envs evaluates K candidate episodes in lockstep)
     :param learning_rate: alpha, the step size (float or Schedule of the progress remaining)
     :param sigma: standard deviation of the perturbation (float or Schedule)
     :param n_eval_episodes: m, episodes per candidate
+    :param n_directions: N, antithetic pairs per iteration (1: the seed report's algorithm)
+    :param top_directions: b, how many of the N directions the step uses, those with the best max(R+, R-)
+        (None: all N)
+    :param normalize_step: divide the step by the standard deviation of the returns it uses (ARS)
+    :param fitness_shaping: ``"none"`` (raw returns) or ``"centered_ranks"``
     :param n_center_episodes: episodes of the unperturbed theta per iteration, logged as ``train/center_return``
+    :param common_random_numbers: all candidates of an iteration play the same env seeds
+    :param noise_correlation: rho of AR(1)-correlated noise across iterations (0: independent)
+    :param weight_decay: lambda of decoupled weight decay, theta <- (1 - lambda) theta after each update
     :param evaluator: where candidate episodes run: ``"auto"``, ``"batched"``, ``"processes"``, ``"ray"`` or
         ``"vecenv"`` (see :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`); theta is bit-identical on
         ``"batched"`` (any ``n_envs``), ``"processes"`` and ``"ray"``
@@ -45,14 +70,23 @@ class ZerothOrder(PopulationBasedAlgorithm):
     :param _init_setup_model: whether to build the policy at construction
     """
 
+    preset_algorithm = "zeroth_order"
+
     def __init__(
         self,
         policy: str | type[MlpPolicy],
         env: GymEnv | str,
-        learning_rate: float | Schedule = 0.01,
-        sigma: float | Schedule = 0.5,
-        n_eval_episodes: int = 1,
+        learning_rate: float | Schedule = 1.0,
+        sigma: float | Schedule = 0.05,
+        n_eval_episodes: int = 2,
+        n_directions: int = 8,
+        top_directions: int | None = 4,
+        normalize_step: bool = True,
+        fitness_shaping: str = "none",
         n_center_episodes: int = 0,
+        common_random_numbers: bool = True,
+        noise_correlation: float = 0.0,
+        weight_decay: float = 0.0,
         evaluator: str = "auto",
         evaluator_kwargs: dict[str, Any] | None = None,
         policy_kwargs: dict[str, Any] | None = None,
@@ -63,6 +97,15 @@ class ZerothOrder(PopulationBasedAlgorithm):
         device: th.device | str = "cpu",
         _init_setup_model: bool = True,
     ) -> None:
+        check_positive_int("n_directions", n_directions)
+        if top_directions is not None:
+            check_positive_int("top_directions", top_directions)
+            if top_directions > n_directions:
+                raise ValueError(f"top_directions must be <= n_directions={n_directions} (or None), got {top_directions}")
+        check_bool("normalize_step", normalize_step)
+        check_choice("fitness_shaping", fitness_shaping, FITNESS_SHAPINGS)
+        self.n_directions, self.top_directions = n_directions, top_directions
+        self.normalize_step, self.fitness_shaping = bool(normalize_step), fitness_shaping
         super().__init__(
             policy,
             env,
@@ -70,6 +113,9 @@ class ZerothOrder(PopulationBasedAlgorithm):
             sigma=sigma,
             n_eval_episodes=n_eval_episodes,
             n_center_episodes=n_center_episodes,
+            common_random_numbers=common_random_numbers,
+            noise_correlation=noise_correlation,
+            weight_decay=weight_decay,
             evaluator=evaluator,
             evaluator_kwargs=evaluator_kwargs,
             policy_kwargs=policy_kwargs,
@@ -83,15 +129,24 @@ class ZerothOrder(PopulationBasedAlgorithm):
 
     @property
     def n_perturbations(self) -> int:
-        return 1
+        return self.n_directions
 
     def _candidate_layout(self) -> tuple[np.ndarray, np.ndarray]:
-        return np.array([0, 0]), np.array([1.0, -1.0])  # theta + delta, theta - delta
+        # theta + delta_k, theta - delta_k for each direction k
+        return np.repeat(np.arange(self.n_directions), 2), np.tile([1.0, -1.0], self.n_directions)
 
     def _update(self, theta: np.ndarray, deltas: np.ndarray, candidate_returns: np.ndarray) -> tuple[np.ndarray, float]:
         learning_rate = self.current_learning_rate
         check_positive_float("learning_rate (schedule value at this progress)", learning_rate)
         self.logger.record("train/learning_rate", learning_rate)
-        return_plus, return_minus = candidate_returns
-        gradient = 0.5 * (return_plus - return_minus) * deltas[0]
-        return (theta + learning_rate * gradient).astype(np.float32), float(0.5 * (return_plus + return_minus))
+        returns = shape_fitness(candidate_returns, self.fitness_shaping).reshape(self.n_directions, 2)
+        used = np.arange(self.n_directions)
+        if self.top_directions is not None:
+            # stable sort: ties keep the lower direction index, on every platform
+            used = np.sort(np.argsort(-candidate_returns.reshape(-1, 2).max(axis=1), kind="stable")[: self.top_directions])
+        differences = returns[used, 0] - returns[used, 1]
+        if self.normalize_step:
+            spread = float(returns[used].std())
+            differences = differences / spread if spread > 0 else np.zeros_like(differences)
+        gradient = (0.5 / len(used)) * (differences @ deltas[used].astype(np.float64))
+        return (theta + learning_rate * gradient).astype(np.float32), float(candidate_returns.mean())

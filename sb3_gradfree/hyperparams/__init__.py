@@ -1,0 +1,42 @@
+"""Presets: named hyperparameter sets of each algorithm, shipped as YAML next to this file (as rl-baselines3-zoo's).
+
+``<algorithm>.yml`` maps a preset name to keyword arguments of the algorithm. A preset named after an env id holds the
+settings tuned for that env (by ``benchmarks/search.py``; the file says how they were chosen and measured);
+``seed-report`` is the seed report's exact algorithm. Load one with :func:`load_preset`, or build a model from it
+with ``PopulationES.from_preset(name, env)``; ``sb3-gradfree train`` uses the env's preset when there is one.
+"""
+
+from __future__ import annotations
+
+import copy
+import functools
+from importlib import resources
+from typing import Any
+
+import yaml
+
+__all__ = ["load_preset", "preset_names"]
+
+
+@functools.cache
+def _presets(algorithm: str) -> dict[str, dict[str, Any]]:
+    name = f"{algorithm}.yml"
+    files = resources.files(__package__)
+    if not files.joinpath(name).is_file():
+        shipped = sorted(path.name.removesuffix(".yml") for path in files.iterdir() if path.name.endswith(".yml"))
+        raise ValueError(f"no presets for algorithm {algorithm!r}; presets exist for: {', '.join(shipped)}")
+    presets = yaml.safe_load(files.joinpath(name).read_text())
+    return dict(presets)
+
+
+def preset_names(algorithm: str) -> list[str]:
+    """Names of the presets of ``algorithm`` (``"population_es"`` or ``"zeroth_order"``)."""
+    return list(_presets(algorithm))
+
+
+def load_preset(algorithm: str, name: str) -> dict[str, Any]:
+    """The keyword arguments of preset ``name`` of ``algorithm`` (a fresh copy: change it freely)."""
+    presets = _presets(algorithm)
+    if name not in presets:
+        raise ValueError(f"unknown preset {name!r} of {algorithm}; accepted: {', '.join(presets)}")
+    return copy.deepcopy(presets[name])

@@ -1,0 +1,42 @@
+# Presets of PopulationES (see sb3_gradfree/hyperparams/__init__.py). Every option is spelled out, so that a preset
+# does not change when a constructor default does.
+
+# The seed report's Algorithm 2: the best of 10 perturbations, sigma 0.5, one episode per candidate, hidden 128,
+# no elitism.
+seed-report:
+  n_perturbations: 10
+  sigma: 0.5
+  n_eval_episodes: 1
+  elitism: false
+  top_k: 1
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  policy_kwargs: {net_arch: [128], normalize_obs: false}
+
+# LunarLanderContinuous-v3: the constructor defaults (tests/test_presets.py keeps them equal). Chosen by the preset
+# search (benchmarks/search.py, benchmarks/results/search/), measured on 10 other seeds in benchmarks/results/REPORT.md.
+LunarLanderContinuous-v3:
+  n_perturbations: 16
+  sigma: 0.05
+  n_eval_episodes: 3
+  elitism: true
+  top_k: 4
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  policy_kwargs: {net_arch: [128], normalize_obs: true}
+
+# LunarLander-v3 (discrete actions: the argmax of the outputs): the continuous preset, not tuned for the discrete env.
+# Checked by benchmarks/configs/search-discrete.yml (benchmarks/results/search/discrete/SEARCH.md)
+# on 3 search seeds, 120 s each: 2 of 3 solved (finals 261, 274, 131).
+LunarLander-v3:
+  n_perturbations: 16
+  sigma: 0.05
+  n_eval_episodes: 3
+  elitism: true
+  top_k: 4
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  policy_kwargs: {net_arch: [128], normalize_obs: true}

@@ -1,0 +1,49 @@
+# Presets of ZerothOrder (see sb3_gradfree/hyperparams/__init__.py). Every option is spelled out, so that a preset
+# does not change when a constructor default does.
+
+# The seed report's Algorithm 1 and reference run: one antithetic pair, sigma 0.5, alpha 0.01, one episode per
+# candidate, hidden 128 (its rolling-average annealing is SigmaAnnealingCallback(3, 0.95, 100), a callback).
+seed-report:
+  learning_rate: 0.01
+  sigma: 0.5
+  n_eval_episodes: 1
+  n_directions: 1
+  top_directions: null
+  normalize_step: false
+  fitness_shaping: none
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  policy_kwargs: {net_arch: [128], normalize_obs: false}
+
+# LunarLanderContinuous-v3: the constructor defaults (tests/test_presets.py keeps them equal). Chosen by the preset
+# search (benchmarks/search.py, benchmarks/results/search/), measured on 10 other seeds in benchmarks/results/REPORT.md.
+LunarLanderContinuous-v3:
+  learning_rate: 1.0
+  sigma: 0.05
+  n_eval_episodes: 2
+  n_directions: 8
+  top_directions: 4
+  normalize_step: true
+  fitness_shaping: none
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  policy_kwargs: {net_arch: [128], normalize_obs: true}
+
+# LunarLander-v3 (discrete actions: the argmax of the outputs): the continuous preset, not tuned for the discrete env.
+# Checked by benchmarks/configs/search-discrete.yml (benchmarks/results/search/discrete/SEARCH.md)
+# on 3 search seeds, 120 s each: 0 of 3 solved (finals 188, 171, 187; 2 of 3 had an
+# evaluation >= 200).
+LunarLander-v3:
+  learning_rate: 1.0
+  sigma: 0.05
+  n_eval_episodes: 2
+  n_directions: 8
+  top_directions: 4
+  normalize_step: true
+  fitness_shaping: none
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  policy_kwargs: {net_arch: [128], normalize_obs: true}
