@@ -411,6 +411,12 @@ def preset_seed_lines(presets: dict[str, list[dict]]) -> list[str]:
     return lines
 
 
+def median_seconds(times: list[float]) -> str:
+    """The median of per-seed seconds, where a seed that never got there counts as infinitely slow."""
+    median = float(np.median(times))
+    return f"{median:.0f}" if np.isfinite(median) else "never (on most seeds)"
+
+
 def ablation_change(spec: dict) -> str:
     changes = [f"{key}={json.dumps(value)}" for key, value in spec.get("hyperparams", {}).items()]
     if "sigma_annealing" in spec:
@@ -431,7 +437,7 @@ def ablation_lines(presets: dict[str, list[dict]]) -> list[str]:
         times = [p["train_wall_s"] if (p := first_solve(r)) else np.inf for r in records]
         row = (f"| {name} | {ablation_change(records[0]['settings']) or '(the preset)'} | {len(records)} | "
                f"{' '.join(f'{f:.0f}' for f in finals)} | {finals.mean():.1f} | {int((finals >= SOLVED).sum())}"
-               f"/{len(records)} | {np.median(times):.0f} |")
+               f"/{len(records)} | {median_seconds(times)} |")
         baseline = {r["seed"]: r["final_mean"] for r in presets.get(baseline_name, [])}
         if name == baseline_name or not all(r["seed"] in baseline for r in records):
             lines.append(row + (" (baseline) | |" if name == baseline_name else " baseline seeds missing | not tested |"))
