@@ -19,22 +19,13 @@ from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
-
-SOLVED = 200.0
-
-
-def first_solve(record: dict) -> tuple[float, int] | None:
-    """Training wall seconds and env steps at the first periodic evaluation >= 200 (None: never)."""
-    for point in record["curve"]:
-        if point["mean"] >= SOLVED:
-            return point["train_wall_s"], point["steps"]
-    return None
+from report import SOLVED, first_solve  # the report's definition of solving (benchmarks/report.py)
 
 
 def summarize(records: list[dict]) -> dict:
     finals = [r["final_mean"] for r in records]
     solves = [first_solve(r) for r in records]
-    times = [s[0] for s in solves if s is not None]
+    times = [point["train_wall_s"] for point in solves if point is not None]
     return {
         "seeds": len(records),
         "solved": sum(final >= SOLVED for final in finals),
