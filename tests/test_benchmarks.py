@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 
@@ -30,7 +31,8 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
         assert len(record["final_returns"]) == 3 and record["curve"][0]["steps"] == 0
         assert record["env_steps"] >= record["settings"]["budget_steps"]
         assert record["train_wall_s"] <= record["total_wall_s"] and record["versions"]["stable_baselines3"]
-    (records / "sac-zoo__seed0.json").unlink()  # as if that run had been killed: only it runs again
+    (records / "sac-zoo__seed0.json").unlink()  # as if that run had been killed before it finished: only it runs again
+    shutil.rmtree(records / "checkpoints" / "sac-zoo__seed0")
     again = run(str(COMPARE), "--quick", "--out", str(records))
     assert again.returncode == 0, again.stderr
     assert "1 runs to do" in again.stdout and "done sac-zoo seed 0" in again.stdout

@@ -1,0 +1,183 @@
+"""Mid-run checkpoints of benchmarks/compare.py: a run killed with SIGKILL and started again resumes from its last
+intact checkpoint and ends bit-identical to an uninterrupted run; corrupt or half-written checkpoints are never used."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from tests.netns import REPO_ROOT
+
+COMPARE = REPO_ROOT / "benchmarks" / "compare.py"
+EVALUATION = {
+    "every_steps": 500,
+    "episodes": 2,
+    "final_episodes": 3,
+    "final_seed_offset": 10_000_000,
+    "periodic_seed_offset": 20_000_000,
+}
+SMALL_NET = {"net_arch": [32, 32]}
+RUNS = {
+    "sac": {
+        "algo": "sac",
+        "budget_steps": 1500,
+        "hyperparams": {
+            "learning_starts": 300,
+            "batch_size": 32,
+            "buffer_size": 5000,
+            "learning_rate": "lin_7.3e-4",
+            "ent_coef": "auto",
+            "policy_kwargs": SMALL_NET,
+        },
+    },
+    "ddpg": {
+        "algo": "ddpg",
+        "budget_steps": 1500,
+        "hyperparams": {
+            "learning_starts": 300,
+            "batch_size": 32,
+            "buffer_size": 5000,
+            "action_noise_std": 0.1,
+            "train_freq": [1, "episode"],
+            "gradient_steps": -1,
+            "policy_kwargs": SMALL_NET,
+        },
+    },
+    "ars": {
+        "algo": "ars",
+        "budget_steps": 12000,
+        "normalize_obs": True,
+        "hyperparams": {"n_delta": 2, "n_top": 1, "delta_std": 0.1, "learning_rate": 0.02, "policy_kwargs": {"net_arch": [8]}},
+    },
+    "population_es": {
+        "algo": "population_es",
+        "preset": "seed-report",
+        "budget_steps": 40000,
+        "sigma_annealing": {"window": 3, "decay": 0.9, "target": -150},
+        "hyperparams": {"n_perturbations": 4, "sigma": 0.1},
+    },
+}
+
+
+def write_config(folder: Path, name: str) -> Path:
+    config = {
+        "env": "LunarLanderContinuous-v3",
+        "seeds": [0],
+        "checkpoint_every_seconds": 0,
+        "evaluation": EVALUATION,
+        "runs": {name: RUNS[name]},
+    }
+    path = folder / "config.yml"
+    path.write_text(yaml.safe_dump(config))
+    return path
+
+
+def driver(config: Path, out: Path) -> subprocess.Popen:
+    command = [sys.executable, str(COMPARE), "--config", str(config), "--out", str(out)]
+    return subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=REPO_ROOT, start_new_session=True
+    )  # its own process group: killed with its run
+
+
+def finish(process: subprocess.Popen) -> str:
+    stdout, stderr = process.communicate(timeout=300)
+    assert process.returncode == 0, stdout + stderr
+    return stdout + stderr
+
+
+def kill_after_checkpoint(process: subprocess.Popen, folder: Path, number: int) -> None:
+    """SIGKILL the driver and its run as soon as checkpoint ``number`` exists."""
+    deadline = time.monotonic() + 240
+    while not (folder / f"ckpt-{number}").is_dir():
+        assert process.poll() is None, "the run ended before it could be killed"
+        assert time.monotonic() < deadline, "no checkpoint appeared"
+        time.sleep(0.02)
+    os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
+
+
+def record(out: Path, name: str) -> dict:
+    return json.loads((out / f"{name}__seed0.json").read_text())
+
+
+def learned(record: dict) -> tuple:
+    """Everything a run learned and measured, without its clocks."""
+    return (
+        [(point["steps"], point["returns"]) for point in record["curve"]],
+        record["final_returns"],
+        record["env_steps"],
+        [(point["steps"], point["reward"], point["sigma"]) for point in record["train_curve"]],
+    )
+
+
+@pytest.mark.parametrize("name", list(RUNS))
+def test_killed_run_resumes_bit_identical(tmp_path, name):
+    config = write_config(tmp_path, name)
+    plain, killed = tmp_path / "plain", tmp_path / "killed"
+    undisturbed = driver(config, plain)
+    victim = driver(config, killed)
+    kill_after_checkpoint(victim, killed / "checkpoints" / f"{name}__seed0", 3)
+    assert not (killed / f"{name}__seed0.json").exists()
+    output = finish(driver(config, killed))
+    assert "resumed at" in output
+    finish(undisturbed)
+    resumed, reference = record(killed, name), record(plain, name)
+    assert resumed["resumes"] == 1 and reference["resumes"] == 0
+    assert resumed["env_steps"] >= RUNS[name]["budget_steps"]
+    steps = [point["steps"] for point in resumed["curve"]]
+    assert steps == sorted(set(steps)) and steps[0] == 0  # one continuous curve
+    assert learned(resumed) == learned(reference)
+    assert not list((killed / "checkpoints" / f"{name}__seed0").glob("ckpt-*"))  # the finished run's checkpoints go
+
+
+def test_corrupt_and_half_written_checkpoints_are_skipped(tmp_path):
+    config = write_config(tmp_path, "sac")
+    plain, killed = tmp_path / "plain", tmp_path / "killed"
+    undisturbed = driver(config, plain)
+    victim = driver(config, killed)
+    folder = killed / "checkpoints" / "sac__seed0"
+    kill_after_checkpoint(victim, folder, 4)
+    newest = max(int(path.name[5:]) for path in folder.glob("ckpt-*") if path.name[5:].isdigit())
+    with (folder / f"ckpt-{newest}" / "model.zip").open("r+b") as stream:  # bit rot in the newest
+        stream.seek(100)
+        stream.write(b"garbage")
+    (folder / f"ckpt-{newest + 1}.tmp").mkdir()  # and a half-written one after it
+    (folder / f"ckpt-{newest + 1}.tmp" / "model.zip").write_bytes(b"half")
+    (folder / f"ckpt-{newest + 2}").mkdir()  # and one without a manifest
+    output = finish(driver(config, killed))
+    assert f"ckpt-{newest} skipped: model.zip does not match its checksum" in output
+    assert f"ckpt-{newest + 2} skipped: no readable manifest" in output
+    finish(undisturbed)
+    resumed = record(killed, "sac")
+    assert resumed["resumes"] == 1
+    assert learned(resumed) == learned(record(plain, "sac"))
+
+
+def test_checkpoint_of_other_settings_is_not_resumed(tmp_path):
+    config = write_config(tmp_path, "population_es")
+    out = tmp_path / "out"
+    kill_after_checkpoint(driver(config, out), out / "checkpoints" / "population_es__seed0", 2)
+    changed = yaml.safe_load(config.read_text())
+    changed["runs"]["population_es"]["hyperparams"]["sigma"] = 0.2
+    config.write_text(yaml.safe_dump(changed))
+    output = finish(driver(config, out))
+    assert "skipped: made by other settings" in output and "resumed at" not in output
+    assert record(out, "population_es")["resumes"] == 0
+
+
+def test_finished_record_comes_back_from_the_checkpoint_folder(tmp_path):
+    config = write_config(tmp_path, "population_es")
+    out = tmp_path / "out"
+    finish(driver(config, out))
+    first = record(out, "population_es")
+    (out / "population_es__seed0.json").unlink()  # e.g. a fresh checkout without the record
+    assert "restored population_es seed 0" in finish(driver(config, out))
+    assert record(out, "population_es") == first
