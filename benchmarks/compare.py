@@ -53,7 +53,7 @@ DEFAULT_CONFIG = ROOT / "configs" / "compare.yml"
 DEFAULT_OUT = ROOT / "results" / "compare"
 #: the algorithms that learn from a replay buffer (SB3's off-policy ones)
 OFF_POLICY = ("ddpg", "sac")
-OURS = ("zeroth_order", "population_es")
+OURS = ("zeroth_order", "population_es", "cem", "pgpe", "cmaes")  # sb3_gradfree.ALGORITHMS
 DEFAULT_CHECKPOINT_EVERY_SECONDS = 600
 
 
@@ -142,9 +142,9 @@ def schedule(value: Any) -> Any:
 
 def algorithm_class(algo: str) -> Any:
     if algo in OURS:
-        from sb3_gradfree import PopulationES, ZerothOrder
+        from sb3_gradfree import ALGORITHMS
 
-        return ZerothOrder if algo == "zeroth_order" else PopulationES
+        return ALGORITHMS[algo]
     if algo in OFF_POLICY:
         from stable_baselines3 import DDPG, SAC
 
@@ -220,8 +220,9 @@ class Protocol:
     """The learning curve: evaluations every ``every_steps`` env steps, with the clock of training alone (evaluations
     and checkpoint writing excluded), and the run's checkpoints."""
 
-    def __init__(self, env_id: str, evaluation: dict, seed: int, spec: dict, store: CheckpointStore | None,
-                 checkpoint_every: float) -> None:
+    def __init__(
+        self, env_id: str, evaluation: dict, seed: int, spec: dict, store: CheckpointStore | None, checkpoint_every: float
+    ) -> None:
         self.env = make_env(env_id)
         self.every, self.episodes = evaluation["every_steps"], evaluation["episodes"]
         self.seeds = [evaluation["periodic_seed_offset"] + 1000 * seed + i for i in range(self.episodes)]
@@ -255,8 +256,16 @@ class Protocol:
         returns = evaluate(model, self.env, self.seeds, self.run_seed)
         self.eval_wall += time.perf_counter() - start_wall
         self.eval_cpu += cpu_seconds() - start_cpu
-        self.curve.append({"steps": steps, "train_wall_s": wall, "train_cpu_s": cpu, "mean": float(np.mean(returns)),
-                           "std": float(np.std(returns)), "returns": returns})
+        self.curve.append(
+            {
+                "steps": steps,
+                "train_wall_s": wall,
+                "train_cpu_s": cpu,
+                "mean": float(np.mean(returns)),
+                "std": float(np.std(returns)),
+                "returns": returns,
+            }
+        )
         self.next_eval = (steps // self.every + 1) * self.every
 
     def out_of_time(self) -> bool:
@@ -281,11 +290,26 @@ class Protocol:
     def state(self) -> dict:
         """What a resumed run needs to go on with this curve and these clocks."""
         train_wall, train_cpu = self.train_clock()
-        names = ("curve", "train_curve", "iterations_done", "finished", "next_eval", "eval_wall", "eval_cpu",
-                 "checkpoint_wall", "checkpoint_cpu", "resumed_at_steps", "checkpoints_written", "peak_rss_mb",
-                 "last_checkpoint_wall")
-        return {**{name: copy.deepcopy(getattr(self, name)) for name in names},
-                "train_wall": train_wall, "train_cpu": train_cpu}
+        names = (
+            "curve",
+            "train_curve",
+            "iterations_done",
+            "finished",
+            "next_eval",
+            "eval_wall",
+            "eval_cpu",
+            "checkpoint_wall",
+            "checkpoint_cpu",
+            "resumed_at_steps",
+            "checkpoints_written",
+            "peak_rss_mb",
+            "last_checkpoint_wall",
+        )
+        return {
+            **{name: copy.deepcopy(getattr(self, name)) for name in names},
+            "train_wall": train_wall,
+            "train_cpu": train_cpu,
+        }
 
     def restore(self, state: dict, steps: int) -> None:
         """Go on from a checkpoint's state; the clocks go on from its training, evaluation and checkpoint seconds."""
@@ -302,8 +326,11 @@ def rng_state(model: Any, torch_state: Any = None) -> dict:
     ARS: its present state, as ARS resets the env itself at the start of each candidate)."""
     import torch
 
-    state = {"python": random.getstate(), "numpy": np.random.get_state(),
-             "torch": torch.get_rng_state() if torch_state is None else torch_state}
+    state = {
+        "python": random.getstate(),
+        "numpy": np.random.get_state(),
+        "torch": torch.get_rng_state() if torch_state is None else torch_state,
+    }
     if spec_algo(model) in OURS:  # the engine seeds every episode and perturbation from the model's noise seed
         return state
     env = first_env(model)
@@ -328,8 +355,7 @@ def restore_rng(model: Any, state: dict) -> None:
 
 def spec_algo(model: Any) -> str:
     """The compare.yml ``algo`` of a model."""
-    return {"ZerothOrder": "zeroth_order", "PopulationES": "population_es", "DDPG": "ddpg", "SAC": "sac",
-            "ARS": "ars"}[type(model).__name__]
+    return getattr(model, "algorithm_name", None) or {"DDPG": "ddpg", "SAC": "sac", "ARS": "ars"}[type(model).__name__]
 
 
 def callback_state(callback: Any) -> Any:
@@ -425,8 +451,14 @@ def protocol_callback(protocol: Protocol, budget_iterations: int | None):
         def _on_rollout_end(self) -> None:
             if not hasattr(self.model, "last_iteration_reward"):
                 return
-            protocol.train_curve.append({"iteration": self.model.iteration, "steps": self.model.num_timesteps,
-                                         "reward": self.model.last_iteration_reward, "sigma": self.locals["sigma"]})
+            protocol.train_curve.append(
+                {
+                    "iteration": self.model.iteration,
+                    "steps": self.model.num_timesteps,
+                    "reward": self.model.last_iteration_reward,
+                    "sigma": self.model.last_update.logs.get("sigma"),
+                }
+            )
             protocol.iterations_done = budget_iterations is not None and self.model.iteration >= budget_iterations
             if not protocol.iterations_done:
                 protocol.maybe_checkpoint(self.model, rng_state(self.model))
@@ -443,8 +475,13 @@ def environment() -> dict:
 
 def run_key(config: dict, name: str, seed: int) -> str:
     """What makes a run this run: a checkpoint of other settings is never resumed."""
-    settings = {"spec": config["runs"][name], "evaluation": config["evaluation"], "env": config["env"], "seed": seed,
-                "threads": config.get("threads", 1)}
+    settings = {
+        "spec": config["runs"][name],
+        "evaluation": config["evaluation"],
+        "env": config["env"],
+        "seed": seed,
+        "threads": config.get("threads", 1),
+    }
     return hashlib.sha256(json.dumps(settings, sort_keys=True, default=str).encode()).hexdigest()[:20]
 
 
@@ -493,16 +530,29 @@ def run_one(config: dict, name: str, seed: int, checkpoints: Path | None) -> dic
     final_seeds = [evaluation["final_seed_offset"] + i for i in range(evaluation["final_episodes"])]
     final_returns = evaluate(model, protocol.env, final_seeds, seed)
     return {
-        "name": name, "algo": spec["algo"], "seed": seed, "settings": spec, "evaluation": evaluation, "env": env_id,
-        "env_steps": steps, "train_wall_s": train_wall, "train_cpu_s": train_cpu,
-        "total_wall_s": time.perf_counter() - protocol.start_wall, "total_cpu_s": cpu_seconds() - protocol.start_cpu,
+        "name": name,
+        "algo": spec["algo"],
+        "seed": seed,
+        "settings": spec,
+        "evaluation": evaluation,
+        "env": env_id,
+        "env_steps": steps,
+        "train_wall_s": train_wall,
+        "train_cpu_s": train_cpu,
+        "total_wall_s": time.perf_counter() - protocol.start_wall,
+        "total_cpu_s": cpu_seconds() - protocol.start_cpu,
         "peak_rss_mb": max(protocol.peak_rss_mb, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024),
         # of exited children only (every run here evaluates in-process; the processes/ray backends would need more)
         "peak_rss_children_mb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024,
-        "resumes": len(protocol.resumed_at_steps), "resumed_at_steps": protocol.resumed_at_steps,
-        "checkpoints_written": protocol.checkpoints_written, "checkpoint_wall_s": protocol.checkpoint_wall,
-        "curve": protocol.curve, "train_curve": protocol.train_curve, "final_returns": final_returns,
-        "final_mean": float(np.mean(final_returns)), "final_std": float(np.std(final_returns)),
+        "resumes": len(protocol.resumed_at_steps),
+        "resumed_at_steps": protocol.resumed_at_steps,
+        "checkpoints_written": protocol.checkpoints_written,
+        "checkpoint_wall_s": protocol.checkpoint_wall,
+        "curve": protocol.curve,
+        "train_curve": protocol.train_curve,
+        "final_returns": final_returns,
+        "final_mean": float(np.mean(final_returns)),
+        "final_std": float(np.std(final_returns)),
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         **environment(),
     }
@@ -584,8 +634,19 @@ def launch(args: argparse.Namespace, name: str, seed: int) -> str:
 
 
 def run_child(args: argparse.Namespace, name: str, seed: int, claim_descriptor: int) -> str:
-    command = [sys.executable, __file__, "--config", str(args.config), "--out", str(args.out),
-               "--checkpoints", str(args.checkpoints), "--single", name, str(seed)]
+    command = [
+        sys.executable,
+        __file__,
+        "--config",
+        str(args.config),
+        "--out",
+        str(args.out),
+        "--checkpoints",
+        str(args.checkpoints),
+        "--single",
+        name,
+        str(seed),
+    ]
     if args.quick:
         command.append("--quick")
     completed = subprocess.run(command, capture_output=True, text=True, check=False, pass_fds=(claim_descriptor,))
@@ -593,8 +654,10 @@ def run_child(args: argparse.Namespace, name: str, seed: int, claim_descriptor: 
         return f"FAILED {name} seed {seed}:\n{completed.stderr[-3000:]}"
     record = json.loads(record_path(args.out, name, seed).read_text())
     notes = "".join(f"\n  {line.removeprefix(NOTE)}" for line in completed.stderr.splitlines() if line.startswith(NOTE))
-    return f"done {name} seed {seed}: final {record['final_mean']:.1f} +/- {record['final_std']:.1f}, " \
-           f"{record['env_steps']} steps, {record['train_wall_s']:.0f} s{notes}"
+    return (
+        f"done {name} seed {seed}: final {record['final_mean']:.1f} +/- {record['final_std']:.1f}, "
+        f"{record['env_steps']} steps, {record['train_wall_s']:.0f} s{notes}"
+    )
 
 
 def main() -> None:
@@ -605,8 +668,11 @@ def main() -> None:
     parser.add_argument("--seeds", nargs="*", type=int, help="seeds (default: the config's)")
     parser.add_argument("--jobs", type=int, default=1, help="runs in parallel processes")
     parser.add_argument("--quick", action="store_true", help="tiny budgets (the config's quick section)")
-    parser.add_argument("--checkpoints", type=Path, help="mid-run checkpoints (default: OUT/checkpoints); keep them "
-                        "outside a checkout that may be replaced")
+    parser.add_argument(
+        "--checkpoints",
+        type=Path,
+        help="mid-run checkpoints (default: OUT/checkpoints); keep them outside a checkout that may be replaced",
+    )
     parser.add_argument("--single", nargs=2, metavar=("NAME", "SEED"), help=argparse.SUPPRESS)
     args = parser.parse_args()
     args.checkpoints = args.checkpoints or args.out / "checkpoints"
@@ -615,8 +681,11 @@ def main() -> None:
         name, seed = args.single[0], int(args.single[1])
         finish(args.out, args.checkpoints, name, seed, run_one(config, name, seed, args.checkpoints))
         return
-    todo = [(name, seed) for name, seed in planned_runs(config, args.only, args.seeds)
-            if not record_path(args.out, name, seed).exists()]
+    todo = [
+        (name, seed)
+        for name, seed in planned_runs(config, args.only, args.seeds)
+        if not record_path(args.out, name, seed).exists()
+    ]
     print(f"{len(todo)} runs to do (finished ones in {args.out} are skipped)", flush=True)
     failed = False
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:

@@ -100,8 +100,10 @@ def curve_band(records: list[dict], x_key: str, grid: np.ndarray) -> tuple[np.nd
         curves.append(np.where(grid <= xs[-1], ys[index], np.nan))
     table = np.array(curves)
     mean = np.nanmean(table, axis=0)
-    bands = [bootstrap_ci(column[~np.isnan(column)], np.mean) if (~np.isnan(column)).sum() > 1 else (np.nan, np.nan)
-             for column in table.T]
+    bands = [
+        bootstrap_ci(column[~np.isnan(column)], np.mean) if (~np.isnan(column)).sum() > 1 else (np.nan, np.nan)
+        for column in table.T
+    ]
     return mean, np.array([band[0] for band in bands]), np.array([band[1] for band in bands])
 
 
@@ -145,8 +147,11 @@ def fmt(value: float | None, pattern: str = "{:,.0f}") -> str:
 
 def incomplete_lines(runs: dict[str, list[dict]], planned: dict[str, int], config: str) -> list[str]:
     """A warning naming the planned runs that have fewer records than seeds (none when all are there)."""
-    missing = [f"{name} ({count - len(runs.get(name, []))} of {count} seeds)" for name, count in planned.items()
-               if len(runs.get(name, [])) < count]
+    missing = [
+        f"{name} ({count - len(runs.get(name, []))} of {count} seeds)"
+        for name, count in planned.items()
+        if len(runs.get(name, [])) < count
+    ]
     return [f"**Incomplete: runs of {config} without records yet:** {', '.join(missing)}.", ""] if missing else []
 
 
@@ -193,11 +198,15 @@ def equal_cpu_lines(runs: dict[str, list[dict]]) -> list[str]:
                 continue
             before = [bracket[0] for bracket in brackets if bracket is not None]
             after = [bracket[1] for bracket in brackets if bracket is not None and bracket[1] is not None]
-            cell = (f"{np.mean([p['mean'] for p in before]):.1f} ({np.median([p['steps'] for p in before]):,.0f}, "
-                    f"{np.median([p['train_cpu_s'] for p in before]):.0f} s)")
+            cell = (
+                f"{np.mean([p['mean'] for p in before]):.1f} ({np.median([p['steps'] for p in before]):,.0f}, "
+                f"{np.median([p['train_cpu_s'] for p in before]):.0f} s)"
+            )
             if len(after) == len(before):
-                cell += (f" → {np.mean([p['mean'] for p in after]):.1f} ({np.median([p['steps'] for p in after]):,.0f}, "
-                         f"{np.median([p['train_cpu_s'] for p in after]):.0f} s)")
+                cell += (
+                    f" → {np.mean([p['mean'] for p in after]):.1f} ({np.median([p['steps'] for p in after]):,.0f}, "
+                    f"{np.median([p['train_cpu_s'] for p in after]):.0f} s)"
+                )
             cells.append(cell)
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return lines
@@ -322,8 +331,10 @@ def sigma_lines(runs: dict[str, list[dict]]) -> list[str]:
         sigma0 = records[0]["settings"]["hyperparams"]["sigma"]
         smallest = [min(p["sigma"] for p in r["train_curve"]) for r in records if r.get("train_curve")]
         fired = sum(value < sigma0 for value in smallest)
-        lines.append(f"- {name}: sigma went below sigma0 = {sigma0} in {fired} of {len(smallest)} seeds "
-                     f"(smallest sigma per seed: {', '.join(f'{v:.3f}' for v in smallest)})")
+        lines.append(
+            f"- {name}: sigma went below sigma0 = {sigma0} in {fired} of {len(smallest)} seeds "
+            f"(smallest sigma per seed: {', '.join(f'{v:.3f}' for v in smallest)})"
+        )
     return lines
 
 
@@ -331,28 +342,43 @@ def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path,
     for file_name, (title, names) in STUDY_FIGURES.items():
         plot_training_curves(studies, title, names, out / file_name)
     plot_finals(studies, out / "study_final_returns.png")
-    lines = ["## The seed's studies", "",
-             "Settings: `benchmarks/configs/studies.yml` (the seed's settings; 500 iterations, and 1M env steps for the "
-             "`*-1M` runs); the claims and the rule for each verdict: `benchmarks/configs/claims.yml`. The iteration "
-             "reward is the training curve the seed plots; the final return is our protocol (100 held-out episodes of "
-             "the unperturbed policy).", ""]
+    lines = [
+        "## The seed's studies",
+        "",
+        "Settings: `benchmarks/configs/studies.yml` (the seed's settings; 500 iterations, and 1M env steps for the "
+        "`*-1M` runs); the claims and the rule for each verdict: `benchmarks/configs/claims.yml`. The iteration "
+        "reward is the training curve the seed plots; the final return is our protocol (100 held-out episodes of "
+        "the unperturbed policy).",
+        "",
+    ]
     lines += incomplete_lines(studies, planned, "studies.yml")
     lines += table_lines([summary_row(name, records) for name, records in studies.items()])
-    lines += ["", "The seed's own measures, from the iteration rewards (mean over seeds, 95 % bootstrap CI):", "",
-              "| run | iterations | last-100 iteration reward | its std | first iteration with reward >= 200 (median; "
-              "never = iterations + 1) |", "|---|---:|---:|---:|---:|"]
+    lines += [
+        "",
+        "The seed's own measures, from the iteration rewards (mean over seeds, 95 % bootstrap CI):",
+        "",
+        "| run | iterations | last-100 iteration reward | its std | first iteration with reward >= 200 (median; "
+        "never = iterations + 1) |",
+        "|---|---:|---:|---:|---:|",
+    ]
     for name, records in studies.items():
         if not all(record.get("train_curve") for record in records):
             continue
         means, spreads = per_seed(records, "last100_mean"), per_seed(records, "last100_std")
         low, high = bootstrap_ci(means, np.mean)
         iterations = int(np.median([len(record["train_curve"]) for record in records]))
-        lines.append(f"| {name} | {iterations:,} | {means.mean():.1f} [{low:.1f}, {high:.1f}] | {spreads.mean():.1f} "
-                     f"| {np.median(per_seed(records, 'first_success')):.0f} |")
+        lines.append(
+            f"| {name} | {iterations:,} | {means.mean():.1f} [{low:.1f}, {high:.1f}] | {spreads.mean():.1f} "
+            f"| {np.median(per_seed(records, 'first_success')):.0f} |"
+        )
     lines += ["", *(f"![{title}]({name})" for name, (title, _) in STUDY_FIGURES.items())]
     lines += ["![Fig. 7: final returns of every study run](study_final_returns.png)", "", "Sigma annealing:", ""]
-    lines += [*sigma_lines(studies), "", "| figure | seed's claim | what we measured (mean over seeds, 95 % CI) | verdict |",
-              "|---|---|---|---|"]
+    lines += [
+        *sigma_lines(studies),
+        "",
+        "| figure | seed's claim | what we measured (mean over seeds, 95 % CI) | verdict |",
+        "|---|---|---|---|",
+    ]
     for claim in claims:
         measured, result = verdict(claim, studies)
         why = f" {claim['why']}" if claim.get("why") else ""
@@ -360,8 +386,8 @@ def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path,
     return [*lines, ""]
 
 
-# ------------------------------------------------------------------------------------------------ presets (issue 5)
-#: the issue-5 targets: (solved seeds out of 10, median training wall seconds to the first evaluation >= 200,
+# ------------------------------------------------------------------------------------------------ presets
+#: the presets' targets: (solved seeds out of 10, median training wall seconds to the first evaluation >= 200,
 #: median final return); None: no target
 PRESET_TARGETS = {"population_es-preset": (9, 60.0, 250.0), "zeroth_order-preset": (8, None, None)}
 
@@ -372,8 +398,10 @@ def per_seed_solve(record: dict) -> str:
 
 
 def preset_target_lines(presets: dict[str, list[dict]]) -> list[str]:
-    lines = ["| preset | seeds | solved (final >= 200) | median wall s to first evaluation >= 200 | median final | "
-             "target | met |", "|---|---:|---:|---:|---:|---|---|"]
+    lines = [
+        "| preset | seeds | solved (final >= 200) | median wall s to first evaluation >= 200 | median final | target | met |",
+        "|---|---:|---:|---:|---:|---|---|",
+    ]
     for name, (seeds_target, seconds_target, final_target) in PRESET_TARGETS.items():
         records = presets.get(name, [])
         if not records:
@@ -390,8 +418,10 @@ def preset_target_lines(presets: dict[str, list[dict]]) -> list[str]:
         if final_target is not None:
             target += f", median final >= {final_target:.0f}"
             met = met and median_final >= final_target
-        lines.append(f"| {name} | {len(records)} | {solved}/{len(records)} | {median_time:.1f} | {median_final:.1f} | "
-                     f"{target} | {'yes' if met else 'no'} |")
+        lines.append(
+            f"| {name} | {len(records)} | {solved}/{len(records)} | {median_time:.1f} | {median_final:.1f} | "
+            f"{target} | {'yes' if met else 'no'} |"
+        )
     return lines
 
 
@@ -405,8 +435,11 @@ def preset_seed_lines(presets: dict[str, list[dict]]) -> list[str]:
         cells = []
         for name in names:
             record = by_seed[name].get(seed)
-            cells += ["-", "-"] if record is None else [f"{record['final_mean']:.1f} ± {record['final_std']:.1f}",
-                                                        per_seed_solve(record)]
+            cells += (
+                ["-", "-"]
+                if record is None
+                else [f"{record['final_mean']:.1f} ± {record['final_std']:.1f}", per_seed_solve(record)]
+            )
         lines.append(f"| {seed} | " + " | ".join(cells) + " |")
     return lines
 
@@ -425,9 +458,11 @@ def ablation_change(spec: dict) -> str:
 
 
 def ablation_lines(presets: dict[str, list[dict]]) -> list[str]:
-    lines = ["| variant | change against the preset | seeds | final per seed | mean | solved | median wall s to "
-             "first >= 200 | difference of the mean vs preset [paired 95% CI] | verdict |",
-             "|---|---|---:|---|---:|---:|---:|---:|---|"]
+    lines = [
+        "| variant | change against the preset | seeds | final per seed | mean | solved | median wall s to "
+        "first >= 200 | difference of the mean vs preset [paired 95% CI] | verdict |",
+        "|---|---|---:|---|---:|---:|---:|---:|---|",
+    ]
     for name, records in presets.items():
         if name in PRESET_TARGETS:
             continue
@@ -435,42 +470,61 @@ def ablation_lines(presets: dict[str, list[dict]]) -> list[str]:
         baseline_name = f"{records[0]['algo']}-preset-1M"
         finals = np.array([r["final_mean"] for r in records])
         times = [p["train_wall_s"] if (p := first_solve(r)) else np.inf for r in records]
-        row = (f"| {name} | {ablation_change(records[0]['settings']) or '(the preset)'} | {len(records)} | "
-               f"{' '.join(f'{f:.0f}' for f in finals)} | {finals.mean():.1f} | {int((finals >= SOLVED).sum())}"
-               f"/{len(records)} | {median_seconds(times)} |")
+        row = (
+            f"| {name} | {ablation_change(records[0]['settings']) or '(the preset)'} | {len(records)} | "
+            f"{' '.join(f'{f:.0f}' for f in finals)} | {finals.mean():.1f} | {int((finals >= SOLVED).sum())}"
+            f"/{len(records)} | {median_seconds(times)} |"
+        )
         baseline = {r["seed"]: r["final_mean"] for r in presets.get(baseline_name, [])}
         if name == baseline_name or not all(r["seed"] in baseline for r in records):
             lines.append(row + (" (baseline) | |" if name == baseline_name else " baseline seeds missing | not tested |"))
             continue
         differences = finals - np.array([baseline[r["seed"]] for r in records])
         low, high = difference_ci(finals, finals - differences, paired=True)
-        verdict_text = ("the preset is better" if high < 0 else "the variant is better" if low > 0 else "not shown")
+        verdict_text = "the preset is better" if high < 0 else "the variant is better" if low > 0 else "not shown"
         lines.append(row + f" {differences.mean():+.1f} [{low:+.1f}, {high:+.1f}] | {verdict_text} |")
     return lines
 
 
 def presets_lines(presets: dict[str, list[dict]], out: Path, planned: dict[str, int]) -> list[str]:
     main_runs = {name: records for name, records in presets.items() if name in PRESET_TARGETS}
-    lines = ["## Presets: the defaults of PopulationES and ZerothOrder (issue 5)", "",
-             "Made from the records of `python benchmarks/compare.py --jobs 2 --config benchmarks/configs/presets.yml "
-             "--out benchmarks/results/presets`. The presets are `sb3_gradfree/hyperparams/*.yml` (the constructor "
-             "defaults), chosen by `benchmarks/search.py` on seeds 100-102 (benchmarks/results/search/); the seeds "
-             "here (0-9) did not choose them. Each run trains 2M env steps on one core (two runs at a time on the "
-             "2-core machine), evaluating the unperturbed policy on 10 fixed-seed episodes every 25k steps; the final "
-             "policy plays 100 held-out episodes. Time to solve: training wall-clock seconds (evaluations excluded) "
-             "at the first periodic evaluation with mean >= 200.", ""]
+    lines = [
+        "## Presets: the defaults of PopulationES and ZerothOrder",
+        "",
+        "Made from the records of `python benchmarks/compare.py --jobs 2 --config benchmarks/configs/presets.yml "
+        "--out benchmarks/results/presets`. The presets are `sb3_gradfree/hyperparams/*.yml` (the constructor "
+        "defaults), chosen by `benchmarks/search.py` on seeds 100-102 (benchmarks/results/search/); the seeds "
+        "here (0-9) did not choose them. Each run trains 2M env steps on one core (two runs at a time on the "
+        "2-core machine), evaluating the unperturbed policy on 10 fixed-seed episodes every 25k steps; the final "
+        "policy plays 100 held-out episodes. Time to solve: training wall-clock seconds (evaluations excluded) "
+        "at the first periodic evaluation with mean >= 200.",
+        "",
+    ]
     lines += incomplete_lines(presets, planned, "presets.yml")
     lines += [*preset_target_lines(main_runs), "", *table_lines([summary_row(n, r) for n, r in main_runs.items()]), ""]
     if main_runs:
-        plot_curves(main_runs, "train_wall_s", "training wall-clock seconds (one core, evaluations excluded)",
-                    out / "presets_wall.png")
-        lines += ["![preset learning curves against wall-clock seconds](presets_wall.png)", "", "Per seed:", "",
-                  *preset_seed_lines(main_runs), ""]
-    lines += ["### Ablations", "",
-              "Each variant changes one option of the preset (turns it off, or turns on one the preset leaves off) "
-              "and trains 1M env steps on seeds 0-4, against the preset at the same budget (`*-preset-1M`, same "
-              "seeds). The difference is paired by seed (same initial policy and noise seed); the verdict needs the "
-              "95 % CI to exclude 0.", "", *ablation_lines(presets), ""]
+        plot_curves(
+            main_runs, "train_wall_s", "training wall-clock seconds (one core, evaluations excluded)", out / "presets_wall.png"
+        )
+        lines += [
+            "![preset learning curves against wall-clock seconds](presets_wall.png)",
+            "",
+            "Per seed:",
+            "",
+            *preset_seed_lines(main_runs),
+            "",
+        ]
+    lines += [
+        "### Ablations",
+        "",
+        "Each variant changes one option of the preset (turns it off, or turns on one the preset leaves off) "
+        "and trains 1M env steps on seeds 0-4, against the preset at the same budget (`*-preset-1M`, same "
+        "seeds). The difference is paired by seed (same initial policy and noise seed); the verdict needs the "
+        "95 % CI to exclude 0.",
+        "",
+        *ablation_lines(presets),
+        "",
+    ]
     return lines
 
 
@@ -503,7 +557,7 @@ def write_report(
     ]
     if presets:
         lines += presets_lines(presets, out, presets_planned or {})
-        lines += ["## Side-by-side comparison (issue 4): the seed's settings, DDPG, SAC, ARS", ""]
+        lines += ["## Side-by-side comparison (before the presets): the seed report's settings, DDPG, SAC, ARS", ""]
     lines += incomplete_lines(runs, planned or {}, "the config")
     lines += table_lines(rows)
     lines += [
@@ -519,13 +573,18 @@ def write_report(
     for name, records in runs.items():
         listing = ", ".join(f"seed {r['seed']}: {r['final_mean']:.1f}" for r in sorted(records, key=lambda r: r["seed"]))
         lines.append(f"- {name}: {listing}")
-    lines += ["", "## Equal CPU seconds", "",
-              "Every run's learning curve read at the same training CPU seconds T (evaluations excluded): the mean over "
-              "seeds of its last periodic evaluation (10 episodes) at or before T, with the env steps and CPU seconds "
-              "of that evaluation (medians over seeds), then the same for the first evaluation after T. The protocol "
-              "evaluates every 10k env steps (100k for the `*-150s` runs), which is seconds of training for ours and "
-              "ARS but about 2 min for DDPG and SAC: the pair brackets what they had at T. A run that trained for less "
-              "than T says so.", ""]
+    lines += [
+        "",
+        "## Equal CPU seconds",
+        "",
+        "Every run's learning curve read at the same training CPU seconds T (evaluations excluded): the mean over "
+        "seeds of its last periodic evaluation (10 episodes) at or before T, with the env steps and CPU seconds "
+        "of that evaluation (medians over seeds), then the same for the first evaluation after T. The protocol "
+        "evaluates every 10k env steps (100k for the `*-150s` runs), which is seconds of training for ours and "
+        "ARS but about 2 min for DDPG and SAC: the pair brackets what they had at T. A run that trained for less "
+        "than T says so.",
+        "",
+    ]
     lines += [*equal_cpu_lines(runs), ""]
     if studies:
         lines += studies_lines(studies, claims or [], out, studies_planned or {})
@@ -579,10 +638,13 @@ def main() -> None:
         presets = {name: presets[name] for name in sorted(presets, key=list(presets_config["runs"]).index)}
     claims = yaml.safe_load(args.claims.read_text())["claims"]
     notes = args.notes.read_text() if args.notes.exists() else None
-    command = (f"python benchmarks/report.py --results {shown(args.results)} --studies {shown(args.studies)} "
-               f"--presets {shown(args.presets)} --out {shown(args.out)}")
-    report = write_report(runs, args.out, command, planned, studies, claims, notes, studies_planned, presets,
-                          planned_seeds(presets_config))
+    command = (
+        f"python benchmarks/report.py --results {shown(args.results)} --studies {shown(args.studies)} "
+        f"--presets {shown(args.presets)} --out {shown(args.out)}"
+    )
+    report = write_report(
+        runs, args.out, command, planned, studies, claims, notes, studies_planned, presets, planned_seeds(presets_config)
+    )
     print(f"wrote {report}")
 
 

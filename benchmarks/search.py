@@ -45,19 +45,30 @@ def rank(folder: Path) -> list[tuple[str, dict]]:
         record = json.loads(path.read_text())
         groups[record["name"]].append(record)
     rows = [(name, summarize(records)) for name, records in groups.items()]
-    return sorted(rows, key=lambda row: (-row[1]["solved"] / row[1]["seeds"], -row[1]["median_final"],
-                                         row[1]["median_solve_s"] if row[1]["median_solve_s"] is not None else 1e9))
+    return sorted(
+        rows,
+        key=lambda row: (
+            -row[1]["solved"] / row[1]["seeds"],
+            -row[1]["median_final"],
+            row[1]["median_solve_s"] if row[1]["median_solve_s"] is not None else 1e9,
+        ),
+    )
 
 
 def table(rows: list[tuple[str, dict]]) -> str:
-    lines = ["| rank | candidate | solved | median final | min final | finals | first eval >= 200: seeds, median s | "
-             "median steps | settings |", "|---:|---|---:|---:|---:|---|---|---:|---|"]
+    lines = [
+        "| rank | candidate | solved | median final | min final | finals | first eval >= 200: seeds, median s | "
+        "median steps | settings |",
+        "|---:|---|---:|---:|---:|---|---|---:|---|",
+    ]
     for index, (name, row) in enumerate(rows, start=1):
         solve = f"{row['reached']}/{row['seeds']}, " + (f"{row['median_solve_s']:.0f} s" if row["median_solve_s"] else "-")
         finals = " ".join(f"{final:.0f}" for final in row["finals"])
         settings = {key: row["settings"][key] for key in ("preset", "budget_seconds", "hyperparams") if key in row["settings"]}
-        lines.append(f"| {index} | {name} | {row['solved']}/{row['seeds']} | {row['median_final']:.1f} | "
-                     f"{row['min_final']:.1f} | {finals} | {solve} | {row['median_steps']:.0f} | `{json.dumps(settings)}` |")
+        lines.append(
+            f"| {index} | {name} | {row['solved']}/{row['seeds']} | {row['median_final']:.1f} | "
+            f"{row['min_final']:.1f} | {finals} | {solve} | {row['median_steps']:.0f} | `{json.dumps(settings)}` |"
+        )
     return "\n".join(lines)
 
 

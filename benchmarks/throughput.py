@@ -13,7 +13,7 @@ Measurements (all on gymnasium's ``gym.make("LunarLanderContinuous-v3")``, rende
 - ``ceiling-1`` / ``ceiling-2``: the env stepped with a constant action (engines off), no policy; 1 and 2 processes.
 - ``workload-1``: the same env replaying the exact episodes (seeds and actions) of our training run, no policy:
   the simulator's own cost for the training workload (a firing engine makes a step dearer than the ceiling's).
-- ``batched-1`` / ``batched-8``: ``learn`` with the in-process lean engine, 1 or 8 env copies in lockstep.
+- ``batched-1`` / ``batched-8``: ``learn`` with the in-process engine loop, 1 or 8 env copies in lockstep.
 - ``processes-1`` / ``processes-2``: ``learn`` with 1 or 2 persistent worker processes (8 env copies each).
 - ``ray-2``: ``learn`` with 2 Ray actors on a local Ray cluster.
 - each ``learn`` measurement also ``+eval``: with an SB3 ``EvalCallback`` (every 25k steps, 5 episodes).
@@ -109,8 +109,9 @@ def measure_ceiling(n_steps: int, n_processes: int) -> dict:
 def make_model(evaluator: str, evaluator_kwargs: dict):
     from sb3_gradfree import PopulationES
 
-    return PopulationES.from_preset("seed-report", ENV_ID, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs,
-                                    **TRAIN_KWARGS)
+    return PopulationES.from_preset(
+        "seed-report", ENV_ID, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs, **TRAIN_KWARGS
+    )
 
 
 def worker_pids(model) -> list[int]:
@@ -212,8 +213,9 @@ def measure_memory(backend: str, n_iterations: int) -> dict:
     from sb3_gradfree import PopulationES
 
     evaluator, kwargs = LEARN_BACKENDS[backend]
-    model = PopulationES.from_preset("seed-report", ENV_ID, n_perturbations=2, sigma=0.1, seed=SEED, evaluator=evaluator,
-                                     evaluator_kwargs=kwargs)
+    model = PopulationES.from_preset(
+        "seed-report", ENV_ID, n_perturbations=2, sigma=0.1, seed=SEED, evaluator=evaluator, evaluator_kwargs=kwargs
+    )
     samples: list[tuple[int, float]] = []
 
     class SampleMemory(BaseCallback):
@@ -255,8 +257,18 @@ def measurement_names() -> list[str]:
 
 
 def run_child(name: str, args: argparse.Namespace) -> dict:
-    command = [sys.executable, __file__, "--measure", name, "--steps", str(args.steps), "--ars-steps", str(args.ars_steps),
-               "--memory-iterations", str(args.memory_iterations)]
+    command = [
+        sys.executable,
+        __file__,
+        "--measure",
+        name,
+        "--steps",
+        str(args.steps),
+        "--ars-steps",
+        str(args.ars_steps),
+        "--memory-iterations",
+        str(args.memory_iterations),
+    ]
     completed = subprocess.run(command, capture_output=True, text=True, check=False, env={**os.environ, "RAY_ADDRESS": ""})
     if completed.returncode != 0:
         raise RuntimeError(f"{name} failed:\n{completed.stderr[-4000:]}")
@@ -349,9 +361,16 @@ def main() -> None:
     record = {
         "command": "bash benchmarks/throughput.sh " + " ".join(sys.argv[1:]),
         "environment": environment(),
-        "settings": {"env": ENV_ID, "train": TRAIN_KWARGS, "steps": args.steps, "ars_steps": args.ars_steps,
-                     "warmup_steps": WARMUP_STEPS, "eval": {"freq": EVAL_FREQ, "episodes": EVAL_EPISODES},
-                     "repeats": args.repeats, "memory_iterations": args.memory_iterations},
+        "settings": {
+            "env": ENV_ID,
+            "train": TRAIN_KWARGS,
+            "steps": args.steps,
+            "ars_steps": args.ars_steps,
+            "warmup_steps": WARMUP_STEPS,
+            "eval": {"freq": EVAL_FREQ, "episodes": EVAL_EPISODES},
+            "repeats": args.repeats,
+            "memory_iterations": args.memory_iterations,
+        },
         "runs": runs,
         "summary": summarise(runs, memory),
     }

@@ -2,13 +2,29 @@
 
 import os
 
+from sb3_gradfree.algorithms import ALGORITHMS
+from sb3_gradfree.cem import CEM
+from sb3_gradfree.cmaes import CMAES
 from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
-from sb3_gradfree.common.evaluation import NonFiniteError
 from sb3_gradfree.common.policies import MlpPolicy
+from sb3_gradfree.engine import NonFiniteError, WorkerError
+from sb3_gradfree.pgpe import PGPE
 from sb3_gradfree.population_es import PopulationES
 from sb3_gradfree.zeroth_order import ZerothOrder
 
 with open(os.path.join(os.path.dirname(__file__), "version.txt")) as file_handler:
     __version__ = file_handler.read().strip()
 
-__all__ = ["MlpPolicy", "NonFiniteError", "PopulationES", "SigmaAnnealingCallback", "ZerothOrder", "__version__"]
+__all__ = [
+    "ALGORITHMS",
+    "CEM",
+    "CMAES",
+    "PGPE",
+    "MlpPolicy",
+    "NonFiniteError",
+    "PopulationES",
+    "SigmaAnnealingCallback",
+    "WorkerError",
+    "ZerothOrder",
+    "__version__",
+]

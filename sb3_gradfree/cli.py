@@ -18,22 +18,32 @@ from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
+from sb3_gradfree import algorithms
+from sb3_gradfree.algorithms import ALGORITHMS
 from sb3_gradfree.common.base import PopulationBasedAlgorithm
 from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
-from sb3_gradfree.hyperparams import load_preset, preset_names
+from sb3_gradfree.hyperparams import load_preset, preset_names, shipped_presets
 from sb3_gradfree.population_es import PopulationES
-from sb3_gradfree.zeroth_order import ZerothOrder
 
-ALGORITHMS: dict[str, type[PopulationBasedAlgorithm]] = {"population_es": PopulationES, "zeroth_order": ZerothOrder}
 #: seed offset of the final evaluation envs, so they never replay a training seed's episodes
 EVAL_SEED_OFFSET = 1_000_000
 
 
 def algorithm_class(name: str) -> type[PopulationBasedAlgorithm]:
-    key = {"populationes": "population_es", "zerothorder": "zeroth_order"}.get(name.lower(), name.lower())
-    if key not in ALGORITHMS:
-        raise argparse.ArgumentTypeError(f"unknown algorithm {name!r}; accepted: {', '.join(ALGORITHMS)}")
-    return ALGORITHMS[key]
+    try:
+        return algorithms.algorithm_class(name)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+
+
+def load_saved(args: argparse.Namespace) -> PopulationBasedAlgorithm:
+    """The saved model, with ``--algo`` or else the class its zip names."""
+    try:
+        if args.algo is not None:
+            return args.algo.load(args.path, device="cpu")
+        return algorithms.load_model(args.path, device="cpu")
+    except ValueError as error:
+        raise SystemExit(f"sb3-gradfree {args.command}: {error}; e.g. --algo {next(iter(ALGORITHMS))}") from None
 
 
 def annealing_value(text: str) -> int | float:
@@ -63,7 +73,7 @@ def parse_hyperparameters(pairs: Sequence[str], algo: type[PopulationBasedAlgori
 
 def preset_name(algo: type[PopulationBasedAlgorithm], preset: str, env_id: str) -> str | None:
     """The preset to use: ``auto`` is the env's own if one is shipped, ``none`` none (the constructor defaults)."""
-    names = preset_names(algo.preset_algorithm)
+    names = preset_names(algo.algorithm_name) if algo.algorithm_name in shipped_presets() else []
     if preset == "none" or (preset == "auto" and env_id not in names):
         return None
     if preset != "auto" and preset not in names:
@@ -84,14 +94,18 @@ def train(args: argparse.Namespace) -> None:
     preset = preset_name(algo, args.preset, args.env)
     hyperparameters = parse_hyperparameters(args.hp, algo)
     if args.verbose:
-        settings = load_preset(algo.preset_algorithm, preset) if preset else "the constructor defaults"
+        settings = load_preset(algo.algorithm_name, preset) if preset else "the constructor defaults"
         print(f"{algo.__name__} on {args.env}: preset {preset}: {settings}; --hp: {hyperparameters}")
     make_model = functools.partial(algo.from_preset, preset) if preset else functools.partial(algo, "MlpPolicy")
     evaluator = "vecenv" if args.subproc else args.evaluator
     # The model's own VecEnv (for SB3's API) has one env, or the SubprocVecEnv to step through. The engine builds its
     # envs with gym.make: SB3's make_vec_env uses render_mode="rgb_array", which makes LunarLander steps much dearer.
-    env = make_vec_env(args.env, n_envs=args.n_envs if args.subproc else 1, seed=args.seed,
-                       vec_env_cls=SubprocVecEnv if args.subproc else DummyVecEnv)
+    env = make_vec_env(
+        args.env,
+        n_envs=args.n_envs if args.subproc else 1,
+        seed=args.seed,
+        vec_env_cls=SubprocVecEnv if args.subproc else DummyVecEnv,
+    )
     evaluator_kwargs: dict[str, Any] = {}
     if evaluator != "vecenv":
         evaluator_kwargs = {"env_factory": functools.partial(gym.make, args.env), "envs_per_worker": args.n_envs}
@@ -131,7 +145,7 @@ def train(args: argparse.Namespace) -> None:
 
 
 def evaluate_command(args: argparse.Namespace) -> None:
-    model = args.algo.load(args.path, device="cpu")
+    model = load_saved(args)
     mean, std = evaluate(model, args.env, args.episodes, args.seed)
     print(f"evaluation over {args.episodes} episodes: mean return {mean:.1f} +/- {std:.1f}")
 
@@ -142,7 +156,7 @@ def record_command(args: argparse.Namespace) -> None:
 
     if args.episodes < 1 or args.frame_skip < 1 or not args.scale > 0:
         raise SystemExit("sb3-gradfree record: --episodes and --frame-skip must be >= 1 and --scale > 0")
-    model = args.algo.load(args.path, device="cpu")
+    model = load_saved(args)
     env = gym.make(args.env, render_mode="rgb_array")
     frames: list[Image.Image] = []
     returns: list[float] = []
@@ -172,12 +186,15 @@ def record_command(args: argparse.Namespace) -> None:
     print(f"wrote {len(frames)} frames to {args.output}; returns {seeds}")
 
 
+SAVED_ALGO_HELP = f"the algorithm that saved the model (default: the one its zip names); {', '.join(ALGORITHMS)}"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="sb3-gradfree", description=__doc__)
     commands = parser.add_subparsers(dest="command", required=True)
 
     train_parser = commands.add_parser("train", help="train a model, save it, and print a final evaluation")
-    train_parser.add_argument("--algo", type=algorithm_class, default=PopulationES, help="population_es or zeroth_order")
+    train_parser.add_argument("--algo", type=algorithm_class, default=PopulationES, help=", ".join(ALGORITHMS))
     train_parser.add_argument("--env", default="LunarLanderContinuous-v3", help="gymnasium env id")
     train_parser.add_argument("--timesteps", type=int, default=1_000_000, help="training budget in env steps")
     train_parser.add_argument("--seed", type=int, default=0)
@@ -207,7 +224,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     eval_parser = commands.add_parser("evaluate", help="load a saved model and print mean +/- std of its return")
     eval_parser.add_argument("path", help="saved model (.zip)")
-    eval_parser.add_argument("--algo", type=algorithm_class, default=PopulationES, help="population_es or zeroth_order")
+    eval_parser.add_argument("--algo", type=algorithm_class, default=None, help=SAVED_ALGO_HELP)
     eval_parser.add_argument("--env", default="LunarLanderContinuous-v3")
     eval_parser.add_argument("--episodes", type=int, default=100)
     eval_parser.add_argument("--seed", type=int, default=EVAL_SEED_OFFSET)
@@ -215,7 +232,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     record_parser = commands.add_parser("record", help="play a saved model and write an animated GIF of its episodes")
     record_parser.add_argument("path", help="saved model (.zip)")
-    record_parser.add_argument("--algo", type=algorithm_class, default=PopulationES, help="population_es or zeroth_order")
+    record_parser.add_argument("--algo", type=algorithm_class, default=None, help=SAVED_ALGO_HELP)
     record_parser.add_argument("--env", default="LunarLanderContinuous-v3")
     record_parser.add_argument("--output", default="lander.gif", help="path of the GIF")
     record_parser.add_argument("--episodes", type=int, default=1)

@@ -5,23 +5,34 @@ import numpy as np
 import pytest
 from stable_baselines3.common.callbacks import BaseCallback
 
-from sb3_gradfree import PopulationES, ZerothOrder
+from sb3_gradfree import ALGORITHMS, CEM, CMAES, PGPE, PopulationES, ZerothOrder
 
 ENV_ID = "LunarLanderContinuous-v3"
-ALGOS = [ZerothOrder, PopulationES]
-#: small, fast settings on top of the defaults (the LunarLanderContinuous-v3 preset): 2 directions / 2 candidates
+#: every algorithm of the package (the registry): the program-level tests run on each
+ALGOS = list(ALGORITHMS.values())
+#: those whose sigma SigmaAnnealingCallback may scale (the others adapt their distribution themselves)
+ANNEALED_ALGOS = [algo for algo in ALGOS if algo.supports_sigma_annealing]
+#: small, fast settings on top of the defaults: 2 to 4 candidates (an algorithm without an entry runs its defaults)
 FAST_KWARGS = {
     ZerothOrder: dict(sigma=0.1, n_directions=2, top_directions=None),
     PopulationES: dict(sigma=0.1, n_perturbations=2, top_k=1),
+    CEM: dict(sigma=0.1, n_perturbations=4, elite_fraction=0.5),
+    PGPE: dict(sigma=0.1, n_directions=1),
+    CMAES: dict(sigma=0.1, n_perturbations=3),
 }
 
 
 def make_model(algo, env=ENV_ID, **kwargs):
-    return algo("MlpPolicy", env, **{**FAST_KWARGS[algo], **kwargs})
+    return algo("MlpPolicy", env, **{**FAST_KWARGS.get(algo, {}), **kwargs})
 
 
 @pytest.fixture(params=ALGOS, ids=lambda algo: algo.__name__)
 def algo(request):
+    return request.param
+
+
+@pytest.fixture(params=ANNEALED_ALGOS, ids=lambda algo: algo.__name__)
+def annealed_algo(request):
     return request.param
 
 

@@ -22,9 +22,9 @@ from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from sb3_gradfree import NonFiniteError, PopulationES
-from sb3_gradfree.common.evaluation import IterationTask, ObsNormalization, run_jobs
-from sb3_gradfree.common.evaluators import WorkerError
+from sb3_gradfree.common.policies import ObsNormalization
 from sb3_gradfree.common.timeline import lockstep_timeline
+from sb3_gradfree.engine import IterationTask, WorkerError, run_jobs
 from tests.conftest import ENV_ID, Recorder, failing_env_factory, make_corrupt_env, make_model, make_raising_env
 from tests.netns import REPO_ROOT
 
@@ -83,9 +83,8 @@ def test_obs_normalization_is_sb3s_formula():
 
 
 def _task(model, **overrides) -> IterationTask:
-    return model._iteration_task(model.policy.parameters_vector(), model.current_sigma).__class__(
-        **{**model._iteration_task(model.policy.parameters_vector(), model.current_sigma).__dict__, **overrides}
-    )
+    task = model._iteration_task(model._ask(model.policy.parameters_vector()))
+    return IterationTask(**{**task.__dict__, **overrides})
 
 
 def test_engine_returns_and_moments_are_sb3s():
@@ -96,7 +95,7 @@ def test_engine_returns_and_moments_are_sb3s():
     task = _task(model, obs_normalization=normalization)
     forward = model.policy.batched_forward()
     results = run_jobs([gym.make(ENV_ID), gym.make(ENV_ID)], forward, task, np.arange(task.n_jobs))
-    params = task.candidate_params(task.job_candidates)
+    params = task.candidates.params(task.job_candidates)
     for job, seed in enumerate(task.seeds_of(np.arange(task.n_jobs))):
         layers = forward.bind(params[job : job + 1])
         venv = make_vec_env(ENV_ID, n_envs=1)

@@ -49,10 +49,15 @@ def test_unsupported_spaces(algo, observation_space, action_space, message):
         algo("MlpPolicy", DummyVecEnv([lambda: SpaceEnv(observation_space, action_space)]))
 
 
-@pytest.mark.parametrize("sigma", [0.0, -0.1, math.nan, math.inf, lambda progress: -1.0])
+@pytest.mark.parametrize("sigma", [0.0, -0.1, math.nan, math.inf])
 def test_bad_sigma(algo, sigma):
     with pytest.raises(ValueError, match="sigma must be a finite number > 0"):
         algo("MlpPolicy", ENV_ID, sigma=sigma)
+
+
+def test_bad_sigma_schedule(annealed_algo):
+    with pytest.raises(ValueError, match="sigma must be a finite number > 0"):
+        annealed_algo("MlpPolicy", ENV_ID, sigma=lambda progress: -1.0)
 
 
 def test_bad_sigma_type(algo):
@@ -125,10 +130,10 @@ def test_non_finite_env_data_leaves_theta_unchanged(algo, target, value):
     np.testing.assert_array_equal(theta, record.thetas[-1])
 
 
-def test_schedule_that_turns_bad_mid_training(algo):
+def test_schedule_that_turns_bad_mid_training(annealed_algo):
     """A Schedule is checked at every iteration, not only at construction: the bad iteration never starts."""
     record = Recorder()
-    model = make_model(algo, seed=0, sigma=lambda progress: 0.1 if progress > 0.5 else math.nan)
+    model = make_model(annealed_algo, seed=0, sigma=lambda progress: 0.1 if progress > 0.5 else math.nan)
     with pytest.raises(ValueError, match=r"sigma \(schedule value at this progress\) must be a finite number > 0"):
         model.learn(4_000, callback=record)
     assert model.num_timesteps >= 2_000

@@ -62,8 +62,16 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
     assert "| population_es-preset | 1 |" in text and "| zeroth_order-preset | 1 |" in text  # the targets table
     assert all(f"| {name} |" in text for name in preset_names if not name.endswith("-preset"))  # every ablation
     assert "SigmaAnnealingCallback(window=3, decay=0.95, target=200, reward=center)" in text
-    for figure in ("curves_steps.png", "curves_wall.png", "curves_cpu.png", "final_returns.png", "study_sigma.png",
-                   "study_zo_adaptive.png", "study_final_returns.png", "presets_wall.png"):
+    for figure in (
+        "curves_steps.png",
+        "curves_wall.png",
+        "curves_cpu.png",
+        "final_returns.png",
+        "study_sigma.png",
+        "study_zo_adaptive.png",
+        "study_final_returns.png",
+        "presets_wall.png",
+    ):
         assert (report / figure).stat().st_size > 1_000
 
 

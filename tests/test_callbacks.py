@@ -69,7 +69,7 @@ def test_checkpoint_every_n_timesteps_and_callback_list(algo, tmp_path):
 def test_progress_bar_follows_num_timesteps(algo, n_envs):
     """SB3's bar adds num_envs per VecEnv step; ours must equal the steps counted, also with idle envs and after a
     second learn(reset_num_timesteps=False)."""
-    from sb3_gradfree.common.base import TimestepProgressBarCallback
+    from sb3_gradfree.common.timeline import TimestepProgressBarCallback
 
     model = make_model(algo, env=make_vec_env(ENV_ID, n_envs=n_envs, seed=0), seed=0)
     (_, installed) = model._init_callback(None, progress_bar=True).callbacks
@@ -113,7 +113,8 @@ def test_reset_num_timesteps_false_continues(algo):
     assert max(record.progress[first:]) == pytest.approx(1.0 - first / (first + 2_000))
 
 
-def test_sigma_annealing_decays_to_the_floor(algo):
+def test_sigma_annealing_decays_to_the_floor(annealed_algo):
+    algo = annealed_algo
     """Target always reached: sigma *= d every iteration, never below sigma0 / 20."""
     model = make_model(algo, seed=0, sigma=0.5)
     model.learn(8_000, callback=SigmaAnnealingCallback(window=3, decay=0.5, target=-1e9))
@@ -122,7 +123,8 @@ def test_sigma_annealing_decays_to_the_floor(algo):
     assert model.current_sigma == pytest.approx(0.025)
 
 
-def test_sigma_annealing_grows_up_to_the_bound(algo):
+def test_sigma_annealing_grows_up_to_the_bound(annealed_algo):
+    algo = annealed_algo
     """Target never reached: sigma /= d every iteration, up to max_ratio * sigma0."""
     model = make_model(algo, seed=0, sigma=0.1)
     model.learn(3_000, callback=SigmaAnnealingCallback(decay=0.9, target=1e9, max_ratio=1.5))
@@ -132,7 +134,8 @@ def test_sigma_annealing_grows_up_to_the_bound(algo):
     assert plain.sigma_factor == 1.0
 
 
-def test_sigma_annealing_uses_the_rolling_mean(algo):
+def test_sigma_annealing_uses_the_rolling_mean(annealed_algo):
+    algo = annealed_algo
     """The decision follows the mean of the last ``window`` iteration rewards."""
     record = Recorder()
     model = make_model(algo, seed=0, sigma=0.5)

@@ -9,6 +9,7 @@ import sys
 import pytest
 from PIL import Image
 
+from sb3_gradfree import ALGORITHMS
 from sb3_gradfree.cli import main
 
 
@@ -57,8 +58,9 @@ def test_train_uses_the_env_preset_and_accepts_others(capsys):
     assert "preset LunarLanderContinuous-v3: {'n_perturbations': 16" in capsys.readouterr().out
     main(["train", "--preset", "seed-report", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar"])
     assert "preset seed-report: {'n_perturbations': 10, 'sigma': 0.5" in capsys.readouterr().out
-    main(["train", "--env", "Pendulum-v1", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar",
-          "--hp", "top_k=1"])
+    main(
+        ["train", "--env", "Pendulum-v1", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar", "--hp", "top_k=1"]
+    )
     assert "preset None: the constructor defaults" in capsys.readouterr().out
     with pytest.raises(SystemExit, match="unknown preset 'fast' of PopulationES; accepted: auto, none, seed-report"):
         main(["train", "--preset", "fast"])
@@ -94,7 +96,7 @@ def test_bad_hyperparameter_name():
 def test_bad_algorithm_name(capsys):
     with pytest.raises(SystemExit):
         main(["train", "--algo", "ppo"])
-    assert "accepted: population_es, zeroth_order" in capsys.readouterr().err
+    assert f"accepted: {', '.join(ALGORITHMS)}" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("flags", [["--evaluator", "processes", "--n-workers", "2"], ["--subproc", "--n-envs", "2"]])

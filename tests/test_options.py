@@ -1,4 +1,4 @@
-"""The algorithm options of issue 5: each does what its docstring says, is off-able, and keeps runs reproducible."""
+"""The options of ZerothOrder and PopulationES: each does what its docstring says, is off-able, keeps runs reproducible."""
 
 from __future__ import annotations
 
@@ -14,8 +14,9 @@ from stable_baselines3.common.logger import configure
 from stable_baselines3.common.vec_env import VecNormalize
 
 from sb3_gradfree import PopulationES, SigmaAnnealingCallback, ZerothOrder
-from sb3_gradfree.common.base import shape_fitness
-from tests.conftest import ENV_ID, Recorder, make_model
+from sb3_gradfree.common.utils import shape_fitness
+from sb3_gradfree.engine import GaussianCandidates
+from tests.conftest import ANNEALED_ALGOS, ENV_ID, Recorder, make_model
 from tests.test_backends import BACKENDS, train
 
 #: every option on (each algorithm's own ones included), small enough for a test
@@ -43,6 +44,12 @@ ALL_OPTIONS = {
 }
 
 
+@pytest.fixture(params=ANNEALED_ALGOS, ids=lambda algo: algo.__name__)
+def algo(request):
+    """This module tests the options of the seed report's algorithms (those SigmaAnnealingCallback works with)."""
+    return request.param
+
+
 def plain(algo, **kwargs):
     """A model with every option off (the seed-report preset), then ``kwargs``: each test turns on what it tests. It has
     a logger, so that ``_update`` can be called directly."""
@@ -60,7 +67,15 @@ class NoiseRecorder(Recorder):
 
     def _on_rollout_end(self) -> None:
         super()._on_rollout_end()
-        self.noises.append(self.locals["task"].deltas() / self.locals["sigma"])
+        self.noises.append(self.locals["candidates"].standard_noise().copy())
+
+
+def tell(model, theta: np.ndarray, deltas: np.ndarray, returns: np.ndarray) -> tuple[np.ndarray, float]:
+    """The model's update for candidates with the given centre and perturbations (its own candidate layout)."""
+    layout = model._ask(model.policy.parameters_vector())
+    candidates = GaussianCandidates(theta, 1.0, 0, 0, len(deltas), layout.rows, layout.signs, deltas)
+    update = model._tell(candidates, returns)
+    return update.theta, update.reward
 
 
 # ------------------------------------------------------------------------------------------------ all options
@@ -134,13 +149,14 @@ def test_obs_normalization_twice_is_refused(algo):
 def test_common_random_numbers_give_every_candidate_the_same_episodes():
     """theta as an elitist candidate and as the n_center_episodes centre: same parameters, same seeds, same return."""
     model = plain(PopulationES, seed=2, n_perturbations=2, elitism=True, n_center_episodes=1, common_random_numbers=True)
-    task = model._iteration_task(model.policy.parameters_vector(), 0.1)
+    task = model._iteration_task(model._ask(model.policy.parameters_vector()))
     seeds = task.seeds_of(np.arange(task.n_jobs))
     assert len(set(seeds.tolist())) == 1
     returns = model._evaluate(task).per_candidate(task)
     assert returns[2, 0] == returns[3, 0]  # elitist theta == centre
     assert returns[0, 0] != returns[1, 0]
-    independent = plain(PopulationES, seed=2, n_perturbations=2)._iteration_task(task.theta, 0.1)
+    other = plain(PopulationES, seed=2, n_perturbations=2)
+    independent = other._iteration_task(other._ask(task.candidates.center))
     assert len(set(independent.seeds_of(np.arange(independent.n_jobs)).tolist())) == 2
 
 
@@ -148,10 +164,10 @@ def test_common_random_numbers_give_every_candidate_the_same_episodes():
 def test_elitism_keeps_theta_unless_a_candidate_beats_it():
     model = plain(PopulationES, n_perturbations=3, elitism=True)
     theta, deltas = np.zeros(4, dtype=np.float32), np.eye(3, 4, dtype=np.float32)
-    kept, reward = model._update(theta, deltas, np.array([1.0, 2.0, 3.0, 3.0]))
+    kept, reward = tell(model, theta, deltas, np.array([1.0, 2.0, 3.0, 3.0]))
     np.testing.assert_array_equal(kept, theta)
     assert reward == 3.0
-    moved, reward = model._update(theta, deltas, np.array([1.0, 5.0, 3.0, 3.0]))
+    moved, reward = tell(model, theta, deltas, np.array([1.0, 5.0, 3.0, 3.0]))
     np.testing.assert_array_equal(moved, deltas[1])
     assert reward == 5.0
 
@@ -172,7 +188,7 @@ def test_elitism_re_evaluates_theta_every_iteration():
 def test_top_k_moves_by_the_mean_of_the_best_k():
     model = plain(PopulationES, n_perturbations=4, top_k=2)
     theta, deltas = np.ones(4, dtype=np.float32), np.eye(4, dtype=np.float32)
-    new_theta, reward = model._update(theta, deltas, np.array([0.0, 9.0, 1.0, 7.0]))
+    new_theta, reward = tell(model, theta, deltas, np.array([0.0, 9.0, 1.0, 7.0]))
     np.testing.assert_array_equal(new_theta, theta + 0.5 * (deltas[1] + deltas[3]))
     assert reward == 9.0
 
@@ -189,8 +205,8 @@ def test_shaped_steps_ignore_the_scale_of_the_returns(options):
     model = plain(ZerothOrder, n_directions=3, **options)
     theta, deltas = np.zeros(5, dtype=np.float32), np.random.default_rng(0).standard_normal((3, 5)).astype(np.float32)
     returns = np.array([3.0, -1.0, 0.5, 2.0, -4.0, 1.0])
-    step, _ = model._update(theta, deltas, returns)
-    scaled, _ = model._update(theta, deltas, 10.0 * returns)
+    step, _ = tell(model, theta, deltas, returns)
+    scaled, _ = tell(model, theta, deltas, 10.0 * returns)
     np.testing.assert_allclose(step, scaled, rtol=1e-6)
     assert np.abs(step).sum() > 0
 
@@ -198,7 +214,7 @@ def test_shaped_steps_ignore_the_scale_of_the_returns(options):
 def test_top_directions_use_the_best_directions_only():
     model = plain(ZerothOrder, learning_rate=1.0, n_directions=3, top_directions=1)
     theta, deltas = np.zeros(3, dtype=np.float32), np.eye(3, dtype=np.float32)
-    new_theta, reward = model._update(theta, deltas, np.array([1.0, 0.0, -5.0, 8.0, 2.0, 2.0]))
+    new_theta, reward = tell(model, theta, deltas, np.array([1.0, 0.0, -5.0, 8.0, 2.0, 2.0]))
     np.testing.assert_allclose(new_theta, [0.0, 0.5 * (-13.0), 0.0])  # direction 1: max(R+, R-) = 8
     assert reward == pytest.approx(8.0 / 6)
 
@@ -206,7 +222,7 @@ def test_top_directions_use_the_best_directions_only():
 def test_one_direction_is_the_seed_update():
     model = plain(ZerothOrder, learning_rate=0.01)
     theta, deltas = np.ones(3, dtype=np.float32), np.array([[0.1, -0.2, 0.3]], dtype=np.float32)
-    new_theta, reward = model._update(theta, deltas, np.array([5.0, 1.0]))
+    new_theta, reward = tell(model, theta, deltas, np.array([5.0, 1.0]))
     np.testing.assert_array_equal(new_theta, (theta + 0.01 * (0.5 * (5.0 - 1.0) * deltas[0])).astype(np.float32))
     assert reward == 3.0
 

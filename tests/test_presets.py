@@ -6,16 +6,23 @@ import inspect
 
 import pytest
 
-from sb3_gradfree import PopulationES, ZerothOrder
-from sb3_gradfree.hyperparams import load_preset, preset_names
+from sb3_gradfree import ALGORITHMS, PopulationES, ZerothOrder
+from sb3_gradfree.hyperparams import load_preset, preset_names, shipped_presets
 from tests.conftest import ENV_ID
+
+#: the algorithms of the seed report, which have its presets and a discrete LunarLander one
+SEED_ALGOS = [ZerothOrder, PopulationES]
 
 #: the env a preset is for (the env-named presets are for their own env)
 PRESET_ENVS = {"seed-report": ENV_ID}
 
 
+def test_every_algorithm_ships_presets():
+    assert shipped_presets() == sorted(ALGORITHMS)
+
+
 def test_the_defaults_are_the_lunar_lander_continuous_preset(algo):
-    preset = load_preset(algo.preset_algorithm, ENV_ID)
+    preset = load_preset(algo.algorithm_name, ENV_ID)
     defaults = {name: p.default for name, p in inspect.signature(algo.__init__).parameters.items()}
     policy_kwargs = preset.pop("policy_kwargs")
     for name, value in preset.items():
@@ -25,21 +32,23 @@ def test_the_defaults_are_the_lunar_lander_continuous_preset(algo):
     assert model.policy.normalize_obs == policy_kwargs["normalize_obs"]
 
 
-@pytest.mark.parametrize("env_id", ["LunarLanderContinuous-v3", "LunarLander-v3"])
+@pytest.mark.parametrize("algo", SEED_ALGOS, ids=lambda algo: algo.__name__)
+@pytest.mark.parametrize("env_id", ["LunarLanderContinuous-v3", "LunarLander-v3", "seed-report"])
 def test_each_env_has_a_preset(algo, env_id):
-    assert env_id in preset_names(algo.preset_algorithm)
+    assert env_id in preset_names(algo.algorithm_name)
 
 
 def test_every_preset_builds_a_model_with_its_settings(algo):
-    for name in preset_names(algo.preset_algorithm):
-        preset = load_preset(algo.preset_algorithm, name)
+    for name in preset_names(algo.algorithm_name):
+        preset = load_preset(algo.algorithm_name, name)
         model = algo.from_preset(name, PRESET_ENVS.get(name, name), seed=0)
         for key, value in preset.items():
             if key != "policy_kwargs":
-                assert getattr(model, key if key != "n_perturbations" else "_n_perturbations") == value, (name, key)
+                assert getattr(model, key) == value, (name, key)
         assert model.policy.normalize_obs == preset["policy_kwargs"]["normalize_obs"]
 
 
+@pytest.mark.parametrize("algo", SEED_ALGOS, ids=lambda algo: algo.__name__)
 def test_from_preset_overrides_and_merges_policy_kwargs(algo):
     model = algo.from_preset("seed-report", ENV_ID, sigma=0.2, policy_kwargs={"net_arch": [16]})
     assert model.sigma == 0.2
@@ -50,7 +59,7 @@ def test_from_preset_overrides_and_merges_policy_kwargs(algo):
 
 
 def test_unknown_preset_names_the_accepted_ones(algo):
-    with pytest.raises(ValueError, match=r"unknown preset 'fast' .*accepted: .*seed-report"):
+    with pytest.raises(ValueError, match=r"unknown preset 'fast' .*accepted: .*LunarLanderContinuous-v3"):
         algo.from_preset("fast", ENV_ID)
     with pytest.raises(ValueError, match="needs env as an env id"):
         algo.from_preset("auto", None)
@@ -59,4 +68,4 @@ def test_unknown_preset_names_the_accepted_ones(algo):
 def test_presets_are_fresh_copies():
     load_preset("population_es", ENV_ID)["policy_kwargs"]["net_arch"].append(7)
     assert load_preset("population_es", ENV_ID)["policy_kwargs"]["net_arch"] == [128]
-    assert isinstance(ZerothOrder("MlpPolicy", ENV_ID), ZerothOrder) and PopulationES.preset_algorithm == "population_es"
+    assert isinstance(ZerothOrder("MlpPolicy", ENV_ID), ZerothOrder) and PopulationES.algorithm_name == "population_es"

@@ -126,8 +126,9 @@ def test_set_env_and_seed(algo):
     assert model.num_timesteps >= 2_000
 
 
-def test_schedules(algo):
+def test_schedules(annealed_algo):
     """``sigma`` and (ZerothOrder) ``learning_rate`` take SB3 schedules of the progress remaining."""
+    algo = annealed_algo
     kwargs = dict(sigma=lambda progress: 0.05 + 0.1 * progress)
     if algo is ZerothOrder:
         kwargs["learning_rate"] = lambda progress: 0.001 * progress

@@ -37,8 +37,9 @@ def test_get_set_parameters(algo):
     np.testing.assert_array_equal(source.predict(obs)[0], target.predict(obs)[0])
 
 
-def test_training_after_load_starts_from_loaded_theta_and_sigma(algo, tmp_path):
+def test_training_after_load_starts_from_loaded_theta_and_sigma(annealed_algo, tmp_path):
     """ARS 2.9.2 restarts from a stale parameter vector after load; we start from the loaded theta and sigma."""
+    algo = annealed_algo
     model = make_model(algo, seed=0, sigma=0.5)
     model.learn(3_000, callback=SigmaAnnealingCallback(decay=0.5, target=-1e9))
     model.save(tmp_path / "model.zip")

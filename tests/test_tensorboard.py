@@ -6,7 +6,7 @@ import glob
 
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-from sb3_gradfree import SigmaAnnealingCallback, ZerothOrder
+from sb3_gradfree import SigmaAnnealingCallback
 from tests.conftest import make_model
 
 COMMON_TAGS = {
@@ -19,19 +19,26 @@ COMMON_TAGS = {
     "train/candidate_return_mean",
     "train/candidate_return_std",
     "train/center_return",
-    "train/sigma_rolling_reward",
     "time/fps",
+}
+#: each algorithm's own keys
+OWN_TAGS = {
+    "ZerothOrder": {"train/learning_rate", "train/sigma_rolling_reward"},
+    "PopulationES": {"train/sigma_rolling_reward"},
+    "CEM": {"train/extra_noise"},
+    "PGPE": {"train/learning_rate", "train/speed"},
 }
 
 
 def test_tensorboard_tags(algo, tmp_path):
     model = make_model(algo, seed=0, tensorboard_log=str(tmp_path), n_center_episodes=1)
-    model.learn(2_000, tb_log_name="run", callback=SigmaAnnealingCallback())
+    callback = SigmaAnnealingCallback() if algo.supports_sigma_annealing else None
+    model.learn(2_000, tb_log_name="run", callback=callback)
     (event_file,) = glob.glob(str(tmp_path / "run_1" / "events.out.tfevents.*"))
     accumulator = EventAccumulator(event_file)
     accumulator.Reload()
     tags = set(accumulator.Tags()["scalars"])
-    expected = COMMON_TAGS | ({"train/learning_rate"} if algo is ZerothOrder else set())
+    expected = COMMON_TAGS | OWN_TAGS.get(algo.__name__, set())
     assert expected <= tags
     sigma_events = accumulator.Scalars("train/sigma")
     assert len(sigma_events) == model.iteration

@@ -1,4 +1,4 @@
-# Settings of benchmarks/compare.py (issue 4): every run = one algorithm setting x one seed.
+# Settings of benchmarks/compare.py: every run = one algorithm setting x one seed.
 # Budgets are in env steps, and optionally in training wall seconds (budget_seconds) or training CPU seconds
 # (budget_cpu_seconds; process + children, evaluations excluded): a run stops at whichever comes first.
 # The equal-CPU comparison of REPORT.md reads every run's learning curve at the same training CPU seconds; the *-150s
@@ -25,7 +25,7 @@ runs:
     preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000
     hyperparams: {sigma: 0.5, learning_rate: 0.01, n_eval_episodes: 1}
-  zeroth_order-best:        # settings seen to learn (issue 2/3 measurements): sigma 0.1, m 3
+  zeroth_order-best:        # settings seen to learn in the first measurements: sigma 0.1, m 3
     algo: zeroth_order
     preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000

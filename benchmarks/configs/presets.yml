@@ -1,4 +1,4 @@
-# Issue 5: the shipped presets (the constructor defaults) on 10 benchmark seeds, and one ablation per option on 5.
+# The shipped presets (the constructor defaults) on 10 benchmark seeds, and one ablation per option on 5.
 # Protocol of compare.py (benchmarks/configs/compare.yml): the unperturbed theta is evaluated on 10 fixed-seed episodes
 # every `every_steps` env steps, and the final policy on 100 held-out episodes. Every run uses one core (in-process
 # evaluator), two runs at a time (--jobs 2) on the 2-core machine.

@@ -1,4 +1,4 @@
-# The seed report's studies (issue 4, point 4), run by benchmarks/compare.py with the same protocol as compare.yml:
+# The seed report's studies, run by benchmarks/compare.py with the same protocol as compare.yml:
 #   python benchmarks/compare.py --config benchmarks/configs/studies.yml --out benchmarks/results/studies --jobs 2
 # Every run trains the seed's budget of 500 iterations ("500 episodes" in the seed: one theta update per episode
 # pair / population). The seed gives these settings: hidden 128, lr 0.01, sigma0 0.5, m 1 episode per candidate,

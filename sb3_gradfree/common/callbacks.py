@@ -8,7 +8,8 @@ from collections import deque
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm, check_choice, check_positive_int
+from sb3_gradfree.common.base import PopulationBasedAlgorithm
+from sb3_gradfree.common.utils import check_choice, check_positive_int
 
 
 class SigmaAnnealingCallback(BaseCallback):
@@ -64,10 +65,13 @@ class SigmaAnnealingCallback(BaseCallback):
         self.rewards: deque[float] = deque(maxlen=window)
 
     def _init_callback(self) -> None:
-        if not isinstance(self.model, PopulationBasedAlgorithm):
-            raise TypeError(
-                f"SigmaAnnealingCallback works with ZerothOrder and PopulationES models, got {type(self.model).__name__}"
-            )
+        if not (isinstance(self.model, PopulationBasedAlgorithm) and self.model.supports_sigma_annealing):
+            from sb3_gradfree.algorithms import ALGORITHMS
+
+            names = " and ".join(algo.__name__ for algo in ALGORITHMS.values() if algo.supports_sigma_annealing)
+            adapts = isinstance(self.model, PopulationBasedAlgorithm)
+            reason = " (it adapts its search distribution itself)" if adapts else ""
+            raise TypeError(f"SigmaAnnealingCallback works with {names} models, got {type(self.model).__name__}{reason}")
         if self.reward == "center" and not self.model.evaluates_center:
             raise ValueError(
                 'SigmaAnnealingCallback(reward="center") needs a model that evaluates the unperturbed theta every '

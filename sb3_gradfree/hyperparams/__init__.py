@@ -15,7 +15,14 @@ from typing import Any
 
 import yaml
 
-__all__ = ["load_preset", "preset_names"]
+__all__ = ["load_preset", "preset_kwargs", "preset_names", "shipped_presets"]
+
+
+def shipped_presets() -> list[str]:
+    """The algorithms with a presets file."""
+    return sorted(
+        path.name.removesuffix(".yml") for path in resources.files(__package__).iterdir() if path.name.endswith(".yml")
+    )
 
 
 @functools.cache
@@ -23,14 +30,13 @@ def _presets(algorithm: str) -> dict[str, dict[str, Any]]:
     name = f"{algorithm}.yml"
     files = resources.files(__package__)
     if not files.joinpath(name).is_file():
-        shipped = sorted(path.name.removesuffix(".yml") for path in files.iterdir() if path.name.endswith(".yml"))
-        raise ValueError(f"no presets for algorithm {algorithm!r}; presets exist for: {', '.join(shipped)}")
+        raise ValueError(f"no presets for algorithm {algorithm!r}; presets exist for: {', '.join(shipped_presets())}")
     presets = yaml.safe_load(files.joinpath(name).read_text())
     return dict(presets)
 
 
 def preset_names(algorithm: str) -> list[str]:
-    """Names of the presets of ``algorithm`` (``"population_es"`` or ``"zeroth_order"``)."""
+    """Names of the presets of ``algorithm`` (its ``algorithm_name``, e.g. ``"population_es"``)."""
     return list(_presets(algorithm))
 
 
@@ -40,3 +46,16 @@ def load_preset(algorithm: str, name: str) -> dict[str, Any]:
     if name not in presets:
         raise ValueError(f"unknown preset {name!r} of {algorithm}; accepted: {', '.join(presets)}")
     return copy.deepcopy(presets[name])
+
+
+def preset_kwargs(algorithm: str, name: str, env: Any, overrides: dict[str, Any]) -> dict[str, Any]:
+    """The constructor keyword arguments of preset ``name`` with ``overrides`` on top (given ``policy_kwargs`` update
+    the preset's); ``name="auto"``: the preset named after ``env``, an env id."""
+    if name == "auto":
+        if not isinstance(env, str):
+            raise ValueError('from_preset("auto", env) needs env as an env id (str) to pick the preset by')
+        name = env
+    hyperparameters = load_preset(algorithm, name)
+    overrides = dict(overrides)
+    policy_kwargs = {**hyperparameters.get("policy_kwargs", {}), **(overrides.pop("policy_kwargs", None) or {})}
+    return {**hyperparameters, **overrides, "policy_kwargs": policy_kwargs}

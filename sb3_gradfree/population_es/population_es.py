@@ -8,8 +8,10 @@ import numpy as np
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm, check_bool, check_positive_int
+from sb3_gradfree.common.base import PopulationBasedAlgorithm, Update
 from sb3_gradfree.common.policies import MlpPolicy
+from sb3_gradfree.common.utils import best_indices, check_bool, check_positive_int
+from sb3_gradfree.engine.candidates import Candidates, GaussianCandidates
 
 
 class PopulationES(PopulationBasedAlgorithm):
@@ -35,31 +37,15 @@ class PopulationES(PopulationBasedAlgorithm):
     ``benchmarks/search.py``. The seed report's Algorithm 2 is ``PopulationES.from_preset("seed-report", env)``:
     n 10, sigma 0.5, one episode, no other option.
 
-    :param policy: policy class or alias (``"MlpPolicy"``)
-    :param env: env or env id (a VecEnv with K envs evaluates K candidate episodes in lockstep)
     :param n_perturbations: n, candidates per iteration
     :param sigma: standard deviation of the perturbations (float or Schedule)
     :param n_eval_episodes: m, episodes per candidate
     :param elitism: theta competes with the candidates, re-evaluated each iteration, and stays if none beats it
     :param top_k: k, the step is the mean of the k best perturbations (1: the best one, the seed report)
-    :param n_center_episodes: episodes of the unperturbed theta per iteration, logged as ``train/center_return``
-    :param common_random_numbers: all candidates of an iteration play the same env seeds
-    :param noise_correlation: rho of AR(1)-correlated noise across iterations (0: independent)
-    :param weight_decay: lambda of decoupled weight decay, theta <- (1 - lambda) theta after each update
-    :param evaluator: where candidate episodes run: ``"auto"``, ``"batched"``, ``"processes"``, ``"ray"`` or
-        ``"vecenv"`` (see :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`); theta is bit-identical on
-        ``"batched"`` (any ``n_envs``), ``"processes"`` and ``"ray"``
-    :param evaluator_kwargs: evaluator options: ``n_workers``, ``envs_per_worker``, ``env_factory``, ``address``
-    :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``)
-    :param stats_window_size: episodes averaged for ``rollout/ep_rew_mean`` and ``rollout/ep_len_mean``
-    :param tensorboard_log: TensorBoard log directory (None: no TensorBoard)
-    :param verbose: 0 silent, 1 training info, 2 debug
-    :param seed: seed of the policy initialisation, the envs and the perturbation noise
-    :param device: torch device of the policy
-    :param _init_setup_model: whether to build the policy at construction
+    The other parameters are those of :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`.
     """
 
-    preset_algorithm = "population_es"
+    algorithm_name = "population_es"
 
     def __init__(
         self,
@@ -93,7 +79,6 @@ class PopulationES(PopulationBasedAlgorithm):
         super().__init__(
             policy,
             env,
-            learning_rate=1.0,  # unused: the step is the winning perturbation itself
             sigma=sigma,
             n_eval_episodes=n_eval_episodes,
             n_center_episodes=n_center_episodes,
@@ -115,21 +100,30 @@ class PopulationES(PopulationBasedAlgorithm):
     def n_perturbations(self) -> int:
         return self._n_perturbations
 
-    def _candidate_layout(self) -> tuple[np.ndarray, np.ndarray]:
+    @property
+    def n_candidates(self) -> int:
+        return self.n_perturbations + int(self.elitism)
+
+    @property
+    def evaluates_center(self) -> bool:
+        return self.elitism or super().evaluates_center
+
+    def _ask(self, theta: np.ndarray) -> GaussianCandidates:
         rows, signs = np.arange(self.n_perturbations), np.ones(self.n_perturbations)  # theta + delta_j
         if self.elitism:  # theta itself, last
             rows, signs = np.append(rows, -1), np.append(signs, 0.0)
-        return rows, signs
+        return self._gaussian_candidates(theta, self._iteration_sigma(), self.n_perturbations, rows, signs)
 
-    def _update(self, theta: np.ndarray, deltas: np.ndarray, candidate_returns: np.ndarray) -> tuple[np.ndarray, float]:
+    def _tell(self, candidates: Candidates, candidate_returns: np.ndarray) -> Update:
+        assert isinstance(candidates, GaussianCandidates)
+        theta, logs = candidates.center, {"sigma": float(candidates.sigma)}
         perturbed = candidate_returns[: self.n_perturbations]
         best_reward = float(candidate_returns.max())
-        if self.elitism and candidate_returns[-1] >= perturbed.max():
-            self.logger.record("train/kept_theta", 1.0)
-            return theta.copy(), best_reward
         if self.elitism:
-            self.logger.record("train/kept_theta", 0.0)
-        # stable sort: ties go to the lower index, as np.argmax does
-        best = np.argsort(-perturbed, kind="stable")[: self.top_k]
+            logs["kept_theta"] = float(candidate_returns[-1] >= perturbed.max())
+            if logs["kept_theta"]:
+                return Update(theta.copy(), best_reward, logs)
+        best = best_indices(perturbed, self.top_k)
+        deltas = candidates.deltas()
         step = deltas[best[0]] if self.top_k == 1 else deltas[best].mean(axis=0)
-        return theta + step, best_reward
+        return Update(theta + step, best_reward, logs)

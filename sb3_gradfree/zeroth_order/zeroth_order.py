@@ -2,22 +2,24 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
-from sb3_gradfree.common.base import (
-    FITNESS_SHAPINGS,
-    PopulationBasedAlgorithm,
+from sb3_gradfree.common.base import PopulationBasedAlgorithm, Update
+from sb3_gradfree.common.policies import MlpPolicy
+from sb3_gradfree.common.utils import (
+    best_indices,
     check_bool,
-    check_choice,
+    check_fitness_shaping,
     check_positive_float,
     check_positive_int,
     shape_fitness,
 )
-from sb3_gradfree.common.policies import MlpPolicy
+from sb3_gradfree.engine.candidates import Candidates, GaussianCandidates
 
 
 class ZerothOrder(PopulationBasedAlgorithm):
@@ -43,8 +45,6 @@ class ZerothOrder(PopulationBasedAlgorithm):
     ``benchmarks/search.py``. The seed report's Algorithm 1 is ``ZerothOrder.from_preset("seed-report", env)``:
     learning_rate 0.01, sigma 0.5, one direction, one episode, no other option.
 
-    :param policy: policy class or alias (``"MlpPolicy"``)
-    :param env: env or env id (a VecEnv with K envs evaluates K candidate episodes in lockstep)
     :param learning_rate: alpha, the step size (float or Schedule of the progress remaining)
     :param sigma: standard deviation of the perturbation (float or Schedule)
     :param n_eval_episodes: m, episodes per candidate
@@ -52,25 +52,11 @@ class ZerothOrder(PopulationBasedAlgorithm):
     :param top_directions: b, how many of the N directions the step uses, those with the best max(R+, R-)
         (None: all N)
     :param normalize_step: divide the step by the standard deviation of the returns it uses (ARS)
-    :param fitness_shaping: ``"none"`` (raw returns) or ``"centered_ranks"``
-    :param n_center_episodes: episodes of the unperturbed theta per iteration, logged as ``train/center_return``
-    :param common_random_numbers: all candidates of an iteration play the same env seeds
-    :param noise_correlation: rho of AR(1)-correlated noise across iterations (0: independent)
-    :param weight_decay: lambda of decoupled weight decay, theta <- (1 - lambda) theta after each update
-    :param evaluator: where candidate episodes run: ``"auto"``, ``"batched"``, ``"processes"``, ``"ray"`` or
-        ``"vecenv"`` (see :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`); theta is bit-identical on
-        ``"batched"`` (any ``n_envs``), ``"processes"`` and ``"ray"``
-    :param evaluator_kwargs: evaluator options: ``n_workers``, ``envs_per_worker``, ``env_factory``, ``address``
-    :param policy_kwargs: keyword arguments of the policy (``net_arch``, ``activation_fn``)
-    :param stats_window_size: episodes averaged for ``rollout/ep_rew_mean`` and ``rollout/ep_len_mean``
-    :param tensorboard_log: TensorBoard log directory (None: no TensorBoard)
-    :param verbose: 0 silent, 1 training info, 2 debug
-    :param seed: seed of the policy initialisation, the envs and the perturbation noise
-    :param device: torch device of the policy
-    :param _init_setup_model: whether to build the policy at construction
+    :param fitness_shaping: ``"none"`` (raw returns), ``"centered_ranks"``, or a function of the returns
+    The other parameters are those of :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`.
     """
 
-    preset_algorithm = "zeroth_order"
+    algorithm_name = "zeroth_order"
 
     def __init__(
         self,
@@ -82,7 +68,7 @@ class ZerothOrder(PopulationBasedAlgorithm):
         n_directions: int = 8,
         top_directions: int | None = 4,
         normalize_step: bool = True,
-        fitness_shaping: str = "none",
+        fitness_shaping: str | Callable[[np.ndarray], np.ndarray] = "none",
         n_center_episodes: int = 0,
         common_random_numbers: bool = True,
         noise_correlation: float = 0.0,
@@ -103,14 +89,15 @@ class ZerothOrder(PopulationBasedAlgorithm):
             if top_directions > n_directions:
                 raise ValueError(f"top_directions must be <= n_directions={n_directions} (or None), got {top_directions}")
         check_bool("normalize_step", normalize_step)
-        check_choice("fitness_shaping", fitness_shaping, FITNESS_SHAPINGS)
+        check_fitness_shaping(fitness_shaping)
         self.n_directions, self.top_directions = n_directions, top_directions
         self.normalize_step, self.fitness_shaping = bool(normalize_step), fitness_shaping
+        check_positive_float("learning_rate", learning_rate)
         super().__init__(
             policy,
             env,
-            learning_rate=learning_rate,
             sigma=sigma,
+            learning_rate=learning_rate,
             n_eval_episodes=n_eval_episodes,
             n_center_episodes=n_center_episodes,
             common_random_numbers=common_random_numbers,
@@ -128,25 +115,27 @@ class ZerothOrder(PopulationBasedAlgorithm):
         )
 
     @property
-    def n_perturbations(self) -> int:
-        return self.n_directions
+    def n_candidates(self) -> int:
+        return 2 * self.n_directions
 
-    def _candidate_layout(self) -> tuple[np.ndarray, np.ndarray]:
+    def _ask(self, theta: np.ndarray) -> GaussianCandidates:
         # theta + delta_k, theta - delta_k for each direction k
-        return np.repeat(np.arange(self.n_directions), 2), np.tile([1.0, -1.0], self.n_directions)
+        rows, signs = np.repeat(np.arange(self.n_directions), 2), np.tile([1.0, -1.0], self.n_directions)
+        return self._gaussian_candidates(theta, self._iteration_sigma(), self.n_directions, rows, signs)
 
-    def _update(self, theta: np.ndarray, deltas: np.ndarray, candidate_returns: np.ndarray) -> tuple[np.ndarray, float]:
+    def _tell(self, candidates: Candidates, candidate_returns: np.ndarray) -> Update:
+        assert isinstance(candidates, GaussianCandidates)
         learning_rate = self.current_learning_rate
         check_positive_float("learning_rate (schedule value at this progress)", learning_rate)
-        self.logger.record("train/learning_rate", learning_rate)
         returns = shape_fitness(candidate_returns, self.fitness_shaping).reshape(self.n_directions, 2)
         used = np.arange(self.n_directions)
         if self.top_directions is not None:
-            # stable sort: ties keep the lower direction index, on every platform
-            used = np.sort(np.argsort(-candidate_returns.reshape(-1, 2).max(axis=1), kind="stable")[: self.top_directions])
+            used = np.sort(best_indices(candidate_returns.reshape(-1, 2).max(axis=1), self.top_directions))
         differences = returns[used, 0] - returns[used, 1]
         if self.normalize_step:
             spread = float(returns[used].std())
             differences = differences / spread if spread > 0 else np.zeros_like(differences)
-        gradient = (0.5 / len(used)) * (differences @ deltas[used].astype(np.float64))
-        return (theta + learning_rate * gradient).astype(np.float32), float(candidate_returns.mean())
+        gradient = (0.5 / len(used)) * (differences @ candidates.deltas()[used].astype(np.float64))
+        theta = (candidates.center + learning_rate * gradient).astype(np.float32)
+        logs = {"sigma": float(candidates.sigma), "learning_rate": learning_rate}
+        return Update(theta, float(candidate_returns.mean()), logs)

@@ -1,4 +1,4 @@
-"""The Ray backend: the job protocol of :mod:`sb3_gradfree.common.evaluators` on Ray actors.
+"""The ``"ray"`` backend: the job protocol of :mod:`sb3_gradfree.engine.processes` on Ray actors.
 
 Per iteration the task (theta, noise seed, sigma, ...) is put into Ray's object store once; each call asks an actor
 for one chunk of jobs (run in lockstep on the actor's envs; two calls are kept queued per actor) and returns only
@@ -15,9 +15,11 @@ from typing import Any
 
 import numpy as np
 
-from sb3_gradfree.common.evaluation import IterationTask, JobResults, run_jobs
-from sb3_gradfree.common.evaluators import EnvFactory, Evaluator, WorkerError, chunks_of, schedule_jobs
 from sb3_gradfree.common.policies import BatchedMlp
+from sb3_gradfree.common.utils import check_positive_float
+from sb3_gradfree.engine.base import Backend, EngineSetup, EnvFactory, Evaluator, WorkerError, chunks_of, schedule_jobs
+from sb3_gradfree.engine.batched import DEFAULT_ENVS_PER_WORKER
+from sb3_gradfree.engine.jobs import IterationTask, JobResults, run_jobs
 
 
 def import_ray() -> Any:
@@ -29,7 +31,7 @@ def import_ray() -> Any:
 
 
 class _RayWorker:
-    """Body of a Ray actor: its own envs and the lean engine."""
+    """Body of a Ray actor: its own envs and the engine loop."""
 
     def __init__(self, env_factory: EnvFactory, forward: BatchedMlp, n_envs: int) -> None:
         import torch
@@ -151,3 +153,35 @@ class RayEvaluator(Evaluator):
             for actor in self.actors:
                 ray.kill(actor, no_restart=True)
         self.actors = []
+
+
+def build(setup: EngineSetup) -> RayEvaluator:
+    assert setup.env_factory is not None  # the registry made sure
+    options = setup.options
+    envs_per_worker = options.get("envs_per_worker", DEFAULT_ENVS_PER_WORKER)
+    return RayEvaluator(
+        setup.env_factory,
+        setup.forward,
+        options.get("n_workers"),
+        envs_per_worker,
+        options.get("address"),
+        options.get("start_timeout", 60.0),
+    )
+
+
+def check(options: dict[str, Any]) -> None:
+    if "start_timeout" in options:
+        check_positive_float("evaluator_kwargs['start_timeout']", options["start_timeout"])
+    address = options.get("address")
+    if not (address is None or isinstance(address, str)):
+        raise ValueError(f"evaluator_kwargs['address'] must be a Ray address string or None, got {address!r}")
+    import_ray()
+
+
+BACKEND = Backend(
+    "ray",
+    ("n_workers", "envs_per_worker", "env_factory", "address", "start_timeout"),
+    build,
+    workers_build_envs=True,
+    check=check,
+)

@@ -1,16 +1,8 @@
-"""Evaluation backends: where the jobs of an iteration run.
+"""The ``"processes"`` backend: persistent worker processes on this machine, each running the engine loop on its own
+envs.
 
-Every backend takes an :class:`~sb3_gradfree.common.evaluation.IterationTask` and returns the
-:class:`~sb3_gradfree.common.evaluation.JobResults` of all its jobs. All but ``"vecenv"`` compute them with the same
-engine (:func:`~sb3_gradfree.common.evaluation.run_job_stream`), so theta after N iterations is bit-identical on them:
-
-- ``"batched"``: the main process steps the envs of a DummyVecEnv (K = ``n_envs``) in lockstep;
-- ``"processes"``: persistent worker processes on this machine, each with its own envs;
-- ``"ray"``: Ray actors on a Ray cluster (:mod:`sb3_gradfree.common.ray_evaluator`);
-- ``"vecenv"``: any other VecEnv (SubprocVecEnv, VecEnv wrappers), stepped through its own API (own env seeding).
-
-Workers receive theta once per iteration with the noise seed and regenerate the perturbations; they send back only
-returns, lengths (and observation moments when normalising).
+Workers receive the iteration's task once per iteration (with their first chunk of jobs) and regenerate the
+candidates from it; they send back only returns, lengths (and observation moments when normalising).
 """
 
 from __future__ import annotations
@@ -23,111 +15,21 @@ import signal
 import time
 import traceback
 import weakref
-from abc import ABC, abstractmethod
 from collections import deque
-from collections.abc import Callable, Hashable
+from collections.abc import Hashable
 from multiprocessing.connection import Connection, wait
 from typing import Any
 
-import gymnasium as gym
 import numpy as np
-from stable_baselines3.common.vec_env import VecEnv
 from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper
 
-from sb3_gradfree.common.evaluation import (
-    IterationTask,
-    JobResults,
-    ListSource,
-    collected_obs_dim,
-    run_job_stream,
-    run_jobs,
-    run_jobs_on_vec_env,
-)
 from sb3_gradfree.common.policies import BatchedMlp
-
-EnvFactory = Callable[[], gym.Env]
+from sb3_gradfree.engine.base import Backend, EngineSetup, EnvFactory, Evaluator, WorkerError, chunks_of, schedule_jobs
+from sb3_gradfree.engine.batched import DEFAULT_ENVS_PER_WORKER
+from sb3_gradfree.engine.jobs import IterationTask, JobResults, ListSource, collected_obs_dim, run_job_stream
 
 #: environment variables that make BLAS / OpenMP single-threaded in worker processes
 SINGLE_THREAD_ENV = {name: "1" for name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
-
-
-class WorkerError(RuntimeError):
-    """A worker process or Ray actor died or could not be reached; the iteration was not applied."""
-
-
-class Evaluator(ABC):
-    """Evaluates all jobs of an iteration."""
-
-    @abstractmethod
-    def evaluate(self, task: IterationTask) -> JobResults:
-        """The results of every job of ``task``, in job order."""
-
-    def close(self) -> None:  # noqa: B027 (optional: in-process backends hold nothing to release)
-        """Release workers (nothing to do for in-process backends)."""
-
-    @property
-    def healthy(self) -> bool:
-        """False once a worker was lost: the model then builds a fresh evaluator on its next ``learn``."""
-        return True
-
-
-class BatchedEvaluator(Evaluator):
-    """The lean engine in the main process, on the given raw envs (e.g. the envs of a DummyVecEnv)."""
-
-    def __init__(self, envs: list[gym.Env], forward: BatchedMlp) -> None:
-        self.envs, self.forward = envs, forward
-
-    def evaluate(self, task: IterationTask) -> JobResults:
-        return run_jobs(self.envs, self.forward, task, np.arange(task.n_jobs))
-
-
-class VecEnvEvaluator(Evaluator):
-    """Compatibility path: the jobs run through the VecEnv's own ``step`` (works with any VecEnv and wrapper)."""
-
-    def __init__(self, venv: VecEnv, forward: BatchedMlp) -> None:
-        self.venv, self.forward = venv, forward
-
-    def evaluate(self, task: IterationTask) -> JobResults:
-        return run_jobs_on_vec_env(self.venv, self.forward, task)
-
-
-def chunks_of(n_jobs: int, size: int) -> deque[tuple[int, np.ndarray]]:
-    """Consecutive job ranges of ``size`` jobs (the last may be shorter), numbered."""
-    return deque(enumerate(np.arange(start, min(start + size, n_jobs)) for start in range(0, n_jobs, size)))
-
-
-def schedule_jobs(
-    task: IterationTask,
-    chunks: deque[tuple[int, np.ndarray]],
-    workers: list[Hashable],
-    depth: int,
-    submit: Callable[[Hashable, int, np.ndarray], None],
-    wait_any: Callable[[], tuple[Hashable, int, JobResults | None]],
-    on_lost: Callable[[Hashable], None],
-) -> JobResults:
-    """Keep up to ``depth`` chunks queued at each worker until every job has exactly one result.
-
-    ``wait_any`` returns a finished chunk (worker, chunk id, results), or results None when the worker was lost: its
-    chunks then go back to the queue and ``on_lost`` decides whether to carry on without the worker or to raise.
-    """
-    results = JobResults.empty(task.n_jobs, collected_obs_dim(task))
-    outstanding: dict[Hashable, dict[int, np.ndarray]] = {worker: {} for worker in workers}
-    while chunks or any(outstanding.values()):
-        for level in range(depth):  # round robin: every worker gets its first chunk before any gets a second
-            for worker, queued in outstanding.items():
-                if chunks and len(queued) <= level:
-                    chunk_id, jobs = chunks.popleft()
-                    submit(worker, chunk_id, jobs)
-                    queued[chunk_id] = jobs
-        worker, chunk_id, part = wait_any()
-        if part is None:
-            chunks.extendleft(reversed(outstanding.pop(worker).items()))
-            on_lost(worker)
-            if not outstanding:
-                raise WorkerError("every worker was lost; the iteration was not applied")
-        else:
-            results.put(outstanding[worker].pop(chunk_id), part)
-    return results
 
 
 class PipeSource:
@@ -252,7 +154,7 @@ def _stop_workers(processes: list[Any], connections: list[Connection], graceful:
 
 
 class ProcessEvaluator(Evaluator):
-    """Persistent worker processes on this machine, each running the lean engine on its own envs.
+    """Persistent worker processes on this machine, each running the engine loop on its own envs.
 
     Workers start once (here) and stop on :meth:`close`, on garbage collection or at interpreter exit; a worker whose
     main process disappears exits on its own (its pipe closes). A worker that dies raises :class:`WorkerError` in the
@@ -380,3 +282,13 @@ class ProcessEvaluator(Evaluator):
 
     def close(self) -> None:
         self._finalizer()
+
+
+def build(setup: EngineSetup) -> ProcessEvaluator:
+    assert setup.env_factory is not None  # the registry made sure
+    n_workers = setup.options.get("n_workers") or len(os.sched_getaffinity(0))
+    envs_per_worker = setup.options.get("envs_per_worker", DEFAULT_ENVS_PER_WORKER)
+    return ProcessEvaluator(setup.env_factory, setup.forward, n_workers, envs_per_worker)
+
+
+BACKEND = Backend("processes", ("n_workers", "envs_per_worker", "env_factory"), build, workers_build_envs=True)

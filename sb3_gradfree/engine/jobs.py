@@ -1,15 +1,14 @@
-"""Candidate evaluation: the one place where perturbed policies are run in an environment.
+"""The job protocol and the engine loop: the one place where candidate policies are run in an environment.
 
-An iteration is described by an :class:`IterationTask`: theta, the noise seed and iteration index (from which anyone
-regenerates the perturbations), sigma, which perturbation each candidate adds, and how many episodes each candidate
-gets. Its *jobs* are the (candidate, episode) pairs in a fixed order; each job's env seed comes from
-:func:`~sb3_gradfree.common.noise.episode_seeds`, so the return of a job does not depend on who runs it.
+An iteration is described by an :class:`IterationTask`: its candidates (:mod:`sb3_gradfree.engine.candidates`, which
+any worker turns into parameter vectors), how many episodes each candidate gets, and the noise seed and iteration
+index. Its *jobs* are the (candidate, episode) pairs in a fixed order; each job's env seed comes from
+:func:`~sb3_gradfree.engine.noise.episode_seeds`, so the return of a job does not depend on who runs it.
 
-:func:`run_job_stream` is the lean engine every backend runs (in the main process, in worker processes, in Ray actors):
-K raw gymnasium envs stepped in lockstep, their actions computed by one batched numpy forward pass with one parameter
-vector per env; an env whose episode ends takes the next pending job; no SB3 VecEnv or ``predict`` per step (and no
-Monitor, unless the envs of a given DummyVecEnv carry one).
-:func:`run_jobs_on_vec_env` is the compatibility path for VecEnvs whose envs it cannot reach (e.g. SubprocVecEnv).
+:func:`run_job_stream` is the engine loop every backend but ``"vecenv"`` runs (in the main process, in worker
+processes, in Ray actors): K raw gymnasium envs stepped in lockstep, their actions computed by one batched numpy
+forward pass with one parameter vector per env; an env whose episode ends takes the next pending job; no SB3 VecEnv
+or ``predict`` per step (and no Monitor, unless the envs of a given DummyVecEnv carry one).
 """
 
 from __future__ import annotations
@@ -17,14 +16,14 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
-from typing import Any, Protocol, cast
+from typing import Any, Protocol
 
 import gymnasium as gym
 import numpy as np
-from stable_baselines3.common.vec_env import VecEnv
 
-from sb3_gradfree.common.noise import episode_seeds, iteration_noise
 from sb3_gradfree.common.policies import BatchedMlp, ObsNormalization
+from sb3_gradfree.engine.candidates import Candidates
+from sb3_gradfree.engine.noise import episode_seeds
 
 
 class NonFiniteError(FloatingPointError):
@@ -41,26 +40,25 @@ NON_FINITE_MESSAGE = (
 class IterationTask:
     """Everything needed to evaluate one iteration's candidates; sent once per iteration to each worker.
 
-    Candidate c is ``theta + signs[c] * sigma * noise[noise_rows[c]]`` (``noise_rows[c] == -1``: theta itself). The noise
-    is regenerated from ``(noise_seed, iteration)`` unless ``noise`` carries it (autocorrelated noise depends on the
-    iterations before). With ``common_random_numbers`` every candidate plays the same episode seeds.
+    ``candidates`` forms the parameter vectors; candidate c plays ``n_episodes[c]`` episodes. The env seed of each
+    episode comes from ``(noise_seed, iteration, candidate, episode)``; with ``common_random_numbers`` every candidate
+    plays the same episode seeds.
     """
 
-    theta: np.ndarray
+    candidates: Candidates
+    n_episodes: np.ndarray
     noise_seed: int
     iteration: int
-    sigma: float
-    n_perturbations: int
-    noise_rows: np.ndarray
-    signs: np.ndarray
-    n_episodes: np.ndarray
     obs_normalization: ObsNormalization | None = None
-    noise: np.ndarray | None = None
     common_random_numbers: bool = False
 
     @property
     def n_candidates(self) -> int:
-        return len(self.noise_rows)
+        return len(self.n_episodes)
+
+    @property
+    def n_params(self) -> int:
+        return self.candidates.n_params
 
     @functools.cached_property
     def job_candidates(self) -> np.ndarray:
@@ -73,27 +71,6 @@ class IterationTask:
     @property
     def n_jobs(self) -> int:
         return int(self.n_episodes.sum())
-
-    def deltas(self) -> np.ndarray:
-        """The perturbations delta_j = sigma * noise_j of this iteration, (n_perturbations, n_params) float32."""
-        return self._deltas.copy()
-
-    @functools.cached_property
-    def _deltas(self) -> np.ndarray:
-        noise = self.noise
-        if noise is None:
-            noise = iteration_noise(self.noise_seed, self.iteration, self.n_perturbations, self.theta.size)
-        return (self.sigma * noise).astype(np.float32, copy=False)
-
-    def candidate_params(self, candidates: np.ndarray, deltas: np.ndarray | None = None) -> np.ndarray:
-        """The parameter vectors of the given candidates, one per row (float32); ``deltas``: :meth:`deltas`, if known."""
-        deltas = self.deltas() if deltas is None else deltas
-        params = np.repeat(self.theta[None], len(candidates), axis=0)
-        for row, candidate in enumerate(candidates):
-            noise_row = self.noise_rows[candidate]
-            if noise_row >= 0:
-                params[row] = self.theta + self.signs[candidate] * deltas[noise_row]
-        return params
 
     def seeds_of(self, jobs: np.ndarray) -> np.ndarray:
         candidates = np.zeros(len(jobs), dtype=np.int64) if self.common_random_numbers else self.job_candidates[jobs]
@@ -181,7 +158,7 @@ def collected_obs_dim(task: IterationTask) -> int | None:
 
 
 def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask, source: JobSource) -> None:
-    """The lean engine: run jobs of ``task`` from ``source`` on the raw envs ``envs``, stepped in lockstep, until no
+    """The engine loop: run jobs of ``task`` from ``source`` on the raw envs ``envs``, stepped in lockstep, until no
     env has an episode left; an env whose episode ends takes the source's next job.
 
     Each job's env is reset with its own seed; the return is the sum of the env's rewards (what SB3's Monitor reports,
@@ -190,9 +167,8 @@ def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask
     normalization = task.obs_normalization
     collect = collected_obs_dim(task) is not None
     obs_dim = gym.spaces.flatdim(envs[0].observation_space)
-    deltas = task.deltas()
     n_slots = len(envs)
-    slot_params = np.zeros((n_slots, task.theta.size), dtype=np.float32)
+    slot_params = np.zeros((n_slots, task.n_params), dtype=np.float32)
     layers = forward.bind(slot_params)
     obs = np.zeros((n_slots, obs_dim), dtype=np.float32)
     obs_sum, obs_sq_sum = np.zeros((n_slots, obs_dim)), np.zeros((n_slots, obs_dim))
@@ -204,7 +180,7 @@ def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask
         if job is None:
             return False
         slot_job[slot], slot_return[slot], slot_length[slot] = job, 0.0, 0
-        slot_params[slot] = task.candidate_params(task.job_candidates[[job]], deltas)[0]
+        slot_params[slot] = task.candidates.params(task.job_candidates[[job]])[0]
         obs[slot] = np.reshape(envs[slot].reset(seed=int(task.seeds_of(np.array([job]))[0]))[0], -1)
         obs_sum[slot], obs_sq_sum[slot] = 0.0, 0.0
         return True
@@ -240,50 +216,3 @@ def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask
         while idle and start_next(idle[-1]):  # jobs may have arrived since an env went idle (a worker's pipe)
             still_active.append(idle.pop())
         active = still_active
-
-
-def run_jobs_on_vec_env(venv: VecEnv, forward: BatchedMlp, task: IterationTask) -> JobResults:
-    """All jobs of ``task`` on the K envs of an SB3 VecEnv (any VecEnv, wrappers included), stepped in lockstep.
-
-    The VecEnv resets its envs itself when an episode ends, so episode seeds come from its own seeding (set from the
-    task at the start of each iteration): results are reproducible but differ from :func:`run_jobs`'. The return of an
-    episode is the Monitor's ``info["episode"]["r"]`` when there is one (the raw return even under VecNormalize's
-    reward normalisation), otherwise the sum of the VecEnv's rewards.
-    """
-    n_envs, n_jobs = venv.num_envs, task.n_jobs
-    normalization = task.obs_normalization  # the policy's own (a VecNormalize in venv normalises by itself)
-    collect = collected_obs_dim(task) is not None
-    results = JobResults.empty(n_jobs, collected_obs_dim(task))
-    params = task.candidate_params(task.job_candidates)
-    slot_params = np.zeros((n_envs, task.theta.size), dtype=np.float32)
-    layers = forward.bind(slot_params)
-    slot_job = np.arange(n_envs)
-    slot_job[slot_job >= n_jobs] = -1
-    slot_params[slot_job >= 0] = params[slot_job[slot_job >= 0]]
-    venv.seed(int(task.seeds_of(np.array([0]))[0]))
-    obs = cast(np.ndarray, venv.reset())
-    next_job = n_envs
-    while (slot_job >= 0).any():
-        if not np.isfinite(obs).all():
-            raise NonFiniteError(NON_FINITE_MESSAGE)
-        active = slot_job >= 0
-        if collect:
-            assert results.obs_sum is not None and results.obs_sq_sum is not None
-            active_obs = obs[active].reshape(int(active.sum()), -1)
-            np.add.at(results.obs_sum, slot_job[active], active_obs)
-            np.add.at(results.obs_sq_sum, slot_job[active], np.square(active_obs, dtype=np.float64))
-        new_obs, rewards, dones, infos = venv.step(forward(obs if normalization is None else normalization(obs), layers))
-        obs = cast(np.ndarray, new_obs)
-        if not np.isfinite(rewards).all():
-            raise NonFiniteError(NON_FINITE_MESSAGE)
-        results.returns[slot_job[active]] += rewards[active]
-        results.lengths[slot_job[active]] += 1
-        for slot in np.flatnonzero(dones & active).tolist():
-            monitor_episode = infos[slot].get("episode")
-            if monitor_episode:
-                results.returns[slot_job[slot]] = monitor_episode["r"]
-            slot_job[slot] = next_job if next_job < n_jobs else -1
-            if next_job < n_jobs:
-                slot_params[slot] = params[next_job]
-            next_job += 1
-    return results

@@ -1,0 +1,133 @@
+"""The noisy cross-entropy method: a diagonal Gaussian refitted to the elite candidates each iteration."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import torch as th
+from stable_baselines3.common.type_aliases import GymEnv, Schedule
+from stable_baselines3.common.utils import FloatSchedule
+
+from sb3_gradfree.common.base import PopulationBasedAlgorithm, Update
+from sb3_gradfree.common.policies import MlpPolicy
+from sb3_gradfree.common.utils import (
+    best_indices,
+    check_constant_positive_float,
+    check_open_unit_interval,
+    check_positive_int,
+)
+from sb3_gradfree.engine.candidates import Candidates, GaussianCandidates
+
+
+def check_extra_noise(value: float | Schedule) -> None:
+    constant = value(1.0) if callable(value) else value
+    if isinstance(constant, bool) or not isinstance(constant, (int, float, np.floating)) or not constant >= 0:
+        raise ValueError(f"extra_noise must be a number >= 0 or a Schedule of such numbers, got {value!r}")
+
+
+class CEM(PopulationBasedAlgorithm):
+    """Noisy cross-entropy method (Szita & Lőrincz, 2006, https://doi.org/10.1162/neco.2006.18.12.2936).
+
+    The search distribution is a diagonal Gaussian N(theta, diag(s^2)). Each iteration samples ``n_perturbations``
+    candidates theta + s * eps_j, evaluates them on ``n_eval_episodes`` episodes each, and refits the distribution to
+    the ``elite_fraction`` best: theta <- the elites' mean, s^2 <- the elites' variance + ``extra_noise``. The extra
+    noise keeps the distribution from collapsing early, the paper's "noisy" CEM; it may be a Schedule of the progress
+    remaining (the paper decreases it linearly, e.g. ``stable_baselines3.common.utils.get_linear_fn``). This is the
+    method that sb3-contrib's long-open "Noisy Cross Entropy Method" pull request proposes.
+
+    The iteration reward (``train/iteration_reward``) is the elites' mean return; ``train/sigma`` is the mean of s,
+    ``train/extra_noise`` the variance added. The distribution adapts itself, so SigmaAnnealingCallback does not apply.
+
+    :param n_perturbations: candidates per iteration (the population size)
+    :param sigma: the initial s of every parameter (a float)
+    :param elite_fraction: the fraction of the candidates the distribution is refitted to (at least 2 elites)
+    :param extra_noise: variance added to every parameter's refitted variance (float or Schedule, >= 0)
+    :param n_eval_episodes: m, episodes per candidate
+    The other parameters are those of :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`.
+    """
+
+    algorithm_name = "cem"
+    supports_sigma_annealing = False
+
+    def __init__(
+        self,
+        policy: str | type[MlpPolicy],
+        env: GymEnv | str,
+        n_perturbations: int = 32,
+        sigma: float = 0.1,
+        elite_fraction: float = 0.25,
+        extra_noise: float | Schedule = 1e-3,
+        n_eval_episodes: int = 2,
+        n_center_episodes: int = 0,
+        common_random_numbers: bool = True,
+        noise_correlation: float = 0.0,
+        weight_decay: float = 0.0,
+        evaluator: str = "auto",
+        evaluator_kwargs: dict[str, Any] | None = None,
+        policy_kwargs: dict[str, Any] | None = None,
+        stats_window_size: int = 100,
+        tensorboard_log: str | None = None,
+        verbose: int = 0,
+        seed: int | None = None,
+        device: th.device | str = "cpu",
+        _init_setup_model: bool = True,
+    ) -> None:
+        check_positive_int("n_perturbations", n_perturbations, minimum=2)
+        check_constant_positive_float("sigma", sigma)
+        check_open_unit_interval("elite_fraction", elite_fraction)
+        check_extra_noise(extra_noise)
+        self.n_perturbations, self.elite_fraction, self.extra_noise = n_perturbations, float(elite_fraction), extra_noise
+        if self.n_elites < 2:
+            raise ValueError(
+                f"elite_fraction * n_perturbations must keep at least 2 elites (a variance needs two), "
+                f"got elite_fraction={elite_fraction} with n_perturbations={n_perturbations}"
+            )
+        #: the per-parameter standard deviation s of the search distribution, saved with the model
+        self.search_std: np.ndarray | None = None
+        super().__init__(
+            policy,
+            env,
+            sigma=sigma,
+            n_eval_episodes=n_eval_episodes,
+            n_center_episodes=n_center_episodes,
+            common_random_numbers=common_random_numbers,
+            noise_correlation=noise_correlation,
+            weight_decay=weight_decay,
+            evaluator=evaluator,
+            evaluator_kwargs=evaluator_kwargs,
+            policy_kwargs=policy_kwargs,
+            stats_window_size=stats_window_size,
+            tensorboard_log=tensorboard_log,
+            verbose=verbose,
+            seed=seed,
+            device=device,
+            _init_setup_model=_init_setup_model,
+        )
+
+    @property
+    def n_elites(self) -> int:
+        return round(self.elite_fraction * self.n_perturbations)
+
+    @property
+    def n_candidates(self) -> int:
+        return self.n_perturbations
+
+    def _setup_model(self) -> None:
+        super()._setup_model()
+        self.extra_noise_schedule = FloatSchedule(self.extra_noise)
+        if self.search_std is None or self.search_std.shape != (self.policy.n_params,):  # not loaded: start at sigma
+            self.search_std = self._initial_search_std()
+
+    def _ask(self, theta: np.ndarray) -> GaussianCandidates:
+        assert self.search_std is not None
+        rows, signs = np.arange(self.n_perturbations), np.ones(self.n_perturbations)
+        return self._gaussian_candidates(theta, self.search_std, self.n_perturbations, rows, signs)
+
+    def _tell(self, candidates: Candidates, candidate_returns: np.ndarray) -> Update:
+        elites = best_indices(candidate_returns, self.n_elites)
+        params = candidates.params(elites).astype(np.float64)
+        extra_noise = self.extra_noise_schedule(self._current_progress_remaining)
+        self.search_std = np.sqrt(params.var(axis=0) + extra_noise)
+        logs = {"sigma": float(self.search_std.mean()), "extra_noise": extra_noise}
+        return Update(params.mean(axis=0).astype(np.float32), float(candidate_returns[elites].mean()), logs)

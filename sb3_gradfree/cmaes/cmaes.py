@@ -1,0 +1,151 @@
+"""CMA-ES through pycma, the reference implementation, with this package's engine evaluating its candidates."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+import torch as th
+from stable_baselines3.common.type_aliases import GymEnv
+
+from sb3_gradfree.common.base import PopulationBasedAlgorithm, Update
+from sb3_gradfree.common.policies import MlpPolicy
+from sb3_gradfree.common.utils import check_bool, check_constant_positive_float, check_positive_int
+from sb3_gradfree.engine.candidates import Candidates, ExplicitCandidates
+
+
+class SeededNormal:
+    """Standard-normal draws from an RNG of its own: pycma's ``randn`` option, so that pycma's samples depend on the
+    model's seed only, and its state is pickled with the strategy (it survives save/load)."""
+
+    def __init__(self, seed: int) -> None:
+        self.rng = np.random.Generator(np.random.PCG64(seed))
+
+    def __call__(self, *shape: int) -> np.ndarray:
+        return self.rng.standard_normal(shape)
+
+
+def import_cma() -> Any:
+    try:
+        import cma
+    except ImportError as error:
+        raise ImportError("CMAES needs pycma: pip install cma") from error
+    return cma
+
+
+class CMAES(PopulationBasedAlgorithm):
+    """Covariance matrix adaptation evolution strategy (Hansen & Ostermeier, 2001,
+    https://doi.org/10.1162/106365601750190398; Hansen, 2016, https://arxiv.org/abs/1604.00772), through pycma
+    (``cma``, https://github.com/CMA-ES/pycma), the reference implementation.
+
+    Each iteration pycma's ``ask`` samples ``n_perturbations`` candidates (lambda) from N(m, sigma^2 C), the engine
+    evaluates them on ``n_eval_episodes`` episodes each, and ``tell`` updates the mean m, the step size sigma (CMA's
+    own cumulative step-size adaptation) and the covariance C. Theta is m. With ``separable`` C stays diagonal
+    (sep-CMA-ES, Ros & Hansen, 2008, https://doi.org/10.1007/978-3-540-87700-4_30): linear cost per candidate instead
+    of quadratic, for large theta (an MLP). pycma samples from an RNG seeded by the model's seed, pickled with the
+    strategy, so results depend on the seed only and survive save/load.
+
+    Candidates cannot be regenerated from seeds by the workers: each iteration sends the candidate matrix,
+    n_perturbations * n_params * 4 bytes, to each worker. An iteration that a callback or Ctrl-C abandons is run
+    again with the same candidates (pycma expects to be told the solutions it sent), as every algorithm here does.
+
+    The iteration reward (``train/iteration_reward``) is the best candidate's return; ``train/sigma`` is CMA's sigma.
+    The step size is CMA's own, so SigmaAnnealingCallback does not apply.
+
+    :param n_perturbations: lambda, candidates per iteration (None: pycma's default 4 + 3 ln(n_params))
+    :param sigma: sigma0, the initial step size (a float)
+    :param separable: keep C diagonal (sep-CMA-ES)
+    :param cma_options: more pycma options (``cma.CMAOptions()`` lists them), e.g. ``{"CMA_elitist": True}``
+    :param n_eval_episodes: m, episodes per candidate
+    The other parameters are those of :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm` (CMA-ES adapts its
+    distribution itself: there is no ``noise_correlation`` and no ``weight_decay``).
+    """
+
+    algorithm_name = "cmaes"
+    supports_sigma_annealing = False
+
+    def __init__(
+        self,
+        policy: str | type[MlpPolicy],
+        env: GymEnv | str,
+        n_perturbations: int | None = None,
+        sigma: float = 0.1,
+        separable: bool = True,
+        cma_options: dict[str, Any] | None = None,
+        n_eval_episodes: int = 2,
+        n_center_episodes: int = 0,
+        common_random_numbers: bool = True,
+        evaluator: str = "auto",
+        evaluator_kwargs: dict[str, Any] | None = None,
+        policy_kwargs: dict[str, Any] | None = None,
+        stats_window_size: int = 100,
+        tensorboard_log: str | None = None,
+        verbose: int = 0,
+        seed: int | None = None,
+        device: th.device | str = "cpu",
+        _init_setup_model: bool = True,
+    ) -> None:
+        if n_perturbations is not None:
+            check_positive_int("n_perturbations", n_perturbations, minimum=2)
+        check_constant_positive_float("sigma", sigma)
+        check_bool("separable", separable)
+        cma = import_cma()
+        unknown = sorted(set(cma_options or {}) - set(cma.CMAOptions()))
+        if unknown:
+            raise ValueError(f"cma_options {unknown} are not pycma options (cma.CMAOptions() lists them)")
+        reserved = sorted(set(cma_options or {}) & {"popsize", "seed", "CMA_diagonal", "verbose"})
+        if reserved:
+            raise ValueError(f"cma_options {reserved} are set by CMAES itself: use n_perturbations, seed, separable")
+        self.n_perturbations, self.separable, self.cma_options = n_perturbations, bool(separable), dict(cma_options or {})
+        #: pycma's strategy (with its RNG) and the solutions it sent that were not told yet, saved with the model
+        self.strategy: Any = None
+        self.asked: list[np.ndarray] | None = None
+        super().__init__(
+            policy,
+            env,
+            sigma=sigma,
+            n_eval_episodes=n_eval_episodes,
+            n_center_episodes=n_center_episodes,
+            common_random_numbers=common_random_numbers,
+            evaluator=evaluator,
+            evaluator_kwargs=evaluator_kwargs,
+            policy_kwargs=policy_kwargs,
+            stats_window_size=stats_window_size,
+            tensorboard_log=tensorboard_log,
+            verbose=verbose,
+            seed=seed,
+            device=device,
+            _init_setup_model=_init_setup_model,
+        )
+
+    @property
+    def n_candidates(self) -> int:
+        if self.n_perturbations is not None:
+            return self.n_perturbations
+        return 4 + int(3 * math.log(self.policy.n_params))  # pycma's default popsize
+
+    def _setup_model(self) -> None:
+        super()._setup_model()
+        if self.strategy is None:  # not loaded: a new strategy around the initial policy
+            options = {
+                **self.cma_options,
+                "popsize": self.n_candidates,
+                "CMA_diagonal": self.separable,
+                "verbose": -9,
+                "seed": math.nan,
+                "randn": SeededNormal(self.noise_seed),
+            }
+            self.strategy = import_cma().CMAEvolutionStrategy(self.policy.parameters_vector(), self.sigma, options)
+
+    def _ask(self, theta: np.ndarray) -> ExplicitCandidates:
+        if self.asked is None:  # else an abandoned iteration (a callback stopped it, Ctrl-C): run its candidates again
+            self.asked = self.strategy.ask()
+        return ExplicitCandidates(theta, np.asarray(self.asked, dtype=np.float32))
+
+    def _tell(self, candidates: Candidates, candidate_returns: np.ndarray) -> Update:
+        assert self.asked is not None and len(self.asked) == len(candidate_returns)
+        self.strategy.tell(self.asked, list(-candidate_returns))  # pycma minimises
+        self.asked = None
+        theta = np.asarray(self.strategy.mean, dtype=np.float32)
+        return Update(theta, float(candidate_returns.max()), {"sigma": float(self.strategy.sigma)})

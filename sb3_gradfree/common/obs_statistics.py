@@ -1,0 +1,47 @@
+"""Observation statistics of the engine: the normalisation an iteration's candidates act with, and the merge of the
+observations they saw into the running statistics (the policy's own, or a VecNormalize's)."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+from stable_baselines3.common.running_mean_std import RunningMeanStd
+
+from sb3_gradfree.common.policies import ObsNormalization
+from sb3_gradfree.engine.jobs import IterationTask, JobResults
+
+if TYPE_CHECKING:
+    from sb3_gradfree.common.base import PopulationBasedAlgorithm
+
+
+def obs_normalization(model: PopulationBasedAlgorithm) -> ObsNormalization | None:
+    """The policy's observation normalisation (``normalize_obs``), else VecNormalize's, done by the engine (a
+    VecEnv path applies VecNormalize's by itself)."""
+    own = model.policy.obs_normalization(update=True)
+    if own is not None:
+        return own
+    normalizer = model.get_vec_normalize_env()
+    if normalizer is None or not normalizer.norm_obs or model.uses_vec_env_steps:
+        return None
+    obs_rms = normalizer.obs_rms
+    assert isinstance(obs_rms, RunningMeanStd)  # Box observations (check_spaces); the engine works on flat ones
+    mean, var = np.ravel(obs_rms.mean), np.ravel(obs_rms.var)
+    return ObsNormalization(mean, var, normalizer.epsilon, normalizer.clip_obs, normalizer.training)
+
+
+def update_obs_statistics(model: PopulationBasedAlgorithm, task: IterationTask, results: JobResults) -> None:
+    """Merge the observations of the iteration's episodes into the running statistics (the policy's own, else
+    VecNormalize's), in job order."""
+    if task.obs_normalization is None or not task.obs_normalization.update:
+        return
+    assert results.obs_sum is not None and results.obs_sq_sum is not None
+    normalizer = None if model.policy.normalize_obs else model.get_vec_normalize_env()
+    for count, obs_sum, obs_sq_sum in zip(results.lengths, results.obs_sum, results.obs_sq_sum):
+        mean, var = obs_sum / count, np.maximum(obs_sq_sum / count - (obs_sum / count) ** 2, 0.0)
+        if normalizer is None:
+            model.policy.update_obs_statistics(int(count), mean, var)
+            continue
+        assert isinstance(normalizer.obs_rms, RunningMeanStd)
+        shape = normalizer.obs_rms.mean.shape
+        normalizer.obs_rms.update_from_moments(mean.reshape(shape), var.reshape(shape), int(count))

@@ -1,0 +1,121 @@
+"""What every evaluation backend shares: the :class:`Evaluator` interface, its errors, the chunk scheduler of the
+worker backends, and the :class:`Backend` record by which a backend is registered (:mod:`sb3_gradfree.engine.registry`).
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections import deque
+from collections.abc import Callable, Hashable
+from dataclasses import dataclass, field
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from stable_baselines3.common.vec_env import VecEnv
+
+from sb3_gradfree.common.policies import BatchedMlp
+from sb3_gradfree.engine.jobs import IterationTask, JobResults, collected_obs_dim
+
+EnvFactory = Callable[[], gym.Env]
+
+
+class WorkerError(RuntimeError):
+    """A worker process or Ray actor died or could not be reached; the iteration was not applied."""
+
+
+class Evaluator(ABC):
+    """Evaluates all jobs of an iteration."""
+
+    @abstractmethod
+    def evaluate(self, task: IterationTask) -> JobResults:
+        """The results of every job of ``task``, in job order."""
+
+    def close(self) -> None:  # noqa: B027 (optional: in-process backends hold nothing to release)
+        """Release workers (nothing to do for in-process backends)."""
+
+    @property
+    def healthy(self) -> bool:
+        """False once a worker was lost: the model then builds a fresh evaluator on its next ``learn``."""
+        return True
+
+
+def chunks_of(n_jobs: int, size: int) -> deque[tuple[int, np.ndarray]]:
+    """Consecutive job ranges of ``size`` jobs (the last may be shorter), numbered."""
+    return deque(enumerate(np.arange(start, min(start + size, n_jobs)) for start in range(0, n_jobs, size)))
+
+
+def schedule_jobs(
+    task: IterationTask,
+    chunks: deque[tuple[int, np.ndarray]],
+    workers: list[Hashable],
+    depth: int,
+    submit: Callable[[Hashable, int, np.ndarray], None],
+    wait_any: Callable[[], tuple[Hashable, int, JobResults | None]],
+    on_lost: Callable[[Hashable], None],
+) -> JobResults:
+    """Keep up to ``depth`` chunks queued at each worker until every job has exactly one result.
+
+    ``wait_any`` returns a finished chunk (worker, chunk id, results), or results None when the worker was lost: its
+    chunks then go back to the queue and ``on_lost`` decides whether to carry on without the worker or to raise.
+    """
+    results = JobResults.empty(task.n_jobs, collected_obs_dim(task))
+    outstanding: dict[Hashable, dict[int, np.ndarray]] = {worker: {} for worker in workers}
+    while chunks or any(outstanding.values()):
+        for level in range(depth):  # round robin: every worker gets its first chunk before any gets a second
+            for worker, queued in outstanding.items():
+                if chunks and len(queued) <= level:
+                    chunk_id, jobs = chunks.popleft()
+                    submit(worker, chunk_id, jobs)
+                    queued[chunk_id] = jobs
+        worker, chunk_id, part = wait_any()
+        if part is None:
+            chunks.extendleft(reversed(outstanding.pop(worker).items()))
+            on_lost(worker)
+            if not outstanding:
+                raise WorkerError("every worker was lost; the iteration was not applied")
+        else:
+            results.put(outstanding[worker].pop(chunk_id), part)
+    return results
+
+
+@dataclass(frozen=True)
+class EngineSetup:
+    """What a backend is built from.
+
+    :param forward: the batched forward pass of the policy
+    :param options: the ``evaluator_kwargs``
+    :param env_factory: builds one env (None: the backend steps the envs of ``vec_env``)
+    :param vec_env: the model's training VecEnv
+    """
+
+    forward: BatchedMlp
+    options: dict[str, Any]
+    env_factory: EnvFactory | None
+    vec_env: VecEnv | None
+
+
+def no_check(options: dict[str, Any]) -> None:
+    """A backend without checks of its own."""
+
+
+@dataclass(frozen=True)
+class Backend:
+    """An evaluation backend as the registry knows it.
+
+    :param name: the ``evaluator`` value that selects it
+    :param options: the ``evaluator_kwargs`` keys it accepts
+    :param build: makes its :class:`Evaluator`
+    :param workers_build_envs: its workers build their own envs, so it needs ``env_factory`` or an env id
+    :param steps_vec_env: it steps the model's VecEnv through the VecEnv API (a VecNormalize then normalises itself)
+    :param check: checks of its own options (raise ``ValueError`` naming the option), run at construction
+    :param fits: checks that it can serve the given env factory and VecEnv (raise ``ValueError`` saying what to change)
+    """
+
+    name: str
+    options: tuple[str, ...]
+    build: Callable[[EngineSetup], Evaluator]
+    workers_build_envs: bool = False
+    steps_vec_env: bool = False
+    check: Callable[[dict[str, Any]], None] = field(default=no_check)
+    fits: Callable[[EnvFactory | None, VecEnv], None] = field(default=lambda factory, env: None)

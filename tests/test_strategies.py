@@ -1,0 +1,164 @@
+"""The search strategies' own updates (CEM, PGPE with ClipUp, CMA-ES through pycma), the candidate seam they share,
+and the algorithm registry: saved zips name their algorithm."""
+
+from __future__ import annotations
+
+import pickle
+
+import cma
+import numpy as np
+import pytest
+
+from sb3_gradfree import ALGORITHMS, CEM, CMAES, PGPE, PopulationES, SigmaAnnealingCallback, ZerothOrder
+from sb3_gradfree.cli import main
+from sb3_gradfree.cmaes.cmaes import SeededNormal
+from sb3_gradfree.engine import ExplicitCandidates, GaussianCandidates
+from sb3_gradfree.pgpe.pgpe import clipup_velocity
+from tests.conftest import ENV_ID, make_model
+
+
+def gaussian(center: np.ndarray, noise: np.ndarray, sigma, rows, signs) -> GaussianCandidates:
+    return GaussianCandidates(
+        center, sigma, 0, 0, len(noise), np.asarray(rows), np.asarray(signs, dtype=np.float32), noise.astype(np.float32)
+    )
+
+
+# ------------------------------------------------------------------------------------------------ the seam
+def test_gaussian_candidates_are_seed_sized_on_the_wire():
+    model = make_model(PopulationES, seed=0, n_perturbations=64)
+    candidates = model._ask(model.policy.parameters_vector())
+    candidates.params(np.arange(candidates.n_candidates))  # caches the (64, n_params) perturbations
+    message = pickle.dumps(candidates)
+    assert len(message) < 2 * candidates.center.nbytes  # theta and a few integers, not the perturbations
+    again = pickle.loads(message)
+    np.testing.assert_array_equal(again.params(np.arange(64)), candidates.params(np.arange(64)))
+
+
+def test_explicit_candidates_send_their_matrix():
+    model = make_model(CMAES, seed=0, n_perturbations=8)
+    candidates = model._ask(model.policy.parameters_vector())
+    assert isinstance(candidates, ExplicitCandidates)
+    assert candidates.matrix.shape == (8, model.policy.n_params) and candidates.matrix.dtype == np.float32
+    assert len(pickle.dumps(candidates)) < candidates.matrix.nbytes + 2 * candidates.center.nbytes
+    with_center = candidates.with_center()
+    np.testing.assert_array_equal(with_center.params(np.array([8])), candidates.center[None])
+    assert with_center.center_candidates().tolist() == [8]
+
+
+# ------------------------------------------------------------------------------------------------ CEM
+def test_cem_refits_to_the_elites():
+    model = CEM("MlpPolicy", ENV_ID, n_perturbations=4, elite_fraction=0.5, extra_noise=0.25, sigma=1.0)
+    center, noise = np.zeros(3, dtype=np.float32), np.array([[1, 0, 0], [0, 2, 0], [0, 0, 3], [1, 1, 1]], dtype=float)
+    candidates = gaussian(center, noise, np.ones(3), [0, 1, 2, 3], [1, 1, 1, 1])
+    update = model._tell(candidates, np.array([5.0, -1.0, 0.0, 7.0]))  # elites: candidates 3 and 0
+    np.testing.assert_allclose(update.theta, [1.0, 0.5, 0.5])
+    np.testing.assert_allclose(model.search_std, np.sqrt(np.array([0.0, 0.25, 0.25]) + 0.25))
+    assert update.reward == 6.0 and update.logs["extra_noise"] == 0.25
+
+
+def test_cem_needs_two_elites():
+    with pytest.raises(ValueError, match="at least 2 elites"):
+        CEM("MlpPolicy", ENV_ID, n_perturbations=4, elite_fraction=0.25)
+
+
+def test_cem_extra_noise_may_be_a_schedule():
+    model = make_model(CEM, seed=0, extra_noise=lambda progress: 0.01 * progress).learn(2_000)
+    assert 0 < model.last_update.logs["extra_noise"] < 0.01
+    with pytest.raises(ValueError, match="extra_noise must be a number >= 0"):
+        CEM("MlpPolicy", ENV_ID, extra_noise=-1.0)
+
+
+# ------------------------------------------------------------------------------------------------ PGPE
+def test_clipup_normalises_the_step_and_clips_the_speed():
+    velocity = clipup_velocity(np.zeros(2), np.array([30.0, 40.0]), step_size=0.1, momentum=0.9, max_speed=1.0)
+    np.testing.assert_allclose(velocity, [0.06, 0.08])  # |step| = step_size, whatever |gradient|
+    fast = clipup_velocity(np.array([10.0, 0.0]), np.array([1.0, 0.0]), step_size=0.1, momentum=0.9, max_speed=1.0)
+    np.testing.assert_allclose(fast, [1.0, 0.0])
+
+
+def test_pgpe_moves_toward_the_better_side_and_learns_sigma():
+    model = PGPE(
+        "MlpPolicy",
+        ENV_ID,
+        n_directions=2,
+        sigma=1.0,
+        learning_rate=0.1,
+        stdev_learning_rate=0.1,
+        stdev_max_change=None,
+        fitness_shaping="none",
+    )
+    n = model.policy.n_params
+    noise = np.zeros((2, n))
+    noise[0, 0], noise[1, 1] = 2.0, 0.5  # direction 0 is wide along parameter 0, direction 1 narrow along 1
+    candidates = gaussian(np.zeros(n, dtype=np.float32), noise, model.search_std, [0, 0, 1, 1], [1, -1, 1, -1])
+    update = model._tell(candidates, np.array([3.0, 1.0, 0.0, 0.0]))  # + side of direction 0 is better
+    assert update.theta[0] > 0 and np.count_nonzero(update.theta) == 1
+    assert np.linalg.norm(model.velocity) == pytest.approx(0.1)  # ClipUp: one step of step_size from rest
+    # g_s = mean_k (mean of pair k - mean of all) * (eps_k^2 - s^2) / s, with pair means 2 and 0 around 1:
+    # parameter 0: (1 * 3 + (-1) * (-1)) / 2 = 2; parameter 1: (1 * (-1) + (-1) * (-0.75)) / 2 = -0.125; others 0
+    np.testing.assert_allclose(model.search_std[:3], [1.0 + 0.1 * 2.0, 1.0 - 0.1 * 0.125, 1.0])
+
+
+def test_pgpe_sigma_change_is_limited():
+    model = make_model(PGPE, seed=0, n_directions=4, stdev_max_change=0.01, stdev_learning_rate=10.0).learn(1_000)
+    ratio = model.search_std / 0.1
+    assert model.iteration >= 1
+    assert np.all(ratio <= 1.01**model.iteration + 1e-6) and np.all(ratio >= 0.99**model.iteration - 1e-6)
+    assert np.abs(ratio - 1).max() > 0.005  # the limit was reached, not the gradient
+
+
+# ------------------------------------------------------------------------------------------------ CMA-ES
+def test_cmaes_drives_pycma_as_pycma_would():
+    model = make_model(CMAES, seed=3, n_perturbations=6, policy_kwargs={"net_arch": []})
+    x0 = model.policy.parameters_vector()
+    reference = cma.CMAEvolutionStrategy(
+        x0, 0.1, {"popsize": 6, "CMA_diagonal": True, "verbose": -9, "seed": np.nan, "randn": SeededNormal(3)}
+    )
+    for iteration in range(3):
+        candidates = model._ask(model.policy.parameters_vector())
+        solutions = reference.ask()
+        np.testing.assert_array_equal(candidates.matrix, np.asarray(solutions, dtype=np.float32))
+        returns = -np.arange(6.0) * (iteration + 1)
+        update = model._tell(candidates, returns)
+        reference.tell(solutions, list(-returns))
+        np.testing.assert_array_equal(update.theta, np.asarray(reference.mean, dtype=np.float32))
+        model.policy.load_parameters_vector(update.theta)
+
+
+def test_cmaes_options_are_checked():
+    with pytest.raises(ValueError, match=r"cma_options \['not_an_option'\] are not pycma options"):
+        CMAES("MlpPolicy", ENV_ID, cma_options={"not_an_option": 1})
+    with pytest.raises(ValueError, match="set by CMAES itself"):
+        CMAES("MlpPolicy", ENV_ID, cma_options={"popsize": 10})
+    assert CMAES("MlpPolicy", ENV_ID, cma_options={"CMA_elitist": True}).strategy.opts["CMA_elitist"] is True
+
+
+# ------------------------------------------------------------------------------------------------ adaptive sigma
+@pytest.mark.parametrize("algo", [CEM, PGPE, CMAES], ids=lambda algo: algo.__name__)
+def test_sigma_annealing_is_refused_where_the_algorithm_adapts_sigma(algo):
+    with pytest.raises(TypeError, match=r"works with ZerothOrder and PopulationES models, got .*adapts"):
+        make_model(algo, seed=0).learn(100, callback=SigmaAnnealingCallback())
+    with pytest.raises(TypeError, match="no Schedule"):
+        algo("MlpPolicy", ENV_ID, sigma=lambda progress: 0.1)
+
+
+# ------------------------------------------------------------------------------------------------ the registry
+def test_a_zip_loads_only_with_its_own_class(tmp_path):
+    path = tmp_path / "pes.zip"
+    make_model(PopulationES, seed=0).save(path)
+    with pytest.raises(ValueError, match="holds a PopulationES model, not a ZerothOrder one"):
+        ZerothOrder.load(path)
+    with pytest.raises(ValueError, match="holds a PopulationES model"):
+        ZerothOrder.load(tmp_path / "pes")  # SB3 adds the suffix
+    assert isinstance(PopulationES.load(path), PopulationES)
+
+
+@pytest.mark.parametrize("name", list(ALGORITHMS))
+def test_cli_finds_the_class_of_a_saved_model(tmp_path, capsys, name):
+    path = tmp_path / "model.zip"
+    make_model(ALGORITHMS[name], seed=0).save(path)
+    main(["evaluate", str(path), "--episodes", "2"])
+    assert "evaluation over 2 episodes" in capsys.readouterr().out
+    if name != "population_es":
+        with pytest.raises(SystemExit, match="not a PopulationES one"):
+            main(["evaluate", str(path), "--algo", "population_es", "--episodes", "1"])
