@@ -1,8 +1,9 @@
-"""Side-by-side benchmark on LunarLanderContinuous-v3: random, ZerothOrder, PopulationES, SB3 DDPG / SAC, sb3-contrib ARS.
+"""Side-by-side benchmark on LunarLanderContinuous-v3: random, our algorithms, SB3 DDPG / SAC, sb3-contrib ARS.
 
 Read top to bottom: settings (benchmarks/configs/compare.yml), envs, models, the evaluation protocol, one run, the
-driver. Every run (one setting x one seed) is its own process and writes one JSON record, atomically, to
-``--out`` (default benchmarks/results/compare/); finished runs are skipped, so a killed benchmark resumes where it was.
+driver. Every run (one setting x one seed) is its own process and writes one record (gzip'd JSON,
+benchmarks/records.py), atomically, to ``--out`` (default benchmarks/results/compare/); finished runs are skipped, so
+a killed benchmark resumes where it was.
 A run also writes mid-run checkpoints (``--checkpoints``, every ``checkpoint_every_seconds`` of training): started
 again after a kill, it resumes from its last intact checkpoint (model, replay buffer, optimisers, VecNormalize
 statistics, every RNG state, the training env's episode stream, the curve so far and its clocks), and its record
@@ -47,6 +48,7 @@ import numpy as np
 import yaml
 from checkpoints import CheckpointStore
 from provenance import provenance
+from records import SUFFIX, existing_record, read_record, record_path, write_record
 
 ROOT = Path(__file__).resolve().parent
 DEFAULT_CONFIG = ROOT / "configs" / "compare.yml"
@@ -55,6 +57,8 @@ DEFAULT_OUT = ROOT / "results" / "compare"
 OFF_POLICY = ("ddpg", "sac")
 OURS = ("zeroth_order", "population_es", "cem", "pgpe", "cmaes")  # sb3_gradfree.ALGORITHMS
 DEFAULT_CHECKPOINT_EVERY_SECONDS = 600
+#: a finished run's record, kept beside its checkpoints
+KEPT_RECORD = f"record{SUFFIX}"
 
 
 # ------------------------------------------------------------------------------------------------ settings
@@ -74,10 +78,6 @@ def load_config(path: Path, quick: bool) -> dict:
             if "learning_starts" in spec.get("hyperparams", {}):
                 spec["hyperparams"]["learning_starts"] = quick_settings["learning_starts"]
     return config
-
-
-def record_path(out: Path, name: str, seed: int) -> Path:
-    return out / f"{name}__seed{seed}.json"
 
 
 # ------------------------------------------------------------------------------------------------ envs
@@ -566,13 +566,6 @@ def note(message: str) -> None:
     print(NOTE + message, file=sys.stderr, flush=True)
 
 
-def write_atomically(path: Path, record: dict) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    temporary = path.with_suffix(f".tmp{os.getpid()}")
-    temporary.write_text(json.dumps(record, indent=1) + "\n")
-    os.replace(temporary, path)  # a killed run leaves no half-written record
-
-
 # ------------------------------------------------------------------------------------------------ driver
 def planned_runs(config: dict, only: list[str] | None, seeds: list[int] | None) -> list[tuple[str, int]]:
     names = only or list(config["runs"])
@@ -592,7 +585,7 @@ def claim(out: Path, name: str, seed: int) -> int | None:
     lasts while any process holds the descriptor (this driver and the run's child inherit it), so two drivers on one
     folder never run the same run twice, and a run whose processes have all died is free again."""
     out.mkdir(parents=True, exist_ok=True)
-    descriptor = os.open(record_path(out, name, seed).with_suffix(".claim"), os.O_RDWR | os.O_CREAT, 0o644)
+    descriptor = os.open(out / f"{name}__seed{seed}.claim", os.O_RDWR | os.O_CREAT, 0o644)
     try:
         fcntl.flock(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
@@ -610,10 +603,10 @@ def finish(out: Path, checkpoints: Path, name: str, seed: int, record: dict) -> 
     gets it back on the next start), then in ``out``; the checkpoints go."""
     folder = checkpoint_folder(checkpoints, name, seed)
     if folder.is_dir():
-        write_atomically(folder / "record.json", record)
+        write_record(folder / KEPT_RECORD, record)
         for checkpoint in folder.glob("ckpt-*"):
             shutil.rmtree(checkpoint)
-    write_atomically(record_path(out, name, seed), record)
+    write_record(record_path(out, name, seed), record)
 
 
 def launch(args: argparse.Namespace, name: str, seed: int) -> str:
@@ -622,12 +615,13 @@ def launch(args: argparse.Namespace, name: str, seed: int) -> str:
     if descriptor is None:
         return f"skipped {name} seed {seed}: running in another driver"
     try:
-        if record_path(args.out, name, seed).exists():
+        if existing_record(args.out, name, seed) is not None:
             return f"skipped {name} seed {seed}: finished by another driver"
-        kept = checkpoint_folder(args.checkpoints, name, seed) / "record.json"
-        if kept.exists():
-            shutil.copyfile(kept, record_path(args.out, name, seed))
-            return f"restored {name} seed {seed}: its record from {kept}"
+        folder = checkpoint_folder(args.checkpoints, name, seed)
+        for kept in (folder / KEPT_RECORD, folder / "record.json"):  # (.json: kept by an earlier version)
+            if kept.exists():
+                write_record(record_path(args.out, name, seed), read_record(kept))
+                return f"restored {name} seed {seed}: its record from {kept}"
         return run_child(args, name, seed, descriptor)
     finally:
         os.close(descriptor)
@@ -652,7 +646,7 @@ def run_child(args: argparse.Namespace, name: str, seed: int, claim_descriptor: 
     completed = subprocess.run(command, capture_output=True, text=True, check=False, pass_fds=(claim_descriptor,))
     if completed.returncode != 0:
         return f"FAILED {name} seed {seed}:\n{completed.stderr[-3000:]}"
-    record = json.loads(record_path(args.out, name, seed).read_text())
+    record = read_record(record_path(args.out, name, seed))
     notes = "".join(f"\n  {line.removeprefix(NOTE)}" for line in completed.stderr.splitlines() if line.startswith(NOTE))
     return (
         f"done {name} seed {seed}: final {record['final_mean']:.1f} +/- {record['final_std']:.1f}, "
@@ -684,7 +678,7 @@ def main() -> None:
     todo = [
         (name, seed)
         for name, seed in planned_runs(config, args.only, args.seeds)
-        if not record_path(args.out, name, seed).exists()
+        if existing_record(args.out, name, seed) is None
     ]
     print(f"{len(todo)} runs to do (finished ones in {args.out} are skipped)", flush=True)
     failed = False

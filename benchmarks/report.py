@@ -32,6 +32,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import yaml
+from records import read_record, record_files
 
 ROOT = Path(__file__).resolve().parent
 SOLVED = 200.0
@@ -41,8 +42,8 @@ BOOTSTRAP = 2_000
 
 def load(results: Path) -> dict[str, list[dict]]:
     runs: dict[str, list[dict]] = defaultdict(list)
-    for path in sorted(results.glob("*.json")):
-        record = json.loads(path.read_text())
+    for path in record_files(results):
+        record = read_record(path)
         runs[record["name"]].append(record)
     return dict(runs)
 
@@ -550,7 +551,7 @@ def write_report(
     lines: list[str] = [
         "# Benchmark report: LunarLanderContinuous-v3",
         "",
-        f"Produced by `{command}` from the records of `benchmarks/compare.py` (one JSON per run).  ",
+        f"Produced by `{command}` from the records of `benchmarks/compare.py` (one gzip'd JSON per run).  ",
         f"Machine: {some['machine']}; versions: " + ", ".join(f"{k} {v}" for k, v in some["versions"].items()) + "  ",
         f"Solved = mean return >= {SOLVED:.0f}. Energy assumes {WATTS_PER_CORE:.0f} W per busy core (not measured).",
         "",

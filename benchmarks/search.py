@@ -19,6 +19,7 @@ from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
+from records import read_record, record_files
 from report import SOLVED, first_solve  # the report's definition of solving (benchmarks/report.py)
 
 
@@ -41,8 +42,8 @@ def summarize(records: list[dict]) -> dict:
 
 def rank(folder: Path) -> list[tuple[str, dict]]:
     groups: dict[str, list[dict]] = defaultdict(list)
-    for path in sorted(folder.glob("*.json")):
-        record = json.loads(path.read_text())
+    for path in record_files(folder):
+        record = read_record(path)
         groups[record["name"]].append(record)
     rows = [(name, summarize(records)) for name, records in groups.items()]
     return sorted(

@@ -9,6 +9,7 @@ import sys
 
 import yaml
 
+from benchmarks.records import read_record, record_files, write_record
 from tests.netns import REPO_ROOT
 
 COMPARE, REPORT = REPO_ROOT / "benchmarks" / "compare.py", REPO_ROOT / "benchmarks" / "report.py"
@@ -25,13 +26,13 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
     first = run(str(COMPARE), "--quick", "--jobs", "2", "--out", str(records))
     assert first.returncode == 0, first.stdout + first.stderr
     names = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "compare.yml").read_text())["runs"]
-    assert sorted(path.name for path in records.glob("*.json")) == sorted(f"{name}__seed0.json" for name in names)
-    for path in records.glob("*.json"):
-        record = json.loads(path.read_text())
+    assert sorted(path.name for path in record_files(records)) == sorted(f"{name}__seed0.json.gz" for name in names)
+    for path in record_files(records):
+        record = read_record(path)
         assert len(record["final_returns"]) == 3 and record["curve"][0]["steps"] == 0
         assert record["env_steps"] >= record["settings"]["budget_steps"]
         assert record["train_wall_s"] <= record["total_wall_s"] and record["versions"]["stable_baselines3"]
-    (records / "sac-zoo__seed0.json").unlink()  # as if that run had been killed before it finished: only it runs again
+    (records / "sac-zoo__seed0.json.gz").unlink()  # as if that run had been killed before it finished: only it runs again
     shutil.rmtree(records / "checkpoints" / "sac-zoo__seed0")
     again = run(str(COMPARE), "--quick", "--out", str(records))
     assert again.returncode == 0, again.stderr
@@ -39,8 +40,8 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
     studies = tmp_path / "studies"
     studied = run(str(COMPARE), "--quick", "--jobs", "2", "--config", str(STUDIES), "--out", str(studies))
     assert studied.returncode == 0, studied.stdout + studied.stderr
-    for path in studies.glob("*.json"):
-        record = json.loads(path.read_text())
+    for path in record_files(studies):
+        record = read_record(path)
         if record["settings"].get("budget_iterations") and record["algo"] == "zeroth_order":
             iterations = record["settings"]["budget_iterations"]
             assert [point["iteration"] for point in record["train_curve"]] == list(range(1, iterations + 1))
@@ -49,7 +50,7 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
     preset_runs = run(str(COMPARE), "--quick", "--jobs", "2", "--config", str(PRESETS), "--out", str(presets))
     assert preset_runs.returncode == 0, preset_runs.stdout + preset_runs.stderr
     preset_names = yaml.safe_load(PRESETS.read_text())["runs"]
-    assert sorted(path.name for path in presets.glob("*.json")) == sorted(f"{name}__seed0.json" for name in preset_names)
+    assert sorted(path.name for path in record_files(presets)) == sorted(f"{name}__seed0.json.gz" for name in preset_names)
     reported = run(
         str(REPORT), "--results", str(records), "--studies", str(studies), "--presets", str(presets), "--out", str(report)
     )
@@ -83,4 +84,15 @@ def test_two_drivers_share_a_results_folder_without_running_a_run_twice(tmp_path
     assert all(driver.returncode == 0 for driver in drivers), outputs
     done = [line for output in outputs for line in output.splitlines() if line.startswith("done ")]
     assert sorted(line.split(":")[0] for line in done) == sorted(f"done {name} seed 0" for name in names)
-    assert sorted(path.name for path in tmp_path.glob("*.json")) == sorted(f"{name}__seed0.json" for name in names)
+    assert sorted(path.name for path in record_files(tmp_path)) == sorted(f"{name}__seed0.json.gz" for name in names)
+
+
+def test_records_are_read_gzipped_or_plain(tmp_path):
+    record = {"name": "run", "seed": 0, "curve": [{"steps": 0, "mean": -1.5}]}
+    write_record(tmp_path / "run__seed0.json.gz", record)
+    (tmp_path / "old__seed1.json").write_text(json.dumps({**record, "name": "old"}))
+    assert [path.name for path in record_files(tmp_path)] == ["old__seed1.json", "run__seed0.json.gz"]
+    assert [read_record(path)["name"] for path in record_files(tmp_path)] == ["old", "run"]
+    first = (tmp_path / "run__seed0.json.gz").read_bytes()
+    write_record(tmp_path / "run__seed0.json.gz", record)
+    assert (tmp_path / "run__seed0.json.gz").read_bytes() == first  # the same record, the same bytes

@@ -3,7 +3,6 @@ intact checkpoint and ends bit-identical to an uninterrupted run; corrupt or hal
 
 from __future__ import annotations
 
-import json
 import os
 import signal
 import subprocess
@@ -14,6 +13,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from benchmarks.records import read_record
 from tests.netns import REPO_ROOT
 
 COMPARE = REPO_ROOT / "benchmarks" / "compare.py"
@@ -105,7 +105,7 @@ def kill_after_checkpoint(process: subprocess.Popen, folder: Path, number: int) 
 
 
 def record(out: Path, name: str) -> dict:
-    return json.loads((out / f"{name}__seed0.json").read_text())
+    return read_record(out / f"{name}__seed0.json.gz")
 
 
 def learned(record: dict) -> tuple:
@@ -125,7 +125,7 @@ def test_killed_run_resumes_bit_identical(tmp_path, name):
     undisturbed = driver(config, plain)
     victim = driver(config, killed)
     kill_after_checkpoint(victim, killed / "checkpoints" / f"{name}__seed0", 3)
-    assert not (killed / f"{name}__seed0.json").exists()
+    assert not (killed / f"{name}__seed0.json.gz").exists()
     output = finish(driver(config, killed))
     assert "resumed at" in output
     finish(undisturbed)
@@ -178,6 +178,6 @@ def test_finished_record_comes_back_from_the_checkpoint_folder(tmp_path):
     out = tmp_path / "out"
     finish(driver(config, out))
     first = record(out, "population_es")
-    (out / "population_es__seed0.json").unlink()  # e.g. a fresh checkout without the record
+    (out / "population_es__seed0.json.gz").unlink()  # e.g. a fresh checkout without the record
     assert "restored population_es seed 0" in finish(driver(config, out))
     assert record(out, "population_es") == first

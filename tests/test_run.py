@@ -24,11 +24,14 @@ def test_run(algo):
     assert np.isfinite(mean)
 
 
-def test_default_network_is_the_seeds(algo):
+def test_default_network(algo):
+    """The seed's 8 -> 128 -> 2 MLP, or the algorithm's own default (a linear policy: 8 * 2 weights and 2 biases)."""
     model = algo("MlpPolicy", ENV_ID)
-    assert model.policy.layer_sizes == [8, 128, 2]
-    assert model.policy.n_params == 1_410
+    linear = algo.default_policy_kwargs.get("net_arch") == []
+    assert model.policy.layer_sizes == ([8, 2] if linear else [8, 128, 2])
+    assert model.policy.n_params == (18 if linear else 1_410)
     assert isinstance(model.policy, MlpPolicy)
+    assert algo("MlpPolicy", ENV_ID, policy_kwargs={"net_arch": [128]}).policy.n_params == 1_410
 
 
 @pytest.mark.parametrize("env_id", ["LunarLander-v3", "Pendulum-v1"])

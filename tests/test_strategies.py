@@ -39,7 +39,7 @@ def test_explicit_candidates_send_their_matrix():
     candidates = model._ask(model.policy.parameters_vector())
     assert isinstance(candidates, ExplicitCandidates)
     assert candidates.matrix.shape == (8, model.policy.n_params) and candidates.matrix.dtype == np.float32
-    assert len(pickle.dumps(candidates)) < candidates.matrix.nbytes + 2 * candidates.center.nbytes
+    assert len(pickle.dumps(candidates)) < candidates.matrix.nbytes + candidates.center.nbytes + 1024  # + pickle's own
     with_center = candidates.with_center()
     np.testing.assert_array_equal(with_center.params(np.array([8])), candidates.center[None])
     assert with_center.center_candidates().tolist() == [8]
@@ -109,10 +109,10 @@ def test_pgpe_sigma_change_is_limited():
 
 # ------------------------------------------------------------------------------------------------ CMA-ES
 def test_cmaes_drives_pycma_as_pycma_would():
-    model = make_model(CMAES, seed=3, n_perturbations=6, policy_kwargs={"net_arch": []})
+    model = make_model(CMAES, seed=3, n_perturbations=6)
     x0 = model.policy.parameters_vector()
     reference = cma.CMAEvolutionStrategy(
-        x0, 0.1, {"popsize": 6, "CMA_diagonal": True, "verbose": -9, "seed": np.nan, "randn": SeededNormal(3)}
+        x0, 0.1, {"popsize": 6, "CMA_diagonal": model.separable, "verbose": -9, "seed": np.nan, "randn": SeededNormal(3)}
     )
     for iteration in range(3):
         candidates = model._ask(model.policy.parameters_vector())

@@ -31,6 +31,21 @@ runs:
     preset: LunarLanderContinuous-v3
     budget_steps: 2000000
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+  cem:                      # CEM("MlpPolicy", env): its (provisional) LunarLanderContinuous-v3 preset
+    algo: cem
+    preset: LunarLanderContinuous-v3
+    budget_steps: 2000000
+    seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+  pgpe:
+    algo: pgpe
+    preset: LunarLanderContinuous-v3
+    budget_steps: 2000000
+    seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+  cmaes:
+    algo: cmaes
+    preset: LunarLanderContinuous-v3
+    budget_steps: 2000000
+    seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
   population_es-seed-report:  # the seed report's Algorithm 2: n 10, sigma 0.5, one episode
     algo: population_es
     preset: seed-report
@@ -82,6 +97,7 @@ runs:
 # --quick: tiny budgets for every run, 1 seed, small evaluations
 quick:
   seeds: [0]
-  budget_steps: {random: 0, zeroth_order: 3000, population_es: 3000, ddpg: 600, sac: 600, ars: 3000}
+  budget_steps: {random: 0, zeroth_order: 3000, population_es: 3000, cem: 3000, pgpe: 3000, cmaes: 3000, ddpg: 600,
+                 sac: 600, ars: 3000}
   learning_starts: 200
   evaluation: {every_steps: 1000, episodes: 2, final_episodes: 3}

@@ -13,7 +13,7 @@
 #   Fig. 7 ZO vs PopES vs random:   zo-base, pes-base (and the adaptive ones), random; 100 held-out episodes
 
 env: LunarLanderContinuous-v3
-seeds: [0, 1, 2, 3, 4]
+seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19]   # 20 seeds for the claims (5 at first)
 evaluation:
   every_steps: 25000        # sparser than compare.yml (10k): 500 PopulationES iterations can take millions of steps
   episodes: 10

@@ -36,6 +36,9 @@ class CEM(PopulationBasedAlgorithm):
     remaining (the paper decreases it linearly, e.g. ``stable_baselines3.common.utils.get_linear_fn``). This is the
     method that sb3-contrib's long-open "Noisy Cross Entropy Method" pull request proposes.
 
+    The defaults are the ``LunarLanderContinuous-v3`` preset, from ``benchmarks/configs/search-strategies.yml``: a
+    linear policy on normalised observations, 32 candidates, 8 elites.
+
     The iteration reward (``train/iteration_reward``) is the elites' mean return; ``train/sigma`` is the mean of s,
     ``train/extra_noise`` the variance added. The distribution adapts itself, so SigmaAnnealingCallback does not apply.
 
@@ -49,13 +52,15 @@ class CEM(PopulationBasedAlgorithm):
 
     algorithm_name = "cem"
     supports_sigma_annealing = False
+    #: a linear policy (on normalised observations)
+    default_policy_kwargs = {"net_arch": []}
 
     def __init__(
         self,
         policy: str | type[MlpPolicy],
         env: GymEnv | str,
         n_perturbations: int = 32,
-        sigma: float = 0.1,
+        sigma: float = 0.5,
         elite_fraction: float = 0.25,
         extra_noise: float | Schedule = 1e-3,
         n_eval_episodes: int = 2,

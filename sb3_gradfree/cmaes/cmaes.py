@@ -50,6 +50,9 @@ class CMAES(PopulationBasedAlgorithm):
     n_perturbations * n_params * 4 bytes, to each worker. An iteration that a callback or Ctrl-C abandons is run
     again with the same candidates (pycma expects to be told the solutions it sent), as every algorithm here does.
 
+    The defaults are the ``LunarLanderContinuous-v3`` preset, from ``benchmarks/configs/search-strategies.yml``: full
+    CMA-ES on a linear policy (18 parameters, lambda = 12), sigma0 0.5, two episodes per candidate.
+
     The iteration reward (``train/iteration_reward``) is the best candidate's return; ``train/sigma`` is CMA's sigma.
     The step size is CMA's own, so SigmaAnnealingCallback does not apply.
 
@@ -64,14 +67,16 @@ class CMAES(PopulationBasedAlgorithm):
 
     algorithm_name = "cmaes"
     supports_sigma_annealing = False
+    #: a linear policy (on normalised observations): small enough for a full covariance
+    default_policy_kwargs = {"net_arch": []}
 
     def __init__(
         self,
         policy: str | type[MlpPolicy],
         env: GymEnv | str,
         n_perturbations: int | None = None,
-        sigma: float = 0.1,
-        separable: bool = True,
+        sigma: float = 0.5,
+        separable: bool = False,
         cma_options: dict[str, Any] | None = None,
         n_eval_episodes: int = 2,
         n_center_episodes: int = 0,

@@ -48,6 +48,10 @@ class PGPE(PopulationBasedAlgorithm):
     - s moves along g_s = mean_k ((f+_k + f-_k) / 2 - b) * (eps_k^2 - s^2) / s, by ``stdev_learning_rate``, each
       component changing by at most ``stdev_max_change`` of its value per iteration.
 
+    The defaults are the ``LunarLanderContinuous-v3`` preset: EvoTorch's recipe for that env (a linear policy on raw
+    observations, s = 4.5 / sqrt(n_params), ClipUp's max speed 0.3 and step size 0.15) with 100 candidates instead of
+    200 and common random numbers, from ``benchmarks/configs/search-strategies.yml``.
+
     The iteration reward (``train/iteration_reward``) is the mean of the raw returns; ``train/sigma`` the mean of s,
     ``train/speed`` the norm of v. The distribution adapts itself, so SigmaAnnealingCallback does not apply.
 
@@ -65,15 +69,17 @@ class PGPE(PopulationBasedAlgorithm):
 
     algorithm_name = "pgpe"
     supports_sigma_annealing = False
+    #: EvoTorch's LunarLanderContinuous recipe: a linear policy on raw observations
+    default_policy_kwargs = {"net_arch": [], "normalize_obs": False}
 
     def __init__(
         self,
         policy: str | type[MlpPolicy],
         env: GymEnv | str,
-        learning_rate: float | Schedule = 0.01,
-        sigma: float = 0.1,
-        n_directions: int = 16,
-        max_speed: float | None = None,
+        learning_rate: float | Schedule = 0.15,
+        sigma: float = 1.06,
+        n_directions: int = 50,
+        max_speed: float | None = 0.3,
         momentum: float = 0.9,
         stdev_learning_rate: float = 0.1,
         stdev_max_change: float | None = 0.2,
