@@ -56,6 +56,8 @@ DEFAULT_OUT = ROOT / "results" / "compare"
 #: the algorithms that learn from a replay buffer (SB3's off-policy ones)
 OFF_POLICY = ("ddpg", "sac")
 OURS = ("zeroth_order", "population_es", "cem", "pgpe", "cmaes")  # sb3_gradfree.ALGORITHMS
+#: other libraries' implementations (benchmarks/peers.py), run under the same protocol; without checkpoints
+PEERS = ("evotorch_pgpe",)
 DEFAULT_CHECKPOINT_EVERY_SECONDS = 600
 #: a finished run's record, kept beside its checkpoints
 KEPT_RECORD = f"record{SUFFIX}"
@@ -162,6 +164,10 @@ def build_model(spec: dict, env_id: str, seed: int) -> Any:
     algo = spec["algo"]
     if algo == "random":
         return None
+    if algo in PEERS:
+        from peers import EvoTorchPGPE
+
+        return EvoTorchPGPE(env_id, seed, spec.get("problem", {}), hyperparams)
     algo_class = algorithm_class(algo)
     if algo in OURS:
         if "preset" in spec:  # the package's preset, with the run's hyperparams on top
@@ -497,7 +503,7 @@ def train(protocol: Protocol, model: Any, spec: dict) -> int:
     steps = protocol.train_curve[-1]["steps"] if protocol.iterations_done else int(model.num_timesteps)
     if protocol.curve[-1]["steps"] != steps:
         protocol.maybe_evaluate(model, steps, force=True)
-    if not protocol.finished:
+    if not protocol.finished and protocol.store is not None:
         protocol.finished = True
         protocol.maybe_checkpoint(model, rng_state(model), force=True)  # a kill during the final evaluation loses nothing
     return steps
@@ -511,7 +517,7 @@ def run_one(config: dict, name: str, seed: int, checkpoints: Path | None) -> dic
     spec, env_id = config["runs"][name], config["env"]
     evaluation = {**config["evaluation"], **spec.get("evaluation", {})}  # a run may evaluate less often (long runs)
     store = None
-    if checkpoints is not None and spec["algo"] != "random":
+    if checkpoints is not None and spec["algo"] not in ("random", *PEERS):
         store = CheckpointStore(checkpoint_folder(checkpoints, name, seed), run_key(config, name, seed), report=note)
     every = config.get("checkpoint_every_seconds", DEFAULT_CHECKPOINT_EVERY_SECONDS)
     protocol = Protocol(env_id, evaluation, seed, spec, store, every)

@@ -9,7 +9,18 @@ import subprocess
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
-PACKAGES = ("sb3_gradfree", "numpy", "torch", "gymnasium", "Box2D", "stable_baselines3", "sb3_contrib", "ray")
+PACKAGES = (
+    "sb3_gradfree",
+    "numpy",
+    "torch",
+    "gymnasium",
+    "Box2D",
+    "stable_baselines3",
+    "sb3_contrib",
+    "ray",
+    "cma",
+    "evotorch",
+)
 
 
 def provenance() -> dict:

@@ -15,6 +15,7 @@ from tests.netns import REPO_ROOT
 COMPARE, REPORT = REPO_ROOT / "benchmarks" / "compare.py", REPO_ROOT / "benchmarks" / "report.py"
 STUDIES = REPO_ROOT / "benchmarks" / "configs" / "studies.yml"
 PRESETS = REPO_ROOT / "benchmarks" / "configs" / "presets.yml"
+MAIN = REPO_ROOT / "benchmarks" / "configs" / "main.yml"
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
@@ -96,3 +97,14 @@ def test_records_are_read_gzipped_or_plain(tmp_path):
     first = (tmp_path / "run__seed0.json.gz").read_bytes()
     write_record(tmp_path / "run__seed0.json.gz", record)
     assert (tmp_path / "run__seed0.json.gz").read_bytes() == first  # the same record, the same bytes
+
+
+def test_main_comparison_runs_the_new_strategies_and_the_evotorch_peer(tmp_path):
+    names = ["cem", "pgpe", "cmaes", "evotorch-pgpe"]
+    done = run(str(COMPARE), "--quick", "--config", str(MAIN), "--out", str(tmp_path), "--only", *names)
+    assert done.returncode == 0, done.stdout + done.stderr
+    for name in names:
+        record = read_record(tmp_path / f"{name}__seed0.json.gz")
+        assert record["env_steps"] >= record["settings"]["budget_steps"] and len(record["final_returns"]) == 3
+        assert record["curve"][0]["steps"] == 0 and record["curve"][-1]["steps"] == record["env_steps"]
+    assert read_record(tmp_path / "evotorch-pgpe__seed0.json.gz")["versions"]["evotorch"]

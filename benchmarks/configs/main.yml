@@ -46,6 +46,13 @@ runs:
     preset: LunarLanderContinuous-v3
     budget_steps: 2000000
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+  evotorch-pgpe:            # EvoTorch's own recipe (its notebook Gym_Experiments_with_PGPE_and_CoSyNE): linear policy
+    algo: evotorch_pgpe     # without bias, popsize 200, radius 4.5, ClipUp max speed radius / 15, step half of it
+    budget_steps: 2000000
+    seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+    problem: {network: "Linear(obs_length, act_length, bias=False)", observation_normalization: false, num_episodes: 1}
+    hyperparams: {popsize: 200, radius_init: 4.5, center_learning_rate: 0.15, stdev_learning_rate: 0.1,
+                  optimizer: clipup, optimizer_config: {max_speed: 0.3, momentum: 0.9}}
   population_es-seed-report:  # the seed report's Algorithm 2: n 10, sigma 0.5, one episode
     algo: population_es
     preset: seed-report
@@ -98,6 +105,6 @@ runs:
 quick:
   seeds: [0]
   budget_steps: {random: 0, zeroth_order: 3000, population_es: 3000, cem: 3000, pgpe: 3000, cmaes: 3000, ddpg: 600,
-                 sac: 600, ars: 3000}
+                 sac: 600, ars: 3000, evotorch_pgpe: 3000}
   learning_starts: 200
   evaluation: {every_steps: 1000, episodes: 2, final_episodes: 3}
