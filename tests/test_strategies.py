@@ -8,6 +8,7 @@ import pickle
 import cma
 import numpy as np
 import pytest
+from stable_baselines3.common.callbacks import BaseCallback
 
 from sb3_gradfree import ALGORITHMS, CEM, CMAES, PGPE, PopulationES, SigmaAnnealingCallback, ZerothOrder
 from sb3_gradfree.cli import main
@@ -64,7 +65,7 @@ def test_cem_needs_two_elites():
 def test_cem_extra_noise_may_be_a_schedule():
     model = make_model(CEM, seed=0, extra_noise=lambda progress: 0.01 * progress).learn(2_000)
     assert 0 < model.last_update.logs["extra_noise"] < 0.01
-    with pytest.raises(ValueError, match="extra_noise must be a number >= 0"):
+    with pytest.raises(ValueError, match="extra_noise must be a finite number >= 0"):
         CEM("MlpPolicy", ENV_ID, extra_noise=-1.0)
 
 
@@ -162,3 +163,46 @@ def test_cli_finds_the_class_of_a_saved_model(tmp_path, capsys, name):
     if name != "population_es":
         with pytest.raises(SystemExit, match="not a PopulationES one"):
             main(["evaluate", str(path), "--algo", "population_es", "--episodes", "1"])
+
+
+def test_cmaes_runs_an_abandoned_iteration_again_with_the_same_candidates():
+    class StopSoon(BaseCallback):
+        def _on_step(self) -> bool:
+            return self.n_calls < 50
+
+    undisturbed, stopped = make_model(CMAES, seed=0), make_model(CMAES, seed=0)
+    undisturbed.learn(1).learn(1, reset_num_timesteps=False)
+    stopped.learn(1).learn(10_000, callback=StopSoon(), reset_num_timesteps=False)
+    assert stopped.iteration == 1 and stopped.asked is not None
+    stopped.learn(1, reset_num_timesteps=False)
+    assert stopped.iteration == undisturbed.iteration == 2
+    np.testing.assert_array_equal(stopped.policy.parameters_vector(), undisturbed.policy.parameters_vector())
+
+
+def test_cmaes_follows_theta_set_from_outside_and_reseeds():
+    model = make_model(CMAES, seed=0)
+    model.policy.load_parameters_vector(np.full(model.policy.n_params, 5.0, dtype=np.float32))
+    candidates = model._ask(model.policy.parameters_vector())
+    assert abs(candidates.matrix.mean() - 5.0) < 0.5
+    first, second = make_model(CMAES, seed=None), make_model(CMAES, seed=None)
+    for model in (first, second):
+        model.policy.load_parameters_vector(np.zeros(model.policy.n_params, dtype=np.float32))
+        model.set_random_seed(0)
+    np.testing.assert_array_equal(
+        first._ask(np.zeros(18, dtype=np.float32)).matrix, second._ask(np.zeros(18, dtype=np.float32)).matrix
+    )
+
+
+def test_non_finite_updates_leave_the_distribution_unchanged():
+    model = make_model(PGPE, seed=0, n_directions=2, fitness_shaping=lambda returns: returns * np.nan)
+    std = model.search_std.copy()
+    with pytest.raises(ValueError, match="fitness_shaping must return finite values"):
+        model.learn(1)
+    np.testing.assert_array_equal(model.search_std, std)
+    assert model.iteration == 0
+    cem = make_model(CEM, seed=0, extra_noise=lambda progress: 0.01 if progress > 0.5 else -1.0)
+    with pytest.raises(ValueError, match=r"extra_noise \(schedule value at this progress\) must be a finite number >= 0"):
+        cem.learn(20_000)
+    assert np.isfinite(cem.search_std).all() and cem.iteration >= 1
+    with pytest.raises(ValueError, match="extra_noise must be a finite number >= 0"):
+        CEM("MlpPolicy", ENV_ID, extra_noise=np.inf)

@@ -14,16 +14,17 @@ from sb3_gradfree.common.policies import MlpPolicy
 from sb3_gradfree.common.utils import (
     best_indices,
     check_constant_positive_float,
+    check_finite_state,
     check_open_unit_interval,
     check_positive_int,
 )
 from sb3_gradfree.engine.candidates import Candidates, GaussianCandidates
 
 
-def check_extra_noise(value: float | Schedule) -> None:
+def check_extra_noise(value: float | Schedule, name: str = "extra_noise") -> None:
     constant = value(1.0) if callable(value) else value
-    if isinstance(constant, bool) or not isinstance(constant, (int, float, np.floating)) or not constant >= 0:
-        raise ValueError(f"extra_noise must be a number >= 0 or a Schedule of such numbers, got {value!r}")
+    if isinstance(constant, bool) or not isinstance(constant, (int, float, np.floating)) or not 0 <= constant < np.inf:
+        raise ValueError(f"{name} must be a finite number >= 0 or a Schedule of such numbers, got {constant!r}")
 
 
 class CEM(PopulationBasedAlgorithm):
@@ -133,6 +134,9 @@ class CEM(PopulationBasedAlgorithm):
         elites = best_indices(candidate_returns, self.n_elites)
         params = candidates.params(elites).astype(np.float64)
         extra_noise = self.extra_noise_schedule(self._current_progress_remaining)
-        self.search_std = np.sqrt(params.var(axis=0) + extra_noise)
-        logs = {"sigma": float(self.search_std.mean()), "extra_noise": extra_noise}
-        return Update(params.mean(axis=0).astype(np.float32), float(candidate_returns[elites].mean()), logs)
+        check_extra_noise(extra_noise, "extra_noise (schedule value at this progress)")
+        search_std, theta = np.sqrt(params.var(axis=0) + extra_noise), params.mean(axis=0).astype(np.float32)
+        check_finite_state("CEM's search distribution", np.append(search_std, theta))
+        self.search_std = search_std
+        logs = {"sigma": float(search_std.mean()), "extra_noise": extra_noise}
+        return Update(theta, float(candidate_returns[elites].mean()), logs)

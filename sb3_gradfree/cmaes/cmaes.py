@@ -99,9 +99,11 @@ class CMAES(PopulationBasedAlgorithm):
         unknown = sorted(set(cma_options or {}) - set(cma.CMAOptions()))
         if unknown:
             raise ValueError(f"cma_options {unknown} are not pycma options (cma.CMAOptions() lists them)")
-        reserved = sorted(set(cma_options or {}) & {"popsize", "seed", "CMA_diagonal", "verbose"})
+        reserved = sorted(set(cma_options or {}) & {"popsize", "popsize_factor", "seed", "randn", "CMA_diagonal", "verbose"})
         if reserved:
-            raise ValueError(f"cma_options {reserved} are set by CMAES itself: use n_perturbations, seed, separable")
+            raise ValueError(
+                f"cma_options {reserved} are set by CMAES itself: use n_perturbations, seed (set_random_seed), separable"
+            )
         self.n_perturbations, self.separable, self.cma_options = n_perturbations, bool(separable), dict(cma_options or {})
         #: pycma's strategy (with its RNG) and the solutions it sent that were not told yet, saved with the model
         self.strategy: Any = None
@@ -143,8 +145,16 @@ class CMAES(PopulationBasedAlgorithm):
             }
             self.strategy = import_cma().CMAEvolutionStrategy(self.policy.parameters_vector(), self.sigma, options)
 
+    def set_random_seed(self, seed: int | None = None) -> None:
+        """As every algorithm's; also reseeds the RNG pycma samples from."""
+        super().set_random_seed(seed)
+        if seed is not None and self.strategy is not None:
+            self.strategy.opts["randn"].rng = np.random.Generator(np.random.PCG64(seed))
+
     def _ask(self, theta: np.ndarray) -> ExplicitCandidates:
         if self.asked is None:  # else an abandoned iteration (a callback stopped it, Ctrl-C): run its candidates again
+            if not np.array_equal(theta, np.asarray(self.strategy.mean, dtype=np.float32)):
+                self.strategy.mean = theta.astype(np.float64)  # the policy's parameters were set from outside
             self.asked = self.strategy.ask()
         return ExplicitCandidates(theta, np.asarray(self.asked, dtype=np.float32))
 

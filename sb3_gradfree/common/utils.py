@@ -76,9 +76,21 @@ FITNESS_SHAPINGS: dict[str, Callable[[np.ndarray], np.ndarray]] = {
 
 def shape_fitness(returns: np.ndarray, shaping: str | Callable[[np.ndarray], np.ndarray]) -> np.ndarray:
     """The returns as the update sees them: ``shaping`` is a name of :data:`FITNESS_SHAPINGS` or a function of the
-    returns (same shape out)."""
+    returns (same shape out, finite)."""
     function = FITNESS_SHAPINGS[shaping] if isinstance(shaping, str) else shaping
-    return np.asarray(function(returns), dtype=np.float64)
+    shaped = np.asarray(function(returns), dtype=np.float64)
+    if shaped.shape != returns.shape or not np.isfinite(shaped).all():
+        raise ValueError(
+            f"fitness_shaping must return finite values of the returns' shape {returns.shape}, got {shaped!r} "
+            f"for the returns {returns!r}; theta was left unchanged"
+        )
+    return shaped
+
+
+def check_finite_state(name: str, value: np.ndarray) -> None:
+    """Refuse an update that would make an algorithm's state non-finite (before anything is changed)."""
+    if not np.isfinite(value).all():
+        raise FloatingPointError(f"the update made {name} non-finite; theta and the search distribution were left unchanged")
 
 
 def check_fitness_shaping(shaping: str | Callable[[np.ndarray], np.ndarray]) -> None:

@@ -45,7 +45,7 @@ class Candidates(ABC):
         """The indices of the candidates that are the centre itself."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class GaussianCandidates(Candidates):
     """Candidate c is ``center + signs[c] * sigma * noise[rows[c]]`` (``rows[c] == -1``: the centre itself).
 
@@ -108,7 +108,7 @@ class GaussianCandidates(Candidates):
         self.__dict__.update(state)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class ExplicitCandidates(Candidates):
     """Candidates given as a matrix, (n_candidates, n_params) float32, sent as such: n_candidates * n_params * 4
     bytes per iteration to each worker (e.g. CMA-ES's samples)."""

@@ -13,6 +13,7 @@ from sb3_gradfree.common.base import PopulationBasedAlgorithm, Update
 from sb3_gradfree.common.policies import MlpPolicy
 from sb3_gradfree.common.utils import (
     check_constant_positive_float,
+    check_finite_state,
     check_fitness_shaping,
     check_positive_float,
     check_positive_int,
@@ -58,7 +59,8 @@ class PGPE(PopulationBasedAlgorithm):
     :param learning_rate: ClipUp's step size (float or Schedule of the progress remaining)
     :param sigma: the initial s of every parameter (a float)
     :param n_directions: symmetric pairs per iteration (the population is twice as large)
-    :param max_speed: ClipUp's largest velocity norm (None: twice ``learning_rate``, the ClipUp paper's advice)
+    :param max_speed: ClipUp's largest velocity norm (None: twice the current ``learning_rate``, the ClipUp paper's
+        advice; the default 0.3 is the preset's)
     :param momentum: ClipUp's momentum, in [0, 1)
     :param stdev_learning_rate: step size of the s update (a fraction: the gradient is relative to s)
     :param stdev_max_change: the largest relative change of a component of s per iteration (None: no limit)
@@ -161,16 +163,14 @@ class PGPE(PopulationBasedAlgorithm):
         step_size = self.current_learning_rate
         check_positive_float("learning_rate (schedule value at this progress)", step_size)
         max_speed = self.max_speed if self.max_speed is not None else 2.0 * step_size
-        self.velocity = clipup_velocity(self.velocity, center_gradient, step_size, self.momentum, max_speed)
+        velocity = clipup_velocity(self.velocity, center_gradient, step_size, self.momentum, max_speed)
         change = self.stdev_learning_rate * std_gradient
         if self.stdev_max_change is not None:
             limit = self.stdev_max_change * std
             change = np.clip(change, -limit, limit)
-        self.search_std = np.maximum(std + change, np.finfo(np.float32).tiny)  # s stays a standard deviation
-        theta = (candidates.center + self.velocity).astype(np.float32)
-        logs = {
-            "sigma": float(self.search_std.mean()),
-            "speed": float(np.linalg.norm(self.velocity)),
-            "learning_rate": step_size,
-        }
+        search_std = np.maximum(std + change, np.finfo(np.float32).tiny)  # s stays a standard deviation
+        theta = (candidates.center + velocity).astype(np.float32)
+        check_finite_state("PGPE's search distribution", np.concatenate([search_std, velocity, theta]))
+        self.search_std, self.velocity = search_std, velocity
+        logs = {"sigma": float(search_std.mean()), "speed": float(np.linalg.norm(velocity)), "learning_rate": step_size}
         return Update(theta, float(candidate_returns.mean()), logs)
