@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The long benchmark runs in the background, resumable: SB3 DDPG and SAC of configs/main.yml (one driver each, so
+# that the two cores run one of each) and the seed report's studies at 20 seeds. Records go into the checkout
+# (commit them); checkpoints go to STATE, outside it, so that they survive a fresh checkout.
+#   benchmarks/long_runs.sh start     # start, or resume from the last checkpoints
+#   benchmarks/long_runs.sh stop      # pause (kill; `start` resumes them), e.g. before timing anything
+#   benchmarks/long_runs.sh status    # what runs, and where each checkpointed run stands
+set -euo pipefail
+cd "$(dirname "$0")/.."
+STATE=${STATE:-/work/bench-state}
+mkdir -p "$STATE"
+case "${1:-status}" in
+  start)
+    . .venv/bin/activate
+    for run in sac-zoo ddpg-zoo; do
+      setsid nohup python benchmarks/compare.py --config benchmarks/configs/main.yml --out benchmarks/results/main \
+        --checkpoints "$STATE/main-checkpoints" --only "$run" >> "$STATE/$run.log" 2>&1 &
+    done
+    setsid nohup python benchmarks/compare.py --config benchmarks/configs/studies.yml --out benchmarks/results/studies \
+      --checkpoints "$STATE/studies-checkpoints" >> "$STATE/studies.log" 2>&1 &
+    ;;
+  stop)
+    pkill -KILL -f "benchmarks/compare.py --config benchmarks/configs/(main|studies).yml" || true
+    ;;
+  status)
+    pgrep -fa "benchmarks/compare.py --config" || echo "nothing runs"
+    . .venv/bin/activate
+    python - "$STATE" <<'PY'
+import pickle, sys
+from pathlib import Path
+for state in sorted(Path(sys.argv[1]).glob("*/*/ckpt-*/state.pkl")):
+    protocol = pickle.loads(state.read_bytes())["protocol"]
+    last = protocol["curve"][-1]
+    print(f"{state.parent.parent.name} {state.parent.name}: {last['steps']} steps, {protocol['train_cpu']:.0f} CPU s, "
+          f"last evaluation {last['mean']:.1f}")
+PY
+    ;;
+esac
