@@ -16,6 +16,7 @@ from sb3_gradfree.cmaes.cmaes import SeededNormal
 from sb3_gradfree.engine import ExplicitCandidates, GaussianCandidates
 from sb3_gradfree.pgpe.pgpe import clipup_velocity
 from tests.conftest import ENV_ID, make_model
+from tests.test_backends import train
 
 
 def gaussian(center: np.ndarray, noise: np.ndarray, sigma, rows, signs) -> GaussianCandidates:
@@ -206,3 +207,18 @@ def test_non_finite_updates_leave_the_distribution_unchanged():
     assert np.isfinite(cem.search_std).all() and cem.iteration >= 1
     with pytest.raises(ValueError, match="extra_noise must be a finite number >= 0"):
         CEM("MlpPolicy", ENV_ID, extra_noise=np.inf)
+
+
+@pytest.mark.parametrize("algo", [CEM, PGPE], ids=lambda algo: algo.__name__)
+def test_per_parameter_sigma_with_ar1_noise_is_the_same_on_every_backend(algo):
+    """The diagonal Gaussians with the shared options (AR(1) noise carried in the task, weight decay, centre episodes):
+    theta and the distribution are bit-identical in this process and on 2 worker processes."""
+    options = (
+        dict(noise_correlation=0.5, weight_decay=0.01, n_center_episodes=1, n_directions=2)
+        if algo is PGPE
+        else dict(noise_correlation=0.5, weight_decay=0.01, n_center_episodes=1)
+    )
+    models = [train(algo, backend, 3_000, **options) for backend in ("sequential", "processes-2")]
+    assert models[0].iteration >= 2 and models[0].noise_state is not None
+    assert models[0].policy.parameters_vector().tobytes() == models[1].policy.parameters_vector().tobytes()
+    np.testing.assert_array_equal(models[0].search_std, models[1].search_std)
