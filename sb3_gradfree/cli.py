@@ -91,6 +91,9 @@ def evaluate(model: PopulationBasedAlgorithm, env_id: str, n_episodes: int, seed
 
 def train(args: argparse.Namespace) -> None:
     algo = args.algo
+    if args.anneal and not algo.supports_sigma_annealing:
+        annealed = ", ".join(name for name, other in ALGORITHMS.items() if other.supports_sigma_annealing)
+        raise SystemExit(f"sb3-gradfree train: --anneal works with {annealed}; {algo.__name__} adapts its sigma itself")
     preset = preset_name(algo, args.preset, args.env)
     hyperparameters = parse_hyperparameters(args.hp, algo)
     if args.verbose:

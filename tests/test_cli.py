@@ -107,3 +107,8 @@ def test_train_on_other_evaluators(flags):
     )  # fmt: skip
     assert trained.returncode == 0, trained.stderr
     assert re.search(r"trained PopulationES on LunarLanderContinuous-v3 for \d+ env steps", trained.stdout)
+
+
+def test_anneal_is_refused_for_algorithms_that_adapt_sigma(capsys):
+    with pytest.raises(SystemExit, match="--anneal works with zeroth_order, population_es; PGPE adapts its sigma itself"):
+        main(["train", "--algo", "pgpe", "--anneal", "3", "0.9", "100", "--timesteps", "100"])
