@@ -161,3 +161,22 @@ def test_zeroth_order_logs_learning_rate_schedule():
     model.learn(2_000, callback=record)
     assert record.learning_rates[0] == pytest.approx(0.01)
     assert record.learning_rates == sorted(record.learning_rates, reverse=True)
+
+
+def test_sigma_annealing_on_the_best_candidate(annealed_algo):
+    """reward="best" anneals on the iteration's best candidate return: for ZerothOrder with one direction max(R+, R-)."""
+    seen = []
+
+    class Best(BaseCallback):
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:
+            seen.append((self.model.last_best_return, self.logger.name_to_value["train/candidate_return_best"]))
+
+    model = make_model(annealed_algo, seed=0, sigma=0.5)
+    annealing = SigmaAnnealingCallback(window=2, decay=0.5, target=1e9, reward="best")
+    model.learn(2_000, callback=[annealing, Best()])
+    assert len(seen) == model.iteration >= 2 and all(best == logged for best, logged in seen)
+    assert list(annealing.rewards) == [best for best, _ in seen[-2:]]  # the window holds the best returns
+    assert model.sigma_factor == 1.0  # never reached: sigma grew and stayed at the bound

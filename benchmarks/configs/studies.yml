@@ -8,7 +8,8 @@
 #   Fig. 2 hidden 64 vs 128:        zo-base, zo-hidden64
 #   Fig. 3 sigma 0.1 / 0.5 / 1:     zo-sigma0.1, zo-base, zo-sigma1
 #   Fig. 4 lr / sigma trade-off:    zo-base (sigma 0.5, lr 0.01) vs zo-sigma0.05-lr0.1 (an order of magnitude each way)
-#   Fig. 5 ZO adaptive vs constant: zo-adaptive vs zo-base
+#   Fig. 5 ZO adaptive vs constant: zo-adaptive (annealing on the mean of R+ and R-) and zo-adaptive-best (on
+#                                   max(R+, R-)) vs zo-base
 #   Fig. 6 PopES adaptive vs const: pes-adaptive vs pes-base
 #   Fig. 7 ZO vs PopES vs random:   zo-base, pes-base (and the adaptive ones), random; 100 held-out episodes
 
@@ -62,6 +63,13 @@ runs:
     budget_iterations: 500
     hyperparams: {sigma: 0.5, learning_rate: 0.01, n_eval_episodes: 1}
     sigma_annealing: {window: 3, decay: 0.95, target: 100, min_ratio: 0.05}
+  zo-adaptive-best:         # Fig. 5's other reading of the seed's "evaluation reward": max(R+, R-), not their mean
+    algo: zeroth_order
+    preset: seed-report
+    budget_steps: 100000000
+    budget_iterations: 500
+    hyperparams: {sigma: 0.5, learning_rate: 0.01, n_eval_episodes: 1}
+    sigma_annealing: {window: 3, decay: 0.95, target: 100, min_ratio: 0.05, reward: best}
   pes-base:
     algo: population_es
     preset: seed-report     # every option off unless hyperparams sets it

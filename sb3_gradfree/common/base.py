@@ -189,6 +189,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         self.last_iteration_reward = math.nan
         #: the last iteration's mean return of the unperturbed theta (NaN if the iteration did not evaluate it)
         self.last_center_return = math.nan
+        #: the last iteration's best candidate mean return
+        self.last_best_return = math.nan
         #: the last iteration's update (not saved)
         self.last_update: Update | None = None
         self.noise_seed = seed if seed is not None else draw_noise_seed()
@@ -434,6 +436,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         if not np.isfinite(new_theta).all():
             raise FloatingPointError(f"iteration {self.iteration} produced non-finite parameters; theta was left unchanged")
         self.last_iteration_reward, self.last_update = update.reward, update
+        self.last_best_return = float(candidate_returns.max())
         self.last_center_return = self._center_return(candidates, returns, candidate_returns)
         # count the iteration first: an interrupt between the two lines then only skips one noise index
         self.iteration += 1

@@ -34,7 +34,9 @@ class SigmaAnnealingCallback(BaseCallback):
     :param target: the rolling mean at or above which sigma shrinks
     :param min_ratio: lower bound of sigma / sigma0, > 0
     :param max_ratio: upper bound of sigma / sigma0, >= min_ratio
-    :param reward: ``"iteration"`` (the seed's: ``model.last_iteration_reward``) or ``"center"``
+    :param reward: ``"iteration"`` (the seed's: ``model.last_iteration_reward``), ``"center"``, or ``"best"``: the best
+        candidate's mean return of the iteration (``model.last_best_return``; for ZerothOrder with one direction
+        max(R+, R-), the other reading of the seed's "evaluation reward")
     :param verbose: 1 prints every change of sigma
     """
 
@@ -59,7 +61,7 @@ class SigmaAnnealingCallback(BaseCallback):
                 raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
         if min_ratio > max_ratio:
             raise ValueError(f"the bounds are reversed: min_ratio={min_ratio} must be <= max_ratio={max_ratio}")
-        check_choice("reward", reward, ("iteration", "center"))
+        check_choice("reward", reward, ("iteration", "center", "best"))
         self.window, self.decay, self.target, self.reward = window, decay, target, reward
         self.min_ratio, self.max_ratio = min_ratio, max_ratio
         self.rewards: deque[float] = deque(maxlen=window)
@@ -85,7 +87,12 @@ class SigmaAnnealingCallback(BaseCallback):
     def _on_rollout_end(self) -> None:
         model = self.model
         assert isinstance(model, PopulationBasedAlgorithm)
-        self.rewards.append(model.last_center_return if self.reward == "center" else model.last_iteration_reward)
+        rewards = {
+            "iteration": model.last_iteration_reward,
+            "center": model.last_center_return,
+            "best": model.last_best_return,
+        }
+        self.rewards.append(rewards[self.reward])
         rolling_mean = float(np.mean(self.rewards))
         factor = model.sigma_factor * self.decay if rolling_mean >= self.target else model.sigma_factor / self.decay
         factor = float(np.clip(factor, self.min_ratio, self.max_ratio))
