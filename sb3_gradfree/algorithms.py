@@ -8,7 +8,8 @@ from __future__ import annotations
 
 from sb3_gradfree.cem import CEM
 from sb3_gradfree.cmaes import CMAES
-from sb3_gradfree.common.base import PopulationBasedAlgorithm, saved_algorithm
+from sb3_gradfree.common.base import PopulationBasedAlgorithm
+from sb3_gradfree.common.utils import saved_algorithm
 from sb3_gradfree.pgpe import PGPE
 from sb3_gradfree.population_es import PopulationES
 from sb3_gradfree.zeroth_order import ZerothOrder

@@ -3,10 +3,14 @@ observations they saw into the running statistics (the policy's own, or a VecNor
 
 from __future__ import annotations
 
+import contextlib
+import copy
+from collections.abc import Iterator
 from typing import TYPE_CHECKING
 
 import numpy as np
 from stable_baselines3.common.running_mean_std import RunningMeanStd
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize, unwrap_vec_normalize
 
 from sb3_gradfree.common.policies import ObsNormalization
 from sb3_gradfree.engine.jobs import IterationTask, JobResults
@@ -45,3 +49,25 @@ def update_obs_statistics(model: PopulationBasedAlgorithm, task: IterationTask, 
         assert isinstance(normalizer.obs_rms, RunningMeanStd)
         shape = normalizer.obs_rms.mean.shape
         normalizer.obs_rms.update_from_moments(mean.reshape(shape), var.reshape(shape), int(count))
+
+
+def check_single_obs_normalization(policy_normalizes: bool, env: VecEnv | None) -> None:
+    """Refuse a policy that normalises observations on an env that a VecNormalize already normalises."""
+    normalizer = None if env is None else unwrap_vec_normalize(env)
+    if policy_normalizes and normalizer is not None and normalizer.norm_obs:
+        raise ValueError(
+            "observations would be normalised twice: policy_kwargs normalize_obs=True and a VecNormalize with "
+            "norm_obs=True; keep one (VecNormalize(norm_obs=False) still normalises rewards)"
+        )
+
+
+@contextlib.contextmanager
+def vec_normalize_restored_on(error: type[Exception], normalizer: VecNormalize | None) -> Iterator[None]:
+    """Undo a VecNormalize's statistics updates if ``error`` is raised (it saw the NaN observation first)."""
+    statistics = copy.deepcopy((normalizer.obs_rms, normalizer.ret_rms, normalizer.returns)) if normalizer else None
+    try:
+        yield
+    except error:
+        if normalizer is not None and statistics is not None:
+            normalizer.obs_rms, normalizer.ret_rms, normalizer.returns = statistics
+        raise

@@ -115,3 +115,13 @@ def saved_algorithm(path: Any) -> str | None:
         except (OSError, KeyError, ValueError, zipfile.BadZipFile):
             continue
     return None
+
+
+def check_saved_algorithm(path: Any, cls: type) -> None:
+    """Refuse a zip that another algorithm saved (``cls.algorithm_name`` differs from the one it records)."""
+    saved = saved_algorithm(path)
+    if saved is not None and saved != cls.algorithm_name:  # type: ignore[attr-defined]
+        from sb3_gradfree.algorithms import ALGORITHMS
+
+        other = ALGORITHMS[saved].__name__ if saved in ALGORITHMS else saved
+        raise ValueError(f"{path} holds a {other} model, not a {cls.__name__} one: load it with {other}.load")

@@ -8,6 +8,8 @@ an iteration never depends on which worker ran which episode.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 #: first entropy word of the episode seeds: keeps them apart from the noise streams (SeedSequence pads with zeros,
@@ -22,6 +24,17 @@ def iteration_noise(noise_seed: int, iteration: int, n_perturbations: int, n_par
     """
     rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([noise_seed, iteration])))
     return rng.standard_normal((n_perturbations, n_params), dtype=np.float32)
+
+
+def ar1_noise(
+    noise_seed: int, iteration: int, n_perturbations: int, n_params: int, rho: float, previous: np.ndarray | None
+) -> np.ndarray:
+    """AR(1) noise ``rho * previous + sqrt(1 - rho^2) * fresh`` (each row keeps unit variance); the fresh
+    :func:`iteration_noise` alone when there is no previous noise of that shape."""
+    fresh = iteration_noise(noise_seed, iteration, n_perturbations, n_params)
+    if previous is None or previous.shape != fresh.shape:
+        return fresh
+    return (rho * previous + math.sqrt(1.0 - rho * rho) * fresh).astype(np.float32)
 
 
 def episode_seeds(noise_seed: int, iteration: int, candidates: np.ndarray, episodes: np.ndarray) -> np.ndarray:
