@@ -50,12 +50,14 @@ from checkpoints import CheckpointStore
 from provenance import provenance
 from records import SUFFIX, existing_record, read_record, record_path, write_record
 
+from sb3_gradfree import ALGORITHMS
+
 ROOT = Path(__file__).resolve().parent
 DEFAULT_CONFIG = ROOT / "configs" / "compare.yml"
 DEFAULT_OUT = ROOT / "results" / "compare"
 #: the algorithms that learn from a replay buffer (SB3's off-policy ones)
 OFF_POLICY = ("ddpg", "sac")
-OURS = ("zeroth_order", "population_es", "cem", "pgpe", "cmaes")  # sb3_gradfree.ALGORITHMS
+OURS = tuple(ALGORITHMS)
 #: other libraries' implementations (benchmarks/peers.py), run under the same protocol; without checkpoints
 PEERS = ("evotorch_pgpe",)
 DEFAULT_CHECKPOINT_EVERY_SECONDS = 600
@@ -144,8 +146,6 @@ def schedule(value: Any) -> Any:
 
 def algorithm_class(algo: str) -> Any:
     if algo in OURS:
-        from sb3_gradfree import ALGORITHMS
-
         return ALGORITHMS[algo]
     if algo in OFF_POLICY:
         from stable_baselines3 import DDPG, SAC
@@ -200,9 +200,16 @@ def cpu_seconds() -> float:
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
-def evaluate(model: Any, env: gym.Env, seeds: list[int], run_seed: int) -> list[float]:
+def evaluate(model: Any, envs: list[gym.Env], seeds: list[int], run_seed: int) -> list[float]:
     """Return of the deterministic policy on one episode per env seed (random actions when model is None: drawn
-    from the action space seeded with the run's seed, so that each seed of the random baseline differs)."""
+    from the action space seeded with the run's seed, so that each seed of the random baseline differs). Our
+    algorithms' and the peers' episodes run in lockstep, ``len(envs)`` at a time with one batched ``predict`` per
+    step: the same episodes, about twice as fast (a batched forward pass rounds differently from one at a time, so
+    returns may differ in the second decimal). SB3's run one after another, as its ``evaluate_policy`` does."""
+    if model is not None and spec_algo(model) in (*OURS, *PEERS):
+        chunks = [seeds[start : start + len(envs)] for start in range(0, len(seeds), len(envs))]
+        return [ret for chunk in chunks for ret in lockstep_returns(model, envs, chunk)]
+    env = envs[0]
     normalizer = model.get_vec_normalize_env() if model is not None else None
     env.action_space.seed(run_seed)
     returns = []
@@ -222,6 +229,20 @@ def evaluate(model: Any, env: gym.Env, seeds: list[int], run_seed: int) -> list[
     return returns
 
 
+def lockstep_returns(model: Any, envs: list[gym.Env], seeds: list[int]) -> list[float]:
+    """Return of the deterministic policy on one episode per env seed, the episodes stepped side by side."""
+    obs = np.stack([env.reset(seed=seed)[0] for env, seed in zip(envs, seeds)])
+    totals, active = [0.0] * len(seeds), np.ones(len(seeds), dtype=bool)
+    while active.any():
+        playing = np.flatnonzero(active)
+        actions, _ = model.predict(obs[playing], deterministic=True)
+        for index, action in zip(playing, actions):
+            obs[index], reward, terminated, truncated, _ = envs[index].step(action)
+            totals[index] += float(reward)
+            active[index] = not (terminated or truncated)
+    return totals
+
+
 class Protocol:
     """The learning curve: evaluations every ``every_steps`` env steps, with the clock of training alone (evaluations
     and checkpoint writing excluded), and the run's checkpoints."""
@@ -229,7 +250,7 @@ class Protocol:
     def __init__(
         self, env_id: str, evaluation: dict, seed: int, spec: dict, store: CheckpointStore | None, checkpoint_every: float
     ) -> None:
-        self.env = make_env(env_id)
+        self.envs = [make_env(env_id) for _ in range(evaluation["episodes"])]
         self.every, self.episodes = evaluation["every_steps"], evaluation["episodes"]
         self.seeds = [evaluation["periodic_seed_offset"] + 1000 * seed + i for i in range(self.episodes)]
         self.run_seed, self.algo = seed, spec["algo"]
@@ -259,7 +280,7 @@ class Protocol:
             return
         wall, cpu = self.train_clock()
         start_wall, start_cpu = time.perf_counter(), cpu_seconds()
-        returns = evaluate(model, self.env, self.seeds, self.run_seed)
+        returns = evaluate(model, self.envs, self.seeds, self.run_seed)
         self.eval_wall += time.perf_counter() - start_wall
         self.eval_cpu += cpu_seconds() - start_cpu
         self.curve.append(
@@ -534,7 +555,7 @@ def run_one(config: dict, name: str, seed: int, checkpoints: Path | None) -> dic
     steps = train(protocol, model, spec)
     train_wall, train_cpu = protocol.train_clock()
     final_seeds = [evaluation["final_seed_offset"] + i for i in range(evaluation["final_episodes"])]
-    final_returns = evaluate(model, protocol.env, final_seeds, seed)
+    final_returns = evaluate(model, protocol.envs, final_seeds, seed)
     return {
         "name": name,
         "algo": spec["algo"],

@@ -108,3 +108,18 @@ def test_main_comparison_runs_the_new_strategies_and_the_evotorch_peer(tmp_path)
         assert record["env_steps"] >= record["settings"]["budget_steps"] and len(record["final_returns"]) == 3
         assert record["curve"][0]["steps"] == 0 and record["curve"][-1]["steps"] == record["env_steps"]
     assert read_record(tmp_path / "evotorch-pgpe__seed0.json.gz")["versions"]["evotorch"]
+
+
+def test_lockstep_evaluation_plays_the_same_episodes_as_one_at_a_time():
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import compare
+    from sb3_gradfree import PopulationES
+
+    model = PopulationES("MlpPolicy", "LunarLanderContinuous-v3", seed=0, n_perturbations=4, n_eval_episodes=1)
+    model.learn(20_000)
+    envs = [compare.make_env("LunarLanderContinuous-v3") for _ in range(3)]
+    seeds = list(range(7))  # more episodes than envs: played three at a time
+    together = compare.evaluate(model, envs, seeds, run_seed=0)
+    alone = [compare.lockstep_returns(model, envs[:1], [seed])[0] for seed in seeds]
+    assert len(together) == len(seeds) and len(set(together)) == len(seeds)
+    assert max(abs(a - b) for a, b in zip(together, alone)) < 0.5  # a batched forward pass rounds differently
