@@ -236,9 +236,33 @@ def per_seed(records: list[dict], metric: str) -> np.ndarray:
         elif metric == "first_success":
             reached = np.flatnonzero(rewards >= SOLVED)
             values.append(reached[0] + 1 if len(reached) else len(rewards) + 1)
+        elif metric == "first_solve_iteration":
+            values.append(first_solve_iteration(record))
         else:
             raise ValueError(f"unknown metric {metric!r}")
     return np.array(values, dtype=float)
+
+
+def first_solve_iteration(record: dict) -> int:
+    """The iterations done at the first periodic evaluation (unperturbed policy, 10 episodes) with mean >= 200;
+    the budget + 1 when none got there."""
+    point, iterations = first_solve(record), record.get("train_curve", [])
+    if point is None:
+        return len(iterations) + 1
+    return sum(1 for entry in iterations if entry["steps"] <= point["steps"])
+
+
+ITERATION_METRICS = ("first_success", "first_solve_iteration")
+
+
+def identical_until_first(better: list[dict], worse: list[dict], a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether each seed's two runs have the same training curve up to the later of their first iterations: the
+    first iteration is then the same by construction (e.g. annealing that changes nothing before it first fires)."""
+    for run_a, run_b, first_a, first_b in zip(better, worse, a, b):
+        until = int(max(first_a, first_b))
+        if run_a.get("train_curve", [])[:until] != run_b.get("train_curve", [])[:until]:
+            return False
+    return True
 
 
 def difference_ci(a: np.ndarray, b: np.ndarray, paired: bool, seed: int = 0) -> tuple[float, float]:
@@ -268,8 +292,12 @@ def verdict(claim: dict, runs: dict[str, list[dict]]) -> tuple[str, str]:
         low, high = bootstrap_ci(values, np.mean)
         value, relation = claim["value"], claim["relation"]
         measured = f"{claim['run']}: {metric} {values.mean():.2f} [{low:.2f}, {high:.2f}] (seed: {value})"
-        if relation == "in_range":  # the seed's number is one run: compare it with the spread of our single runs
-            measured += f"; per seed {values.min():.1f} to {values.max():.1f}"
+        if relation == "in_range":  # the seed's number is one run: is it a plausible run of our distribution?
+            coverage = (len(values) - 1) / (len(values) + 1)
+            measured += (
+                f"; per seed {values.min():.1f} to {values.max():.1f}, the range of {len(values)} runs: a "
+                f"prediction interval for one more run with {coverage:.0%} coverage"
+            )
             return measured, "agrees" if values.min() <= value <= values.max() else "disagrees"
         agree, disagree = (low >= value, high < value) if relation == ">=" else (high <= value, low > value)
         return measured, "agrees" if agree else "disagrees" if disagree else "not shown"
@@ -278,6 +306,13 @@ def verdict(claim: dict, runs: dict[str, list[dict]]) -> tuple[str, str]:
     measured = f"{metric}: {claim['better']} {a.mean():.1f} vs {claim['worse']} {b.mean():.1f}"
     if [r.get("train_curve") for r in better] == [r.get("train_curve") for r in worse]:
         return measured + " (the runs are identical, seed by seed)", "not tested"
+    if metric in ITERATION_METRICS:
+        budget = [len(r.get("train_curve", [])) + 1 for r in [*better, *worse]]
+        if all(value >= limit for value, limit in zip([*a, *b], budget)):
+            return measured + " (no seed of either run gets there within its budget)", "not tested"
+        paired = [r["seed"] for r in better] == [r["seed"] for r in worse]
+        if paired and identical_until_first(better, worse, a, b):
+            return measured + " (each seed's runs are identical until then: equal by construction)", "not tested"
     low, high = difference_ci(a, b, paired=[r["seed"] for r in better] == [r["seed"] for r in worse])
     measured += f", difference [{low:.1f}, {high:.1f}]"
     return measured, "agrees" if low > 0 else "disagrees" if high < 0 else "not shown"
@@ -358,9 +393,9 @@ def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path,
         "",
         "The seed's own measures, from the iteration rewards (mean over seeds, 95 % bootstrap CI):",
         "",
-        "| run | iterations | last-100 iteration reward | its std | first iteration with reward >= 200 (median; "
-        "never = iterations + 1) |",
-        "|---|---:|---:|---:|---:|",
+        "| run | iterations (median) | env steps (range over seeds) | training CPU s (range) | last-100 iteration "
+        "reward | its std | first iteration with reward >= 200 (median; never = iterations + 1) |",
+        "|---|---:|---:|---:|---:|---:|---:|",
     ]
     for name, records in studies.items():
         if not all(record.get("train_curve") for record in records):
@@ -368,8 +403,10 @@ def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path,
         means, spreads = per_seed(records, "last100_mean"), per_seed(records, "last100_std")
         low, high = bootstrap_ci(means, np.mean)
         iterations = int(np.median([len(record["train_curve"]) for record in records]))
+        steps, cpu = [record["env_steps"] for record in records], [record["train_cpu_s"] for record in records]
         lines.append(
-            f"| {name} | {iterations:,} | {means.mean():.1f} [{low:.1f}, {high:.1f}] | {spreads.mean():.1f} "
+            f"| {name} | {iterations:,} | {min(steps):,}-{max(steps):,} | {min(cpu):.1f}-{max(cpu):.1f} "
+            f"| {means.mean():.1f} [{low:.1f}, {high:.1f}] | {spreads.mean():.1f} "
             f"| {np.median(per_seed(records, 'first_success')):.0f} |"
         )
     lines += ["", *(f"![{title}]({name})" for name, (title, _) in STUDY_FIGURES.items())]
@@ -385,6 +422,145 @@ def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path,
         why = f" {claim['why']}" if claim.get("why") else ""
         lines.append(f"| {claim['figure']} | {claim['claim']} | {measured} | **{result}**{why} |")
     return [*lines, ""]
+
+
+# ------------------------------------------------------------------------------------------------ main comparison
+#: what the package ships, and what the main comparison sets it against
+SHIPPED = ("population_es", "zeroth_order")
+NEW_STRATEGIES = ("cem", "pgpe", "cmaes")
+BASELINES = ("sac-zoo", "ddpg-zoo", "ars-zoo")
+PEER = "evotorch-pgpe"
+HEADLINE = (*SHIPPED, *BASELINES, "random")
+#: the strategies' goal: a share of held-out episodes >= 200 of at least this
+STEADY_SHARE = 0.99
+
+
+def to_first_solve(records: list[dict], key: str) -> np.ndarray:
+    """Per seed, ``key`` (env steps or training seconds) at the first evaluation >= 200; inf where it never got there."""
+    return np.array([point[key] if (point := first_solve(record)) else np.inf for record in records], dtype=float)
+
+
+def median_ratio_ci(numerator: np.ndarray, denominator: np.ndarray, seed: int = 0) -> tuple[float, float, float]:
+    """median(numerator) / median(denominator), with a 95 % percentile-bootstrap CI (each run's seeds resampled
+    independently; a seed that never solved counts as infinitely slow, so a bound may be inf)."""
+    rng = np.random.default_rng(seed)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        samples = np.array(
+            [
+                np.median(rng.choice(numerator, len(numerator))) / np.median(rng.choice(denominator, len(denominator)))
+                for _ in range(BOOTSTRAP)
+            ]
+        )
+        point = float(np.median(numerator) / np.median(denominator))
+    low, high = np.percentile(samples[~np.isnan(samples)], [2.5, 97.5]) if (~np.isnan(samples)).any() else (np.nan,) * 2
+    return point, float(low), float(high)
+
+
+def fmt_ratio(point: float, low: float, high: float) -> str:
+    def one(value: float) -> str:
+        return "∞" if np.isinf(value) else "-" if np.isnan(value) else f"{value:.2g}" if value < 10 else f"{value:,.0f}"
+
+    return f"{one(point)} [{one(low)}, {one(high)}]"
+
+
+def ratio_lines(runs: dict[str, list[dict]]) -> list[str]:
+    ours = [name for name in SHIPPED if name in runs]
+    header = " | ".join(f"CPU s over {name} | env steps over {name}" for name in ours)
+    lines = [f"| baseline | {header} |", "|---|" + "---:|---:|" * len(ours)]
+    for baseline in (name for name in BASELINES if name in runs):
+        cells = []
+        for name in ours:
+            for key in ("train_cpu_s", "steps"):
+                ratio = median_ratio_ci(to_first_solve(runs[baseline], key), to_first_solve(runs[name], key))
+                cells.append(fmt_ratio(*ratio))
+        lines.append(f"| {baseline} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def plot_main(runs: dict[str, list[dict]], path: Path) -> None:
+    """Two panels: evaluation return against training CPU seconds (log x) and against env steps, with CI bands."""
+    figure, axes = plt.subplots(1, 2, figsize=(13, 5))
+    for name in (name for name in HEADLINE if name in runs):
+        records = runs[name]
+        if all(len(record["curve"]) < 2 for record in records):  # random: no training, one evaluation
+            mean = float(np.mean([record["final_mean"] for record in records]))
+            for axis in axes:
+                axis.axhline(mean, color="black", linestyle=":", linewidth=1, label=f"{name} ({len(records)} seeds)")
+            continue
+        for axis, key in zip(axes, ("train_cpu_s", "steps")):
+            end = min(record["curve"][-1][key] for record in records)
+            start = min(max(record["curve"][1][key], 1e-3) for record in records) if key != "steps" else 0
+            grid = np.geomspace(start, end, 200) if key != "steps" else np.linspace(0, end, 200)
+            mean, low, high = curve_band(records, key, grid)
+            axis.plot(grid, mean, label=f"{name} ({len(records)} seeds)")
+            axis.fill_between(grid, low, high, alpha=0.2)
+    axes[0].set_xscale("log")
+    axes[0].set_xlabel("training CPU seconds (one core, evaluations excluded; log scale)")
+    axes[1].set_xlabel("env steps")
+    for axis in axes:
+        axis.axhline(SOLVED, color="grey", linestyle="--", linewidth=1)
+        axis.set_ylabel("evaluation return (10 fixed-seed episodes)")
+        axis.legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
+
+
+def strategy_goal_lines(runs: dict[str, list[dict]]) -> list[str]:
+    """Whether a new strategy beats both shipped presets and the EvoTorch peer in median training CPU seconds to the
+    first evaluation >= 200, with >= 99 % of its held-out episodes >= 200."""
+    rivals = [name for name in (*SHIPPED, PEER) if name in runs]
+    lines = [
+        "| strategy | seeds | solved | median CPU s to first >= 200 | held-out episodes >= 200 | faster than "
+        + ", ".join(rivals)
+        + f" | goal (faster than all, >= {STEADY_SHARE:.0%} episodes) |",
+        "|---|---:|---:|---:|---:|---|---|",
+    ]
+    rival_medians = {name: float(np.median(to_first_solve(runs[name], "train_cpu_s"))) for name in rivals}
+    for name in (name for name in NEW_STRATEGIES if name in runs):
+        records = runs[name]
+        median = float(np.median(to_first_solve(records, "train_cpu_s")))
+        share = float((np.concatenate([record["final_returns"] for record in records]) >= SOLVED).mean())
+        faster = [rival for rival, value in rival_medians.items() if median < value]
+        solved = int(sum(record["final_mean"] >= SOLVED for record in records))
+        met = len(faster) == len(rivals) == len(SHIPPED) + 1 and share >= STEADY_SHARE
+        lines.append(
+            f"| {name} | {len(records)} | {solved}/{len(records)} | {median:.1f} | {share:.1%} | "
+            f"{', '.join(faster) or 'none'} | {'met' if met else 'not met'} |"
+        )
+    medians = ", ".join(f"{name} {value:.1f} s" for name, value in rival_medians.items())
+    return [*lines, "", f"Medians of the others: {medians}."]
+
+
+def main_comparison_lines(runs: dict[str, list[dict]], out: Path, planned: dict[str, int]) -> list[str]:
+    plot_main(runs, out / "main_curves.png")
+    return [
+        "## Main comparison: what the package ships against SB3's DDPG and SAC at their full budgets",
+        "",
+        "Made from the records of `python benchmarks/compare.py --jobs 2 --config benchmarks/configs/main.yml --out "
+        "benchmarks/results/main`. One protocol for every row: the deterministic (for ours: unperturbed) policy "
+        "plays 10 fixed-seed episodes every 10k env steps, the final policy 100 held-out episodes; one core and one "
+        "torch thread per run, two runs at a time on the 2-core machine. Our algorithms run their "
+        "`LunarLanderContinuous-v3` presets (the constructor defaults) for 2M env steps; DDPG, SAC and ARS the RL "
+        "Zoo's tuned settings at the zoo's budgets (300k, 500k, 2M). Time to solve: the first periodic evaluation "
+        "with mean >= 200, in env steps and training seconds (evaluations and checkpoint writing excluded); "
+        "medians over the seeds that got there.",
+        "",
+        *incomplete_lines(runs, planned, "main.yml"),
+        *table_lines([summary_row(name, records) for name, records in runs.items()]),
+        "",
+        "Ratios to the first evaluation >= 200 (median over seeds of the baseline / median of ours, 95 % bootstrap "
+        "CI over seeds; a seed that never got there counts as infinitely slow): above 1, ours needs less.",
+        "",
+        *ratio_lines(runs),
+        "",
+        "![main comparison: return against training CPU seconds and env steps](main_curves.png)",
+        "",
+        "### The new strategies against the presets and EvoTorch's PGPE recipe",
+        "",
+        *strategy_goal_lines(runs),
+        "",
+    ]
 
 
 # ------------------------------------------------------------------------------------------------ presets
@@ -540,6 +716,8 @@ def write_report(
     studies_planned: dict[str, int] | None = None,
     presets: dict[str, list[dict]] | None = None,
     presets_planned: dict[str, int] | None = None,
+    main_runs: dict[str, list[dict]] | None = None,
+    main_planned: dict[str, int] | None = None,
 ) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     plot_curves(runs, "steps", "env steps", out / "curves_steps.png")
@@ -556,9 +734,16 @@ def write_report(
         f"Solved = mean return >= {SOLVED:.0f}. Energy assumes {WATTS_PER_CORE:.0f} W per busy core (not measured).",
         "",
     ]
+    if main_runs:
+        lines += main_comparison_lines(main_runs, out, main_planned or {})
     if presets:
         lines += presets_lines(presets, out, presets_planned or {})
-        lines += ["## Side-by-side comparison (before the presets): the seed report's settings, DDPG, SAC, ARS", ""]
+    if main_runs or presets:
+        lines += [
+            "## History: the side-by-side comparison before the presets (the seed report's settings, DDPG at 60k "
+            "and SAC at 50k env steps, ARS)",
+            "",
+        ]
     lines += incomplete_lines(runs, planned or {}, "the config")
     lines += table_lines(rows)
     lines += [
@@ -619,6 +804,8 @@ def main() -> None:
     parser.add_argument("--studies-config", type=Path, default=ROOT / "configs" / "studies.yml")
     parser.add_argument("--presets", type=Path, default=ROOT / "results" / "presets", help="records of presets.yml")
     parser.add_argument("--presets-config", type=Path, default=ROOT / "configs" / "presets.yml")
+    parser.add_argument("--main", type=Path, default=ROOT / "results" / "main", help="records of main.yml")
+    parser.add_argument("--main-config", type=Path, default=ROOT / "configs" / "main.yml")
     parser.add_argument("--claims", type=Path, default=ROOT / "configs" / "claims.yml")
     parser.add_argument("--notes", type=Path, default=ROOT / "configs" / "report_notes.md", help="discussion, appended")
     args = parser.parse_args()
@@ -637,14 +824,28 @@ def main() -> None:
     presets_config = yaml.safe_load(args.presets_config.read_text())
     if set(presets) <= set(presets_config["runs"]):
         presets = {name: presets[name] for name in sorted(presets, key=list(presets_config["runs"]).index)}
+    main_runs = load(args.main) if args.main.is_dir() else {}
+    main_config = yaml.safe_load(args.main_config.read_text())
+    main_runs = {name: main_runs[name] for name in main_config["runs"] if name in main_runs}  # config order
     claims = yaml.safe_load(args.claims.read_text())["claims"]
     notes = args.notes.read_text() if args.notes.exists() else None
     command = (
         f"python benchmarks/report.py --results {shown(args.results)} --studies {shown(args.studies)} "
-        f"--presets {shown(args.presets)} --out {shown(args.out)}"
+        f"--presets {shown(args.presets)} --main {shown(args.main)} --out {shown(args.out)}"
     )
     report = write_report(
-        runs, args.out, command, planned, studies, claims, notes, studies_planned, presets, planned_seeds(presets_config)
+        runs,
+        args.out,
+        command,
+        planned,
+        studies,
+        claims,
+        notes,
+        studies_planned,
+        presets,
+        planned_seeds(presets_config),
+        main_runs,
+        planned_seeds(main_config),
     )
     print(f"wrote {report}")
 

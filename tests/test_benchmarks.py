@@ -123,3 +123,33 @@ def test_lockstep_evaluation_plays_the_same_episodes_as_one_at_a_time():
     alone = [compare.lockstep_returns(model, envs[:1], [seed])[0] for seed in seeds]
     assert len(together) == len(seeds) and len(set(together)) == len(seeds)
     assert max(abs(a - b) for a, b in zip(together, alone)) < 0.5  # a batched forward pass rounds differently
+
+
+def study_record(seed: int, rewards: list[float], final: float = 0.0) -> dict:
+    curve = [{"iteration": i + 1, "steps": 100 * (i + 1), "reward": r} for i, r in enumerate(rewards)]
+    return {"seed": seed, "train_curve": curve, "final_returns": [final] * 4, "curve": [{"steps": 0, "mean": -100.0}]}
+
+
+def test_claim_verdicts_refuse_what_the_runs_cannot_tell():
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import report
+
+    claim = {"better": "adaptive", "worse": "base", "metric": "first_success"}
+    # identical until both first reach 200 (iteration 3), different afterwards: equal by construction
+    base = [study_record(seed, [0.0, 100.0, 250.0 + seed, 10.0]) for seed in range(5)]
+    adaptive = [study_record(seed, [0.0, 100.0, 250.0 + seed, 20.0]) for seed in range(5)]
+    measured, result = report.verdict(claim, {"adaptive": adaptive, "base": base})
+    assert result == "not tested" and "by construction" in measured
+    # no seed gets there
+    never = [study_record(seed, [0.0, 100.0, 150.0, 10.0 + seed]) for seed in range(5)]
+    measured, result = report.verdict(claim, {"adaptive": never, "base": [study_record(s, [1.0] * 4) for s in range(5)]})
+    assert result == "not tested" and "within its budget" in measured
+    # a real difference: adaptive first succeeds later on every seed
+    later = [study_record(seed, [0.0, 100.0, 150.0, 250.0 + seed]) for seed in range(5)]
+    assert report.verdict(claim, {"adaptive": later, "base": base})[1] == "agrees"
+    # a single run of the seed against the range of 20 of ours: a 90 % prediction interval
+    runs = {"ours": [study_record(seed, [float(seed)] * 100) for seed in range(20)]}
+    level = {"run": "ours", "metric": "last100_mean", "relation": "in_range", "value": 25.0}
+    measured, result = report.verdict(level, runs)
+    assert result == "disagrees" and "90% coverage" in measured
+    assert report.verdict({**level, "value": 7.5}, runs)[1] == "agrees"

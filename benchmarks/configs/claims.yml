@@ -1,5 +1,6 @@
 # The seed report's claims (../shared/reference/seed-report.txt, sections 2.2-3) and how benchmarks/report.py tests
-# each on the records of benchmarks/configs/studies.yml (5 seeds; 500 iterations, and 1M steps for *-1M). Metrics, per seed:
+# each on the records of benchmarks/configs/studies.yml (20 seeds; 500 iterations, and 1M steps for *-1M). Metrics,
+# per seed:
 #   final_mean         mean of the 100 held-out episodes of the final (unperturbed) policy
 #   final_median       median of those 100 episodes; final_spread: their std
 #   last100_mean       mean of the last 100 iteration rewards (the seed's "average of the last 100 episodes";
@@ -7,16 +8,21 @@
 #   last100_std        std of the last 100 iteration rewards (the variation of the training curve)
 #   first_success      first iteration whose iteration reward is >= 200 (runs that never get there count as the
 #                      budget + 1, so the comparison is conservative)
+#   first_solve_iteration  iterations done at the first periodic evaluation of the unperturbed policy (10 episodes)
+#                      with mean >= 200: when the policy itself succeeds, not its best noisy candidate (never: budget + 1)
 #   solved_share       1 if the final mean is >= 200, else 0; success_share: share of the 100 episodes >= 200
 #   why                the explanation shown with the verdict (written after looking at the records)
 # A comparison claim (better: A, worse: B, metric M) "agrees" when the 95 % bootstrap CI of mean(M of A) - mean(M of B)
 # over seeds lies above 0, "disagrees" when it lies below 0, and is "not shown" otherwise; runs with the same seeds
-# are compared seed by seed (paired: one seed's runs share noise and episode seeds). Two runs that are identical seed
-# by seed (e.g. annealing that never fired) are "not tested". A level claim (run R, metric M, value V) tests the 95 %
-# bootstrap CI [lo, hi] of mean(M of R): relation ">=" agrees when lo >= V and disagrees when hi < V; "<=" agrees when
-# hi <= V and disagrees when lo > V. The seed's numbers are single runs, so "in_range" agrees when V lies within the
-# range of our single runs (per seed), else disagrees. Fewer than 3 seeds of a run: "not tested".
-# With 5 seeds a percentile bootstrap covers somewhat less than 95 %: over about 30 claims, expect a spurious verdict.
+# are compared seed by seed (paired: one seed's runs share noise and episode seeds). It is "not tested" when the
+# measurement cannot tell: the two runs are identical seed by seed (e.g. annealing that never fired); for the
+# first-iteration metrics, no seed of either run gets there within its budget, or each seed's two runs are identical
+# up to the later first iteration (so the two are equal by construction). A level claim (run R, metric M, value V)
+# tests the 95 % bootstrap CI [lo, hi] of mean(M of R): relation ">=" agrees when lo >= V and disagrees when hi < V;
+# "<=" agrees when hi <= V and disagrees when lo > V. The seed's numbers are single runs, so "in_range" asks whether
+# V is a plausible single run of ours: it agrees when V lies within the range of our n runs, a distribution-free
+# prediction interval for one more run with coverage (n - 1) / (n + 1) (90 % with 20 seeds), else disagrees.
+# Fewer than 3 seeds of a run: "not tested". Over about 30 claims at 95 %, expect a spurious verdict or two.
 claims:
   - figure: Fig. 2
     claim: "128 hidden units learn a policy that leads to success in most cases (above 200); 64 struggles"
@@ -88,6 +94,19 @@ claims:
     metric: last100_mean
     relation: in_range
     value: 172
+  - figure: Fig. 5
+    claim: "ZerothOrder with adaptive sigma has a higher last-100 average than constant sigma (272 vs 172): annealing on max(R+, R-)"
+    why: "The other reading of the seed's evaluation reward: the better of the pair reaches the target more often, so sigma moves."
+    better: zo-adaptive-best
+    worse: zo-base
+    metric: last100_mean
+  - figure: Fig. 5
+    claim: "ZerothOrder adaptive sigma: last-100 average 272 (annealing on max(R+, R-))"
+    why: "The last-100 average is still the mean of R+ and R-, as for every ZerothOrder run."
+    run: zo-adaptive-best
+    metric: last100_mean
+    relation: in_range
+    value: 272
   - figure: Fig. 6
     claim: "PopulationES with adaptive sigma has a higher last-100 average (225.32) than constant sigma"
     why: "PopulationES's iteration reward is its best candidate's return, which reaches 100 early, so sigma does shrink (to the floor on most seeds)."
@@ -109,10 +128,16 @@ claims:
     metric: first_success
   - figure: Sec. 2.3
     claim: "population methods converge to successful policies in fewer iterations than zeroth-order"
-    why: "Agrees, with the seed's caveat: one PopulationES iteration runs 10 episodes against ZerothOrder's 2, and its iteration reward is a best-of-10 (optimistic) against a mean of 2."
+    why: "Tested on the policy itself (its first periodic evaluation >= 200), not on a best-of-10 noisy candidate: at 500 iterations the held-out success of both is about 1 %."
     better: zo-base         # the later first success
     worse: pes-base
-    metric: first_success
+    metric: first_solve_iteration
+  - figure: Sec. 2.3, 1M steps
+    claim: "population methods converge to successful policies in fewer iterations than zeroth-order (1M steps)"
+    why: "One PopulationES iteration plays 10 episodes against ZerothOrder's 2."
+    better: zo-base-1M
+    worse: pes-base-1M
+    metric: first_solve_iteration
   - figure: Fig. 7
     claim: "ZerothOrder after 500 iterations is better than the random baseline (100 test episodes)"
     why: "At 500 iterations one seed diverges far below random; at 1M steps ZerothOrder is better (below)."
