@@ -50,8 +50,8 @@ class PGPE(PopulationBasedAlgorithm):
       component changing by at most ``stdev_max_change`` of its value per iteration.
 
     The defaults are the ``LunarLanderContinuous-v3`` preset: EvoTorch's recipe for that env (a linear policy on raw
-    observations, s = 4.5 / sqrt(n_params), ClipUp's max speed 0.3 and step size 0.15) with 100 candidates instead of
-    200 and common random numbers, from ``benchmarks/configs/search-strategies.yml``.
+    observations, s = 4.5 / sqrt(n_params), ClipUp's max speed 0.3 and step size 0.15) with 50 candidates instead of
+    200 and common random numbers, from ``benchmarks/configs/search-strategies-2.yml``.
 
     The iteration reward (``train/iteration_reward``) is the mean of the raw returns; ``train/sigma`` the mean of s,
     ``train/speed`` the norm of v. The distribution adapts itself, so SigmaAnnealingCallback does not apply.
@@ -80,7 +80,7 @@ class PGPE(PopulationBasedAlgorithm):
         env: GymEnv | str,
         learning_rate: float | Schedule = 0.15,
         sigma: float = 1.06,
-        n_directions: int = 50,
+        n_directions: int = 25,
         max_speed: float | None = 0.3,
         momentum: float = 0.9,
         stdev_learning_rate: float = 0.1,
