@@ -51,6 +51,7 @@ from provenance import provenance
 from records import SUFFIX, existing_record, read_record, record_path, write_record
 
 from sb3_gradfree import ALGORITHMS
+from sb3_gradfree.hyperparams import schedule_value
 
 ROOT = Path(__file__).resolve().parent
 DEFAULT_CONFIG = ROOT / "configs" / "compare.yml"
@@ -136,14 +137,6 @@ def first_env(model: Any) -> gym.Env:
 
 
 # ------------------------------------------------------------------------------------------------ models
-def schedule(value: Any) -> Any:
-    """The zoo's ``lin_X``: a linear schedule from X to 0."""
-    if isinstance(value, str) and value.startswith("lin_"):
-        start = float(value.removeprefix("lin_"))
-        return lambda progress_remaining: progress_remaining * start
-    return value
-
-
 def algorithm_class(algo: str) -> Any:
     if algo in OURS:
         return ALGORITHMS[algo]
@@ -160,7 +153,7 @@ def algorithm_class(algo: str) -> Any:
 
 def build_model(spec: dict, env_id: str, seed: int) -> Any:
     """The model of one run (None for the random policy)."""
-    hyperparams = {key: schedule(value) for key, value in spec.get("hyperparams", {}).items()}
+    hyperparams = {key: schedule_value(value) for key, value in spec.get("hyperparams", {}).items()}
     algo = spec["algo"]
     if algo == "random":
         return None

@@ -113,6 +113,7 @@ def test_main_comparison_runs_the_new_strategies_and_the_evotorch_peer(tmp_path)
 def test_lockstep_evaluation_plays_the_same_episodes_as_one_at_a_time():
     sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
     import compare
+
     from sb3_gradfree import PopulationES
 
     model = PopulationES("MlpPolicy", "LunarLanderContinuous-v3", seed=0, n_perturbations=4, n_eval_episodes=1)

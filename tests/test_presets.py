@@ -69,3 +69,16 @@ def test_presets_are_fresh_copies():
     load_preset("population_es", ENV_ID)["policy_kwargs"]["net_arch"].append(7)
     assert load_preset("population_es", ENV_ID)["policy_kwargs"]["net_arch"] == [128]
     assert isinstance(ZerothOrder("MlpPolicy", ENV_ID), ZerothOrder) and PopulationES.algorithm_name == "population_es"
+
+
+def test_a_zoo_style_linear_schedule_in_a_preset_decays_to_zero():
+    from sb3_gradfree import PGPE
+    from sb3_gradfree.hyperparams import schedule_value
+
+    model = PGPE.from_preset(ENV_ID, ENV_ID, learning_rate="lin_0.2", max_speed=None)
+    assert model.lr_schedule(1.0) == pytest.approx(0.2) and model.lr_schedule(0.25) == pytest.approx(0.05)
+    model._current_progress_remaining = 0.5
+    assert model.current_learning_rate == pytest.approx(0.1)
+    assert schedule_value("linear") == "linear" and schedule_value(0.3) == 0.3  # other values are themselves
+    with pytest.raises(ValueError, match="lin_X with X a number"):
+        schedule_value("lin_fast")

@@ -14,8 +14,9 @@ from importlib import resources
 from typing import Any
 
 import yaml
+from stable_baselines3.common.utils import LinearSchedule
 
-__all__ = ["load_preset", "preset_kwargs", "preset_names", "shipped_presets"]
+__all__ = ["load_preset", "preset_kwargs", "preset_names", "schedule_value", "shipped_presets"]
 
 
 def shipped_presets() -> list[str]:
@@ -48,6 +49,18 @@ def load_preset(algorithm: str, name: str) -> dict[str, Any]:
     return copy.deepcopy(presets[name])
 
 
+def schedule_value(value: Any) -> Any:
+    """A hyperparameter as written in a presets file: rl-baselines3-zoo's ``"lin_X"`` is a linear schedule from X (at
+    the start of ``learn``) to 0 (at its end), SB3's ``LinearSchedule``; any other value is itself."""
+    if isinstance(value, str) and value.startswith("lin_"):
+        try:
+            start = float(value.removeprefix("lin_"))
+        except ValueError:
+            raise ValueError(f"a schedule is written lin_X with X a number, got {value!r}") from None
+        return LinearSchedule(start, 0.0, 1.0)
+    return value
+
+
 def preset_kwargs(algorithm: str, name: str, env: Any, overrides: dict[str, Any]) -> dict[str, Any]:
     """The constructor keyword arguments of preset ``name`` with ``overrides`` on top (given ``policy_kwargs`` update
     the preset's); ``name="auto"``: the preset named after ``env``, an env id."""
@@ -58,4 +71,5 @@ def preset_kwargs(algorithm: str, name: str, env: Any, overrides: dict[str, Any]
     hyperparameters = load_preset(algorithm, name)
     overrides = dict(overrides)
     policy_kwargs = {**hyperparameters.get("policy_kwargs", {}), **(overrides.pop("policy_kwargs", None) or {})}
-    return {**hyperparameters, **overrides, "policy_kwargs": policy_kwargs}
+    kwargs = {**hyperparameters, **overrides}
+    return {**{key: schedule_value(value) for key, value in kwargs.items()}, "policy_kwargs": policy_kwargs}
