@@ -7,7 +7,7 @@ import inspect
 import pytest
 
 from sb3_gradfree import ALGORITHMS, PopulationES, ZerothOrder
-from sb3_gradfree.hyperparams import load_preset, preset_names, shipped_presets
+from sb3_gradfree.hyperparams import load_preset, preset_names, schedule_value, shipped_presets
 from tests.conftest import ENV_ID
 
 #: the algorithms of the seed report, which have its presets and a discrete LunarLander one
@@ -15,6 +15,14 @@ SEED_ALGOS = [ZerothOrder, PopulationES]
 
 #: the env a preset is for (the env-named presets are for their own env)
 PRESET_ENVS = {"seed-report": ENV_ID}
+
+
+def same_setting(actual, preset_value) -> bool:
+    """Whether a model's setting is the preset's (a schedule such as ``lin_0.15``: the same values along the run)."""
+    expected = schedule_value(preset_value)
+    if callable(expected):
+        return [actual(p) for p in (1.0, 0.5, 0.01)] == [expected(p) for p in (1.0, 0.5, 0.01)]
+    return actual == expected
 
 
 def test_every_algorithm_ships_presets():
@@ -26,7 +34,7 @@ def test_the_defaults_are_the_lunar_lander_continuous_preset(algo):
     defaults = {name: p.default for name, p in inspect.signature(algo.__init__).parameters.items()}
     policy_kwargs = preset.pop("policy_kwargs")
     for name, value in preset.items():
-        assert defaults[name] == value, name
+        assert same_setting(defaults[name], value), name
     model = algo("MlpPolicy", ENV_ID)
     assert model.policy.net_arch == policy_kwargs["net_arch"]
     assert model.policy.normalize_obs == policy_kwargs["normalize_obs"]
@@ -44,7 +52,7 @@ def test_every_preset_builds_a_model_with_its_settings(algo):
         model = algo.from_preset(name, PRESET_ENVS.get(name, name), seed=0)
         for key, value in preset.items():
             if key != "policy_kwargs":
-                assert getattr(model, key) == value, (name, key)
+                assert same_setting(getattr(model, key), value), (name, key)
         assert model.policy.normalize_obs == preset["policy_kwargs"]["normalize_obs"]
 
 
@@ -73,7 +81,6 @@ def test_presets_are_fresh_copies():
 
 def test_a_zoo_style_linear_schedule_in_a_preset_decays_to_zero():
     from sb3_gradfree import PGPE
-    from sb3_gradfree.hyperparams import schedule_value
 
     model = PGPE.from_preset(ENV_ID, ENV_ID, learning_rate="lin_0.2", max_speed=None)
     assert model.lr_schedule(1.0) == pytest.approx(0.2) and model.lr_schedule(0.25) == pytest.approx(0.05)

@@ -1,14 +1,16 @@
 # Presets of PGPE (sb3_gradfree.PGPE.from_preset(name, env)). LunarLanderContinuous-v3 is the constructor defaults.
-# EvoTorch's recipe for the env (linear policy on raw observations, radius 4.5, ClipUp max speed 0.3 and step size
-# 0.15) with 50 candidates and common random numbers: the best of the second search on search seeds 100 and 101
-# (benchmarks/configs/search-strategies-2.yml, pgpe-lin-raw-d25: finals 278.8 and 279.9 after 1.5M env steps, first
-# evaluation >= 200 after 350k and 300k steps). Benchmarked in benchmarks/configs/main.yml.
+# EvoTorch's recipe for the env (linear policy on raw observations, radius 4.5, ClipUp step size 0.15 and max speed
+# 0.3) with 50 candidates and common random numbers (the second search's best, benchmarks/configs/search-strategies-2.yml:
+# first evaluation >= 200 after 300k-350k env steps), its step size decaying linearly to 0 over the budget and the max
+# speed (None: twice the step size) with it (the third search, search-strategies-3.yml, 2M env steps on search seeds
+# 100-102: finals 282.1, 279.2 and 283.8, every one of the 300 held-out episodes >= 200; with the constant step size
+# 276.7, 236.7, 262.6 and 88.7 %). Benchmarked in benchmarks/configs/main.yml.
 
 LunarLanderContinuous-v3:
-  learning_rate: 0.15
+  learning_rate: lin_0.15
   sigma: 1.06
   n_directions: 25
-  max_speed: 0.3
+  max_speed: null
   momentum: 0.9
   stdev_learning_rate: 0.1
   stdev_max_change: 0.2

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
+from stable_baselines3.common.utils import LinearSchedule
 
 from sb3_gradfree.common.base import PopulationBasedAlgorithm, Update
 from sb3_gradfree.common.policies import MlpPolicy
@@ -21,6 +22,9 @@ from sb3_gradfree.common.utils import (
     shape_fitness,
 )
 from sb3_gradfree.engine.candidates import Candidates, GaussianCandidates
+
+#: the preset's ClipUp step size: 0.15 at the start of ``learn``, decaying linearly to 0 at its end
+DEFAULT_LEARNING_RATE = LinearSchedule(0.15, 0.0, 1.0)
 
 
 def clipup_velocity(
@@ -50,8 +54,9 @@ class PGPE(PopulationBasedAlgorithm):
       component changing by at most ``stdev_max_change`` of its value per iteration.
 
     The defaults are the ``LunarLanderContinuous-v3`` preset: EvoTorch's recipe for that env (a linear policy on raw
-    observations, s = 4.5 / sqrt(n_params), ClipUp's max speed 0.3 and step size 0.15) with 50 candidates instead of
-    200 and common random numbers, from ``benchmarks/configs/search-strategies-2.yml``.
+    observations, s = 4.5 / sqrt(n_params), ClipUp's step size 0.15 and max speed 0.3) with 50 candidates instead of
+    200, common random numbers, and the step size decaying linearly to 0 over ``learn`` (the max speed, twice the step
+    size, with it), from ``benchmarks/configs/search-strategies-{2,3}.yml``.
 
     The iteration reward (``train/iteration_reward``) is the mean of the raw returns; ``train/sigma`` the mean of s,
     ``train/speed`` the norm of v. The distribution adapts itself, so SigmaAnnealingCallback does not apply.
@@ -78,10 +83,10 @@ class PGPE(PopulationBasedAlgorithm):
         self,
         policy: str | type[MlpPolicy],
         env: GymEnv | str,
-        learning_rate: float | Schedule = 0.15,
+        learning_rate: float | Schedule = DEFAULT_LEARNING_RATE,
         sigma: float = 1.06,
         n_directions: int = 25,
-        max_speed: float | None = 0.3,
+        max_speed: float | None = None,
         momentum: float = 0.9,
         stdev_learning_rate: float = 0.1,
         stdev_max_change: float | None = 0.2,
