@@ -37,8 +37,9 @@ class CEM(PopulationBasedAlgorithm):
     remaining (the paper decreases it linearly, e.g. ``stable_baselines3.common.utils.get_linear_fn``). This is the
     method that sb3-contrib's long-open "Noisy Cross Entropy Method" pull request proposes.
 
-    The defaults are the ``LunarLanderContinuous-v3`` preset, from ``benchmarks/configs/search-strategies.yml``: a
-    linear policy on normalised observations, 32 candidates, 8 elites.
+    The defaults are the ``LunarLanderContinuous-v3`` preset, from ``benchmarks/configs/search-strategies-3.yml``
+    (provisional: not yet benchmarked on 10 seeds): a linear policy on normalised observations, 64 candidates, 16
+    elites, extra noise 0.01, one episode per candidate.
 
     The iteration reward (``train/iteration_reward``) is the elites' mean return; ``train/sigma`` is the mean of s,
     ``train/extra_noise`` the variance added. The distribution adapts itself, so SigmaAnnealingCallback does not apply.
@@ -60,11 +61,11 @@ class CEM(PopulationBasedAlgorithm):
         self,
         policy: str | type[MlpPolicy],
         env: GymEnv | str,
-        n_perturbations: int = 32,
+        n_perturbations: int = 64,
         sigma: float = 0.5,
         elite_fraction: float = 0.25,
-        extra_noise: float | Schedule = 1e-3,
-        n_eval_episodes: int = 2,
+        extra_noise: float | Schedule = 0.01,
+        n_eval_episodes: int = 1,
         n_center_episodes: int = 0,
         common_random_numbers: bool = True,
         noise_correlation: float = 0.0,

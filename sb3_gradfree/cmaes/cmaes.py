@@ -50,8 +50,9 @@ class CMAES(PopulationBasedAlgorithm):
     n_perturbations * n_params * 4 bytes, to each worker. An iteration that a callback or Ctrl-C abandons is run
     again with the same candidates (pycma expects to be told the solutions it sent), as every algorithm here does.
 
-    The defaults are the ``LunarLanderContinuous-v3`` preset, from ``benchmarks/configs/search-strategies.yml``: full
-    CMA-ES on a linear policy (18 parameters, lambda = 12), sigma0 0.5, two episodes per candidate.
+    The defaults are the ``LunarLanderContinuous-v3`` preset, from ``benchmarks/configs/search-strategies-3.yml``
+    (provisional: not yet benchmarked on 10 seeds): full CMA-ES on a linear policy (18 parameters), lambda = 24 (twice
+    pycma's default, which ended at 53 and 179 on two benchmark seeds), sigma0 0.5, two episodes per candidate.
 
     The iteration reward (``train/iteration_reward``) is the best candidate's return; ``train/sigma`` is CMA's sigma.
     The step size is CMA's own, so SigmaAnnealingCallback does not apply.
@@ -74,7 +75,7 @@ class CMAES(PopulationBasedAlgorithm):
         self,
         policy: str | type[MlpPolicy],
         env: GymEnv | str,
-        n_perturbations: int | None = None,
+        n_perturbations: int | None = 24,
         sigma: float = 0.5,
         separable: bool = False,
         cma_options: dict[str, Any] | None = None,

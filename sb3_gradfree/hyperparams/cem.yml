@@ -1,12 +1,12 @@
 # Presets of CEM (sb3_gradfree.CEM.from_preset(name, env)). LunarLanderContinuous-v3 is the constructor defaults.
-# Provisional: the best CEM of a first search on 2 search seeds (benchmarks/configs/search-strategies.yml, cem-linear-p32:
-# final 266.4 and 195.0 after 1M steps); not yet benchmarked.
+# Provisional: the best CEM of the third search (benchmarks/configs/search-strategies-3.yml, cem-p64-en0.01: finals
+# 270.4, 229.8 and 232.6 after 2M env steps on search seeds 100-102). Not yet benchmarked.
 
 LunarLanderContinuous-v3:
-  n_perturbations: 32
+  n_perturbations: 64
   sigma: 0.5
   elite_fraction: 0.25
-  extra_noise: 0.001
-  n_eval_episodes: 2
+  extra_noise: 0.01
+  n_eval_episodes: 1
   common_random_numbers: true
   policy_kwargs: {net_arch: [], normalize_obs: true}
