@@ -585,7 +585,7 @@ def preset_target_lines(presets: dict[str, list[dict]]) -> list[str]:
             continue
         finals = np.array([r["final_mean"] for r in records])
         # a seed that never reached 200 counts as infinitely slow in the median
-        times = [p["train_wall_s"] if (p := first_solve(r)) else np.inf for r in records]
+        times = list(to_first_solve(records, "train_wall_s"))
         solved, median_time, median_final = int((finals >= SOLVED).sum()), float(np.median(times)), float(np.median(finals))
         met = solved >= seeds_target * len(records) / 10
         target = f">= {seeds_target}/10 solved"
@@ -646,7 +646,7 @@ def ablation_lines(presets: dict[str, list[dict]]) -> list[str]:
         records = sorted(records, key=seed_of)
         baseline_name = f"{records[0]['algo']}-preset-1M"
         finals = np.array([r["final_mean"] for r in records])
-        times = [p["train_wall_s"] if (p := first_solve(r)) else np.inf for r in records]
+        times = list(to_first_solve(records, "train_wall_s"))
         row = (
             f"| {name} | {ablation_change(records[0]['settings']) or '(the preset)'} | {len(records)} | "
             f"{' '.join(f'{f:.0f}' for f in finals)} | {finals.mean():.1f} | {int((finals >= SOLVED).sum())}"
