@@ -7,7 +7,7 @@ from sb3_gradfree.cem import CEM
 from sb3_gradfree.cmaes import CMAES
 from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
 from sb3_gradfree.common.policies import MlpPolicy
-from sb3_gradfree.engine import NonFiniteError, WorkerError
+from sb3_gradfree.engine import NonFiniteError, WorkerError, WorkerRestartWarning
 from sb3_gradfree.pgpe import PGPE
 from sb3_gradfree.population_es import PopulationES
 from sb3_gradfree.zeroth_order import ZerothOrder
@@ -25,6 +25,7 @@ __all__ = [
     "PopulationES",
     "SigmaAnnealingCallback",
     "WorkerError",
+    "WorkerRestartWarning",
     "ZerothOrder",
     "__version__",
 ]

@@ -22,6 +22,7 @@ from sb3_gradfree import algorithms
 from sb3_gradfree.algorithms import ALGORITHMS
 from sb3_gradfree.common.base import PopulationBasedAlgorithm
 from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
+from sb3_gradfree.engine import registry
 from sb3_gradfree.hyperparams import load_preset, preset_names, shipped_presets
 from sb3_gradfree.population_es import PopulationES
 
@@ -110,7 +111,10 @@ def train(args: argparse.Namespace) -> None:
         vec_env_cls=SubprocVecEnv if args.subproc else DummyVecEnv,
     )
     evaluator_kwargs: dict[str, Any] = {}
-    if evaluator != "vecenv":
+    if evaluator == "envpool" or args.simulator == "envpool":
+        env = args.env  # EnvPool makes its envs from the id
+        evaluator_kwargs = {"simulator": "envpool"} if evaluator != "envpool" else {}
+    elif evaluator != "vecenv":
         evaluator_kwargs = {"env_factory": functools.partial(gym.make, args.env), "envs_per_worker": args.n_envs}
     if args.n_workers is not None:
         evaluator_kwargs["n_workers"] = args.n_workers
@@ -202,7 +206,10 @@ def build_parser() -> argparse.ArgumentParser:
     train_parser.add_argument("--timesteps", type=int, default=1_000_000, help="training budget in env steps")
     train_parser.add_argument("--seed", type=int, default=0)
     train_parser.add_argument(
-        "--evaluator", choices=["auto", "batched", "processes", "ray"], default="auto", help="where candidate episodes run"
+        "--evaluator", choices=list(registry.EVALUATORS), default="auto", help="where candidate episodes run"
+    )
+    train_parser.add_argument(
+        "--simulator", choices=["gymnasium", "envpool"], default="gymnasium", help="what processes / ray workers step"
     )
     train_parser.add_argument("--n-envs", type=int, default=8, help="env copies each process steps in lockstep")
     train_parser.add_argument("--n-workers", type=int, default=None, help="worker processes / Ray actors")

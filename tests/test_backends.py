@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import functools
 import gc
-import math
+import glob
 import os
 import signal
 import subprocess
@@ -17,18 +17,21 @@ import time
 import gymnasium as gym
 import numpy as np
 import pytest
-from stable_baselines3.common.callbacks import BaseCallback, EvalCallback, StopTrainingOnMaxEpisodes
+from stable_baselines3.common.callbacks import EvalCallback, StopTrainingOnMaxEpisodes
 from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from sb3_gradfree import NonFiniteError, PopulationES
 from sb3_gradfree.common.policies import ObsNormalization
 from sb3_gradfree.common.timeline import lockstep_timeline
-from sb3_gradfree.engine import IterationTask, WorkerError, run_jobs
+from sb3_gradfree.engine import IterationTask, WorkerError, WorkerRestartWarning, run_jobs
 from tests.conftest import ENV_ID, Recorder, failing_env_factory, make_corrupt_env, make_model, make_raising_env
 from tests.netns import REPO_ROOT
+from tests.scenarios.settings import KillAtRandomPoints
 
 TIMESTEPS = 8_000
+KILL_TIMESTEPS = 20_000  # enough iterations for ten kills
 #: backend name -> (env, evaluator, evaluator_kwargs)
 BACKENDS = {
     "sequential": lambda: (ENV_ID, "batched", {}),
@@ -162,32 +165,56 @@ def test_callbacks_on_backends(algo, backend, tmp_path):
     model.close()
 
 
-class KillWorker(BaseCallback):
-    """SIGKILLs worker process 0 at the end of iteration ``iteration``."""
+class KillWorkers(KillAtRandomPoints):
+    """SIGKILLs a random worker process at random points."""
 
-    def __init__(self, iteration: int) -> None:
-        super().__init__()
-        self.iteration = iteration
-        self.killed_at = math.nan
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.killed: list[float] = []
+        self.killed_pids: set[int] = set()
 
-    def _on_rollout_end(self) -> None:
-        if self.model.iteration == self.iteration:
-            os.kill(self.model._evaluator.pids[0], signal.SIGKILL)
-            self.killed_at = time.monotonic()
+    def kill(self) -> None:
+        # a worker killed at the end of an iteration is replaced only when the next one starts: spare it meanwhile
+        pids = [pid for pid in self.model._evaluator.pids if pid not in self.killed_pids]
+        pid = pids[int(self.rng.integers(len(pids)))]
+        os.kill(pid, signal.SIGKILL)
+        self.killed_pids.add(pid)
+        self.killed.append(time.monotonic())
 
-    def _on_step(self) -> bool:
-        return True
+
+def test_workers_killed_at_random_points_are_replaced_and_change_nothing(tmp_path):
+    reference = train(PopulationES, "processes-2", KILL_TIMESTEPS)
+    kill = KillWorkers(10, last_iteration=reference.iteration - 8)  # well before the end: every kill lands in learn
+    env, evaluator, kwargs = BACKENDS["processes-2"]()
+    kwargs = {**kwargs, "max_worker_restarts": 10}
+    model = make_model(
+        PopulationES, env=env, evaluator=evaluator, evaluator_kwargs=kwargs, seed=5, tensorboard_log=str(tmp_path)
+    )
+    with pytest.warns(WorkerRestartWarning, match="replaced by a fresh one") as warned:
+        model.learn(KILL_TIMESTEPS, callback=kill, tb_log_name="run")
+    kill.join()
+    assert len(kill.killed) == 10
+    assert model._evaluator.worker_restarts == len(warned) == 10
+    (event_file,) = glob.glob(str(tmp_path / "run_1" / "events.out.tfevents.*"))
+    accumulator = EventAccumulator(event_file)
+    accumulator.Reload()
+    assert accumulator.Scalars("engine/worker_restarts")[-1].value == 10
+    model.close()
+    assert model.policy.parameters_vector().tobytes() == reference.policy.parameters_vector().tobytes()
+    assert (model.num_timesteps, model._episode_num) == (reference.num_timesteps, reference._episode_num)
 
 
-def test_worker_death_raises_and_training_resumes():
+def test_worker_loss_beyond_the_restart_budget_raises_and_training_resumes():
     reference = train(PopulationES, "processes-2")
     env, evaluator, kwargs = BACKENDS["processes-2"]()
+    kwargs = {**kwargs, "max_worker_restarts": 1}
     model = make_model(PopulationES, env=env, evaluator=evaluator, evaluator_kwargs=kwargs, seed=5)
-    kill = KillWorker(iteration=3)
-    with pytest.raises(WorkerError, match="died during iteration 3"):
+    kill = KillWorkers(0, last_iteration=1)
+    kill.kills = {2: 0.0, 4: 0.0}  # at the start of iterations 2 and 4
+    with pytest.warns(WorkerRestartWarning), pytest.raises(WorkerError, match=r"died (before|during) iteration 4"):
         model.learn(TIMESTEPS, callback=kill)
-    assert time.monotonic() - kill.killed_at < 5  # raised at once, not after a timeout
-    assert model.iteration == 3  # the interrupted iteration was not applied
+    assert time.monotonic() - kill.killed[-1] < 5  # raised at once, not after a timeout
+    assert model.iteration == 4  # the interrupted iteration was not applied
     model.learn(TIMESTEPS - model.num_timesteps, reset_num_timesteps=False)  # fresh workers, same result
     model.close()
     assert model.policy.parameters_vector().tobytes() == reference.policy.parameters_vector().tobytes()
@@ -209,13 +236,22 @@ def test_non_finite_data_from_a_worker_leaves_theta_unchanged():
     model.close()
 
 
-def test_worker_lost_between_iterations_raises_then_resumes():
-    model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"n_workers": 2}, seed=5).learn(2_000)
-    os.kill(model._evaluator.pids[1], signal.SIGKILL)
-    assert _wait_dead(model._evaluator.pids[1:])
-    with pytest.raises(WorkerError, match=r"worker process 1 .* died before iteration"):
-        model.learn(2_000, reset_num_timesteps=False)
-    model.learn(2_000, reset_num_timesteps=False)  # fresh workers
+@pytest.mark.parametrize("max_worker_restarts", [0, 3])
+def test_worker_lost_between_learn_calls(max_worker_restarts):
+    """Replaced at the next iteration while the budget lasts (a new learn call has the whole budget again)."""
+    kwargs = {"n_workers": 2, "max_worker_restarts": max_worker_restarts}
+    model = make_model(PopulationES, evaluator="processes", evaluator_kwargs=kwargs, seed=5).learn(2_000)
+    for _ in range(2):
+        os.kill(model._evaluator.pids[1], signal.SIGKILL)
+        assert _wait_dead(model._evaluator.pids[1:])
+        if max_worker_restarts:
+            with pytest.warns(WorkerRestartWarning, match=r"worker process 1 .* died before iteration"):
+                model.learn(2_000, reset_num_timesteps=False)
+            assert model._evaluator.worker_restarts == 1
+        else:
+            with pytest.raises(WorkerError, match=r"worker process 1 .* died before iteration"):
+                model.learn(2_000, reset_num_timesteps=False)
+            model.learn(2_000, reset_num_timesteps=False)  # fresh workers
     model.close()
 
 

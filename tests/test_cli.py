@@ -99,7 +99,15 @@ def test_bad_algorithm_name(capsys):
     assert f"accepted: {', '.join(ALGORITHMS)}" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("flags", [["--evaluator", "processes", "--n-workers", "2"], ["--subproc", "--n-envs", "2"]])
+@pytest.mark.parametrize(
+    "flags",
+    [
+        ["--evaluator", "processes", "--n-workers", "2"],
+        ["--subproc", "--n-envs", "2"],
+        ["--evaluator", "envpool"],
+        ["--evaluator", "processes", "--n-workers", "2", "--simulator", "envpool"],
+    ],
+)
 def test_train_on_other_evaluators(flags):
     trained = run(
         "train", "--timesteps", "2000", "--hp", "sigma=0.1", "n_perturbations=2", "top_k=1", "--eval-episodes", "1",

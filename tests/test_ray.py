@@ -25,9 +25,8 @@ def ray_result(tmp_path_factory):
     return json.loads(out.read_text())
 
 
-@pytest.fixture(scope="module")
-def reference():
-    model = make_reference_model(evaluator="batched").learn(TIMESTEPS)
+def summary(evaluator: str) -> dict:
+    model = make_reference_model(evaluator=evaluator).learn(TIMESTEPS)
     theta = model.policy.parameters_vector()
     return {
         "theta_sha256": hashlib.sha256(theta.tobytes()).hexdigest(),
@@ -37,10 +36,15 @@ def reference():
     }
 
 
+@pytest.fixture(scope="module")
+def reference():
+    return summary("batched")
+
+
 def test_ray_cluster_is_multi_node_on_loopback(ray_result):
     assert ray_result["node_addresses"] == ["127.0.0.1"]
-    assert ray_result["n_alive_nodes"] == 3
-    assert len(set(ray_result["undisturbed"]["surviving_actor_nodes"])) == 2  # one actor on each worker node
+    assert ray_result["n_alive_nodes"] == 4
+    assert len(set(ray_result["undisturbed"]["surviving_actor_nodes"])) == 2  # the two actors on two worker nodes
 
 
 def test_ray_matches_in_process_engine(ray_result, reference):
@@ -50,10 +54,23 @@ def test_ray_matches_in_process_engine(ray_result, reference):
 
 
 def test_ray_node_failure_changes_nothing(ray_result, reference):
-    """A worker node killed during an iteration: its jobs are re-run elsewhere, none is counted twice."""
-    killed = ray_result["killed"]
-    assert killed["lost_actors"] == 1
-    assert len(killed["surviving_actor_nodes"]) == 1
+    """The node of an actor removed during an iteration: Ray restarts the actor on the spare node, the lost jobs are
+    re-run, none is counted twice."""
+    killed = ray_result["node_removed"]
+    assert (killed["lost_actors"], killed["worker_restarts"], killed["restart_warnings"]) == (0, 1, 1)
+    assert len(set(killed["surviving_actor_nodes"])) == 2
     assert {key: killed[key] for key in reference} == reference
     n_episodes_per_iteration = (4 + 1) * 2 + 1  # 4 candidates and the elitist theta, 2 episodes each; the centre
     assert killed["episodes"] == killed["iterations"] * n_episodes_per_iteration
+
+
+def test_ray_actors_killed_at_random_points_change_nothing(ray_result, reference):
+    killed = ray_result["actors_killed"]
+    assert (killed["lost_actors"], killed["worker_restarts"], killed["restart_warnings"]) == (0, 10, 10)
+    assert {key: killed[key] for key in reference} == reference
+
+
+def test_ray_with_envpool_matches_in_process_envpool(ray_result):
+    assert ray_result["envpool"]["lost_actors"] == 0
+    expected = summary("envpool")
+    assert {key: ray_result["envpool"][key] for key in expected} == expected

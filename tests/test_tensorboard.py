@@ -20,6 +20,7 @@ COMMON_TAGS = {
     "train/candidate_return_std",
     "train/center_return",
     "time/fps",
+    "engine/worker_restarts",
 }
 #: each algorithm's own keys
 OWN_TAGS = {

@@ -163,7 +163,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
             env = maybe_make_env(env, verbose)
             check_spaces(env.observation_space, env.action_space, type(self).__name__)
             env = self._wrap_env(env, verbose)
-            registry.check_fits(evaluator, self.env_factory, env)
+            registry.check_fits(evaluator, self.env_factory, env, self.env_id)
         super().__init__(
             policy,
             env,
@@ -254,7 +254,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         previous_id, self.env_id = self.env_id, env_id
         try:
             if env is not None:
-                registry.check_fits(self.evaluator, self.env_factory, env)
+                registry.check_fits(self.evaluator, self.env_factory, env, env_id)
                 check_single_obs_normalization(self.policy.normalize_obs, env)
         except ValueError:
             self.env_id = previous_id
@@ -288,7 +288,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
     def _get_evaluator(self) -> Evaluator:
         """The evaluator, built on first use and kept (workers persist across iterations and ``learn`` calls)."""
         if self._evaluator is None:
-            setup = EngineSetup(self.policy.batched_forward(), self.evaluator_kwargs, self.env_factory, self.env)
+            setup = EngineSetup(self.policy.batched_forward(), self.evaluator_kwargs, self.env_factory, self.env, self.env_id)
             self._evaluator = registry.make_evaluator(self.evaluator, setup)
         return self._evaluator
 
@@ -374,6 +374,8 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
             raise ValueError(f"{type(self).__name__} has no env to learn on: pass env to load() or call set_env(env)")
         if self._evaluator is not None and not self._evaluator.healthy:
             self.close()  # a worker was lost: start afresh (within a learn call, Ray goes on with the other actors)
+        if self._evaluator is not None:
+            self._evaluator.start_learn()
         total_timesteps, callback = self._setup_learn(
             total_timesteps, callback, reset_num_timesteps, tb_log_name or type(self).__name__, progress_bar
         )

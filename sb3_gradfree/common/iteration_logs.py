@@ -33,6 +33,8 @@ def record_iteration(
     logger.record("train/step_norm", float(np.linalg.norm(new_theta - theta)))
     if model.evaluates_center:
         logger.record("train/center_return", model.last_center_return)
+    if model._evaluator is not None:
+        logger.record("engine/worker_restarts", model._evaluator.worker_restarts)
 
 
 def dump_logs(model: PopulationBasedAlgorithm) -> None:

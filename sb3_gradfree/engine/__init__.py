@@ -11,7 +11,7 @@ Every backend but ``"vecenv"`` runs the same engine loop on the same job seeds, 
 bit-identical on them, whatever the number of workers or envs.
 """
 
-from sb3_gradfree.engine.base import Evaluator, WorkerError
+from sb3_gradfree.engine.base import Evaluator, WorkerError, WorkerRestartWarning
 from sb3_gradfree.engine.candidates import Candidates, ExplicitCandidates, GaussianCandidates
 from sb3_gradfree.engine.jobs import IterationTask, JobResults, NonFiniteError, run_jobs
 
@@ -24,5 +24,6 @@ __all__ = [
     "JobResults",
     "NonFiniteError",
     "WorkerError",
+    "WorkerRestartWarning",
     "run_jobs",
 ]

@@ -20,12 +20,27 @@ from sb3_gradfree.engine.jobs import IterationTask, JobResults, collected_obs_di
 EnvFactory = Callable[[], gym.Env]
 
 
+#: lost workers (processes or Ray actors) replaced per ``learn`` call before a loss raises :class:`WorkerError`
+DEFAULT_MAX_WORKER_RESTARTS = 3
+
+
 class WorkerError(RuntimeError):
     """A worker process or Ray actor died or could not be reached; the iteration was not applied."""
 
 
+class WorkerRestartWarning(RuntimeWarning):
+    """A lost worker was replaced and its unfinished jobs are run again (the results do not change)."""
+
+
 class Evaluator(ABC):
     """Evaluates all jobs of an iteration."""
+
+    #: workers replaced since the last :meth:`start_learn` (``engine/worker_restarts`` in the logs)
+    worker_restarts: int = 0
+
+    def start_learn(self) -> None:
+        """A ``learn`` call begins: the worker restart budget (``max_worker_restarts``) starts afresh."""
+        self.worker_restarts = 0
 
     @abstractmethod
     def evaluate(self, task: IterationTask) -> JobResults:
@@ -52,12 +67,13 @@ def schedule_jobs(
     depth: int,
     submit: Callable[[Hashable, int, np.ndarray], None],
     wait_any: Callable[[], tuple[Hashable, int, JobResults | None]],
-    on_lost: Callable[[Hashable], None],
+    on_lost: Callable[[Hashable], Hashable | None],
 ) -> JobResults:
     """Keep up to ``depth`` chunks queued at each worker until every job has exactly one result.
 
     ``wait_any`` returns a finished chunk (worker, chunk id, results), or results None when the worker was lost: its
-    chunks then go back to the queue and ``on_lost`` decides whether to carry on without the worker or to raise.
+    chunks then go back to the queue, and ``on_lost`` returns the worker that replaces it, None to carry on without it,
+    or raises. A job's result does not depend on who runs it, so re-run chunks change nothing.
     """
     results = JobResults.empty(task.n_jobs, collected_obs_dim(task))
     outstanding: dict[Hashable, dict[int, np.ndarray]] = {worker: {} for worker in workers}
@@ -71,7 +87,9 @@ def schedule_jobs(
         worker, chunk_id, part = wait_any()
         if part is None:
             chunks.extendleft(reversed(outstanding.pop(worker).items()))
-            on_lost(worker)
+            replacement = on_lost(worker)
+            if replacement is not None:
+                outstanding[replacement] = {}
             if not outstanding:
                 raise WorkerError("every worker was lost; the iteration was not applied")
         else:
@@ -87,16 +105,22 @@ class EngineSetup:
     :param options: the ``evaluator_kwargs``
     :param env_factory: builds one env (None: the backend steps the envs of ``vec_env``)
     :param vec_env: the model's training VecEnv
+    :param env_id: the env id the model was given (None: it was given an env object)
     """
 
     forward: BatchedMlp
     options: dict[str, Any]
     env_factory: EnvFactory | None
     vec_env: VecEnv | None
+    env_id: str | None = None
 
 
-def no_check(options: dict[str, Any]) -> None:
+def no_check(options: dict[str, Any], env_id: str | None) -> None:
     """A backend without checks of its own."""
+
+
+def fits_any(env_factory: EnvFactory | None, env: VecEnv, env_id: str | None) -> None:
+    """A backend that serves any env."""
 
 
 @dataclass(frozen=True)
@@ -108,8 +132,10 @@ class Backend:
     :param build: makes its :class:`Evaluator`
     :param workers_build_envs: its workers build their own envs, so it needs ``env_factory`` or an env id
     :param steps_vec_env: it steps the model's VecEnv through the VecEnv API (a VecNormalize then normalises itself)
-    :param check: checks of its own options (raise ``ValueError`` naming the option), run at construction
-    :param fits: checks that it can serve the given env factory and VecEnv (raise ``ValueError`` saying what to change)
+    :param check: checks of its own options and the env id (None: the env is not an id); raise ``ValueError`` naming
+        the option; run at construction
+    :param fits: checks that it can serve the given env factory, VecEnv and env id (raise ``ValueError`` saying what
+        to change)
     """
 
     name: str
@@ -117,5 +143,5 @@ class Backend:
     build: Callable[[EngineSetup], Evaluator]
     workers_build_envs: bool = False
     steps_vec_env: bool = False
-    check: Callable[[dict[str, Any]], None] = field(default=no_check)
-    fits: Callable[[EnvFactory | None, VecEnv], None] = field(default=lambda factory, env: None)
+    check: Callable[[dict[str, Any], str | None], None] = field(default=no_check)
+    fits: Callable[[EnvFactory | None, VecEnv, str | None], None] = field(default=fits_any)

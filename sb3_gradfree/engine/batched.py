@@ -43,7 +43,7 @@ def build(setup: EngineSetup) -> BatchedEvaluator:
     return BatchedEvaluator(envs, setup.forward)
 
 
-def fits(env_factory: EnvFactory | None, env: VecEnv) -> None:
+def fits(env_factory: EnvFactory | None, env: VecEnv, env_id: str | None) -> None:
     if env_factory is None and raw_envs(env) is None:
         raise ValueError(
             'evaluator="batched" steps the envs of a DummyVecEnv (optionally wrapped in VecNormalize), '

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Protocol
 
@@ -142,6 +143,35 @@ class ListSource:
         self, job: int, episode_return: float, length: int, obs_sum: np.ndarray | None, obs_sq_sum: np.ndarray | None
     ) -> None:
         self.results.put_one(self.position[job], episode_return, length, obs_sum, obs_sq_sum)
+
+
+class JobRunner(Protocol):
+    """What a worker runs its jobs on: :class:`GymRunner`, or EnvPool's
+    :class:`~sb3_gradfree.engine.envpool_batch.PoolRunner`."""
+
+    def run(self, task: IterationTask, source: JobSource) -> None:
+        """Run jobs of ``task`` from ``source`` until it has none pending."""
+
+    def close(self) -> None:
+        """Release the envs."""
+
+
+class GymRunner:
+    """K raw gymnasium envs and the engine loop (:func:`run_job_stream`)."""
+
+    def __init__(self, envs: list[gym.Env], forward: BatchedMlp) -> None:
+        self.envs, self.forward = envs, forward
+
+    @classmethod
+    def build(cls, env_factory: Callable[[], gym.Env], forward: BatchedMlp, n_envs: int) -> GymRunner:
+        return cls([env_factory() for _ in range(n_envs)], forward)
+
+    def run(self, task: IterationTask, source: JobSource) -> None:
+        run_job_stream(self.envs, self.forward, task, source)
+
+    def close(self) -> None:
+        for env in self.envs:
+            env.close()
 
 
 def run_jobs(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask, jobs: np.ndarray) -> JobResults:

@@ -8,25 +8,36 @@ candidates from it; they send back only returns, lengths (and observation moment
 from __future__ import annotations
 
 import contextlib
+import functools
 import multiprocessing as mp
 import os
 import pickle
 import signal
 import time
 import traceback
+import warnings
 import weakref
 from collections import deque
-from collections.abc import Hashable
+from collections.abc import Callable, Hashable
 from multiprocessing.connection import Connection, wait
 from typing import Any
 
 import numpy as np
 from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper
 
-from sb3_gradfree.common.policies import BatchedMlp
-from sb3_gradfree.engine.base import Backend, EngineSetup, EnvFactory, Evaluator, WorkerError, chunks_of, schedule_jobs
+from sb3_gradfree.engine import simulators
+from sb3_gradfree.engine.base import (
+    DEFAULT_MAX_WORKER_RESTARTS,
+    Backend,
+    EngineSetup,
+    Evaluator,
+    WorkerError,
+    WorkerRestartWarning,
+    chunks_of,
+    schedule_jobs,
+)
 from sb3_gradfree.engine.batched import DEFAULT_ENVS_PER_WORKER
-from sb3_gradfree.engine.jobs import IterationTask, JobResults, ListSource, collected_obs_dim, run_job_stream
+from sb3_gradfree.engine.jobs import IterationTask, JobResults, JobRunner, ListSource, collected_obs_dim
 
 #: environment variables that make BLAS / OpenMP single-threaded in worker processes
 SINGLE_THREAD_ENV = {name: "1" for name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
@@ -85,7 +96,7 @@ def portable(error: Exception) -> Exception:
         return WorkerError(f"{type(error).__name__}: {error} (raised in a worker)\n{trace}")
 
 
-def _worker_main(conn: Connection, env_factory: CloudpickleWrapper, forward: BatchedMlp, n_envs: int) -> None:
+def _worker_main(conn: Connection, make_runner: CloudpickleWrapper) -> None:
     """Loop of a worker process.
 
     In: ``(task_id, task or None, chunk_id, jobs)`` (the task comes with a worker's first chunk of an iteration), or
@@ -97,7 +108,7 @@ def _worker_main(conn: Connection, env_factory: CloudpickleWrapper, forward: Bat
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle; workers stay usable
     torch.set_num_threads(1)
     try:
-        envs = [env_factory.var() for _ in range(n_envs)]
+        runner: JobRunner = make_runner.var()
     except Exception as error:
         conn.send(("start-error", None, None, portable(error)))
         return
@@ -126,14 +137,17 @@ def _worker_main(conn: Connection, env_factory: CloudpickleWrapper, forward: Bat
             assert task is not None
             source.add(chunk_id, jobs)
             try:
-                run_job_stream(envs, forward, task, source)
+                runner.run(task, source)
             except Exception as error:  # e.g. NonFiniteError: re-raised in the main process
                 conn.send(("error", task_id, None, portable(error)))
                 failed_task = task_id
             pending, source = source.stashed, (None if failed_task == task_id else source)
     finally:
-        for env in envs:
-            env.close()
+        runner.close()
+
+
+def gym_chunking(n_jobs: int, n_workers: int, envs_per_worker: int) -> tuple[int, int]:
+    return simulators.chunking({}, n_jobs, n_workers, envs_per_worker)
 
 
 def _stop_workers(processes: list[Any], connections: list[Connection], graceful: bool = True) -> None:
@@ -157,43 +171,78 @@ class ProcessEvaluator(Evaluator):
     """Persistent worker processes on this machine, each running the engine loop on its own envs.
 
     Workers start once (here) and stop on :meth:`close`, on garbage collection or at interpreter exit; a worker whose
-    main process disappears exits on its own (its pipe closes). A worker that dies raises :class:`WorkerError` in the
-    main process as soon as its process ends during an iteration, or at the start of the next one; all workers are
-    then stopped and the model builds fresh ones on its next ``learn``.
+    main process disappears exits on its own (its pipe closes). A worker that dies (at any point: during an iteration
+    or between two) is noticed at once and replaced by a fresh one, which runs its unfinished jobs again, so theta and
+    ``num_timesteps`` end as without the loss (a :class:`WorkerRestartWarning` says so). After ``max_worker_restarts``
+    replacements in one ``learn`` call the next loss raises :class:`WorkerError`: all workers are then stopped and the
+    model builds fresh ones on its next ``learn``.
 
-    :param env_factory: builds one env (picklable with cloudpickle, e.g. ``functools.partial(gym.make, env_id)``)
-    :param forward: the batched forward pass of the policy
+    :param make_runner: builds a worker's envs and engine loop (picklable with cloudpickle; see
+        :func:`~sb3_gradfree.engine.simulators.runner_factory`)
     :param n_workers: number of worker processes
-    :param envs_per_worker: env copies each worker steps in lockstep; jobs go out in chunks of ``envs_per_worker // 4``
-        (at least 1), enough of them queued at each worker that its envs never wait for the next job
+    :param envs_per_worker: env copies each worker steps in lockstep
+    :param chunking: ``(n_jobs, n_workers, envs_per_worker) -> (chunk size, chunks queued per worker)``
+    :param max_worker_restarts: lost workers replaced per ``learn`` call before a loss raises :class:`WorkerError`
     """
 
-    def __init__(self, env_factory: EnvFactory, forward: BatchedMlp, n_workers: int, envs_per_worker: int = 1) -> None:
-        self.envs_per_worker = envs_per_worker
+    def __init__(
+        self,
+        make_runner: Callable[[], JobRunner],
+        n_workers: int,
+        envs_per_worker: int = 1,
+        max_worker_restarts: int = DEFAULT_MAX_WORKER_RESTARTS,
+        chunking: Callable[[int, int, int], tuple[int, int]] = gym_chunking,
+    ) -> None:
+        self.envs_per_worker, self.max_worker_restarts, self.chunking = envs_per_worker, max_worker_restarts, chunking
+        self._arguments = (CloudpickleWrapper(make_runner),)
         self._task_id = 0
         self._sent_task: set[int] = set()
         self._queued = [0] * n_workers
+        self.processes: list[Any] = [None] * n_workers
+        self.connections: list[Connection] = [None] * n_workers  # type: ignore[list-item]
+        for index in range(n_workers):
+            self._spawn(index)
+        self._healthy = True
+        self._finalizer = weakref.finalize(self, _stop_workers, self.processes, self.connections)
+
+    def _spawn(self, index: int) -> None:
+        """Start worker ``index`` (spawned, single-threaded BLAS), in place of any earlier one."""
         context = mp.get_context("spawn")
-        self.processes, self.connections = [], []
+        parent_end, child_end = context.Pipe()
         saved = {name: os.environ.get(name) for name in SINGLE_THREAD_ENV}
-        os.environ.update(SINGLE_THREAD_ENV)  # inherited by the spawned workers: single-threaded BLAS
+        os.environ.update(SINGLE_THREAD_ENV)  # inherited by the spawned worker
         try:
-            for _ in range(n_workers):
-                parent_end, child_end = context.Pipe()
-                arguments = (child_end, CloudpickleWrapper(env_factory), forward, envs_per_worker)
-                process = context.Process(target=_worker_main, args=arguments, daemon=True)
-                process.start()
-                child_end.close()
-                self.processes.append(process)
-                self.connections.append(parent_end)
+            process = context.Process(target=_worker_main, args=(child_end, *self._arguments), daemon=True)
+            process.start()
         finally:
             for name, value in saved.items():
                 if value is None:
                     os.environ.pop(name, None)
                 else:
                     os.environ[name] = value
-        self._healthy = True
-        self._finalizer = weakref.finalize(self, _stop_workers, self.processes, self.connections)
+        child_end.close()
+        self.processes[index], self.connections[index] = process, parent_end
+
+    def _replace(self, index: int, during: str) -> int:
+        """Replace lost worker ``index`` by a fresh one while the restart budget lasts, else stop every worker and
+        raise :class:`WorkerError`."""
+        if self.worker_restarts >= self.max_worker_restarts:
+            raise self._lost(index, during)
+        process, connection = self.processes[index], self.connections[index]
+        process.join(timeout=0.5)
+        connection.close()
+        self.worker_restarts += 1
+        warnings.warn(
+            f"worker process {index} (pid {process.pid}) {during} (exit code {process.exitcode}); replaced by a fresh "
+            f"one, its unfinished jobs are run again (restart {self.worker_restarts} of at most "
+            f"{self.max_worker_restarts} in this learn call)",
+            WorkerRestartWarning,
+            stacklevel=2,
+        )
+        self._spawn(index)
+        self._sent_task.discard(index)
+        self._queued[index] = 0
+        return index
 
     @property
     def pids(self) -> list[int]:
@@ -223,31 +272,29 @@ class ProcessEvaluator(Evaluator):
     def evaluate(self, task: IterationTask) -> JobResults:
         if not self._healthy:
             raise WorkerError("a worker process was lost earlier: this evaluator is closed")
-        for index, process in enumerate(self.processes):
-            if not process.is_alive():
-                raise self._lost(index, f"died before iteration {task.iteration}")
         self._task_id += 1
         self._sent_task = set()
         self._queued = [0] * len(self.processes)
+        for index, process in enumerate(self.processes):
+            if not process.is_alive():
+                self._replace(index, f"died before iteration {task.iteration}")
 
         def submit(worker: Hashable, chunk_id: int, jobs: np.ndarray) -> None:
             index = int(worker)  # type: ignore[call-overload]
             try:
                 self.connections[index].send((self._task_id, None if index in self._sent_task else task, chunk_id, jobs))
-            except OSError as error:  # its pipe broke: the process died
-                raise self._lost(index, f"died during iteration {task.iteration}", error) from None
+            except OSError:  # its pipe broke: the process died, and _wait_any will see its sentinel
+                pass
             except BaseException:  # e.g. Ctrl-C in the middle of a message: that pipe can no longer be trusted
                 self._halt()
                 raise
             self._sent_task.add(index)
             self._queued[index] += 1
 
-        def on_lost(worker: Hashable) -> None:
-            raise self._lost(int(worker), f"died during iteration {task.iteration}")  # type: ignore[call-overload]
+        def on_lost(worker: Hashable) -> Hashable:
+            return self._replace(int(worker), f"died during iteration {task.iteration}")  # type: ignore[call-overload]
 
-        # small chunks, many queued: a worker's envs take the next job as soon as one ends, across chunks
-        size = max(1, self.envs_per_worker // 4)
-        depth = -(-self.envs_per_worker // size) + 1
+        size, depth = self.chunking(task.n_jobs, len(self.processes), self.envs_per_worker)
         workers: list[Hashable] = list(range(len(self.processes)))
         return schedule_jobs(task, chunks_of(task.n_jobs, size), workers, depth, submit, self._wait_any, on_lost)
 
@@ -285,10 +332,19 @@ class ProcessEvaluator(Evaluator):
 
 
 def build(setup: EngineSetup) -> ProcessEvaluator:
-    assert setup.env_factory is not None  # the registry made sure
-    n_workers = setup.options.get("n_workers") or len(os.sched_getaffinity(0))
-    envs_per_worker = setup.options.get("envs_per_worker", DEFAULT_ENVS_PER_WORKER)
-    return ProcessEvaluator(setup.env_factory, setup.forward, n_workers, envs_per_worker)
+    options = setup.options
+    n_workers = options.get("n_workers") or len(os.sched_getaffinity(0))
+    envs_per_worker = options.get("envs_per_worker", DEFAULT_ENVS_PER_WORKER)
+    restarts = options.get("max_worker_restarts", DEFAULT_MAX_WORKER_RESTARTS)
+    make_runner = simulators.runner_factory(setup, envs_per_worker)
+    chunking = functools.partial(simulators.chunking, options)
+    return ProcessEvaluator(make_runner, n_workers, envs_per_worker, restarts, chunking)
 
 
-BACKEND = Backend("processes", ("n_workers", "envs_per_worker", "env_factory"), build, workers_build_envs=True)
+BACKEND = Backend(
+    "processes",
+    ("n_workers", "envs_per_worker", "env_factory", "max_worker_restarts", "simulator", "env_kwargs"),
+    build,
+    workers_build_envs=True,
+    check=simulators.check_worker_backend,
+)

@@ -2,24 +2,36 @@
 
 Per iteration the task (theta, noise seed, sigma, ...) is put into Ray's object store once; each call asks an actor
 for one chunk of jobs (run in lockstep on the actor's envs; two calls are kept queued per actor) and returns only
-their returns and lengths. An actor that is lost (its node died, its process
-was killed) is dropped and its chunk is run again by the others, so a node failure changes neither the result nor
-the count of any job. Install with ``pip install "sb3_gradfree[ray]"``.
+their returns and lengths. An actor that is lost (its process was killed, its node died) is restarted by Ray (on
+any node with a free CPU) and its lost chunks are run again; one that cannot be restarted in time, or beyond the
+restart budget, is dropped and the others run its chunks. Either way a loss changes neither the result nor the count
+of any job. Install with ``pip install "sb3_gradfree[ray]"``.
 """
 
 from __future__ import annotations
 
 import contextlib
-from collections.abc import Hashable
+import time
+import warnings
+from collections.abc import Callable, Hashable
 from typing import Any
 
 import numpy as np
 
-from sb3_gradfree.common.policies import BatchedMlp
 from sb3_gradfree.common.utils import check_positive_float
-from sb3_gradfree.engine.base import Backend, EngineSetup, EnvFactory, Evaluator, WorkerError, chunks_of, schedule_jobs
+from sb3_gradfree.engine import simulators
+from sb3_gradfree.engine.base import (
+    DEFAULT_MAX_WORKER_RESTARTS,
+    Backend,
+    EngineSetup,
+    Evaluator,
+    WorkerError,
+    WorkerRestartWarning,
+    chunks_of,
+    schedule_jobs,
+)
 from sb3_gradfree.engine.batched import DEFAULT_ENVS_PER_WORKER
-from sb3_gradfree.engine.jobs import IterationTask, JobResults, run_jobs
+from sb3_gradfree.engine.jobs import IterationTask, JobResults, JobRunner, ListSource, collected_obs_dim
 
 
 def import_ray() -> Any:
@@ -33,15 +45,16 @@ def import_ray() -> Any:
 class _RayWorker:
     """Body of a Ray actor: its own envs and the engine loop."""
 
-    def __init__(self, env_factory: EnvFactory, forward: BatchedMlp, n_envs: int) -> None:
+    def __init__(self, make_runner: Callable[[], JobRunner]) -> None:
         import torch
 
         torch.set_num_threads(1)
-        self.envs = [env_factory() for _ in range(n_envs)]
-        self.forward = forward
+        self.runner = make_runner()
 
     def run(self, task: IterationTask, jobs: np.ndarray) -> JobResults:
-        return run_jobs(self.envs, self.forward, task, jobs)
+        source = ListSource(jobs, collected_obs_dim(task))
+        self.runner.run(task, source)
+        return source.results
 
     def node_id(self) -> str:
         return import_ray().get_runtime_context().get_node_id()
@@ -50,35 +63,38 @@ class _RayWorker:
 class RayEvaluator(Evaluator):
     """Ray actors, one CPU each, spread over the cluster's nodes.
 
-    :param env_factory: builds one env on an actor (serialised with cloudpickle)
-    :param forward: the batched forward pass of the policy
+    :param make_runner: builds an actor's envs and engine loop (serialised with cloudpickle; see
+        :func:`~sb3_gradfree.engine.simulators.runner_factory`)
     :param n_workers: number of actors (None: one per CPU of the cluster)
     :param envs_per_worker: env copies each actor steps in lockstep; a call carries at most that many jobs
     :param address: Ray cluster address (None: ``RAY_ADDRESS`` if set, else a new local cluster); ignored when Ray is
         already initialised in this process
     :param start_timeout: seconds to wait for the actors to start (an actor start raises errors such as a failing
-        ``env_factory``; an actor the cluster cannot place raises :class:`WorkerError` after this time)
+        ``env_factory``; an actor the cluster cannot place raises :class:`WorkerError` after this time), and for a lost
+        actor to be restarted
+    :param max_worker_restarts: lost actors restarted per ``learn`` call; a loss beyond it drops the actor (the
+        others carry on; :class:`WorkerError` when none is left)
+    :param simulator_options: the ``evaluator_kwargs`` that choose the simulator (chunks are sized for it)
     """
 
     def __init__(
         self,
-        env_factory: EnvFactory,
-        forward: BatchedMlp,
+        make_runner: Callable[[], JobRunner],
         n_workers: int | None = None,
         envs_per_worker: int = 1,
         address: str | None = None,
         start_timeout: float = 60.0,
+        max_worker_restarts: int = DEFAULT_MAX_WORKER_RESTARTS,
+        simulator_options: dict[str, Any] | None = None,
     ) -> None:
         ray = import_ray()
         if not ray.is_initialized():
             ray.init(address=address, include_dashboard=False, configure_logging=False)
         if n_workers is None:
             n_workers = max(1, int(ray.cluster_resources().get("CPU", 1)))
-        actor_class = ray.remote(num_cpus=1, max_restarts=0)(_RayWorker)
-        self.actors = [
-            actor_class.options(scheduling_strategy="SPREAD").remote(env_factory, forward, envs_per_worker)
-            for _ in range(n_workers)
-        ]
+        # Ray restarts a lost actor as often as asked; the budget per learn call is ours (_restarted)
+        actor_class = ray.remote(num_cpus=1, max_restarts=-1, max_task_retries=0)(_RayWorker)
+        self.actors = [actor_class.options(scheduling_strategy="SPREAD").remote(make_runner) for _ in range(n_workers)]
         # an actor the cluster has no CPU for would wait forever: fail now, with the reason
         started = [actor.node_id.remote() for actor in self.actors]
         _, not_started = ray.wait(started, num_returns=n_workers, timeout=start_timeout)
@@ -94,7 +110,8 @@ class RayEvaluator(Evaluator):
                 f"{len(not_started)} of {n_workers} Ray actors (1 CPU each) did not start within {start_timeout:.0f} s; "
                 f"the cluster has {ray.cluster_resources().get('CPU', 0):.0f} CPUs: lower evaluator_kwargs['n_workers']"
             )
-        self.envs_per_worker = envs_per_worker
+        self.envs_per_worker, self.start_timeout, self.simulator_options = envs_per_worker, start_timeout, simulator_options
+        self.max_worker_restarts = max_worker_restarts
         self.lost = 0
         self.last_loss: BaseException | None = None
 
@@ -130,11 +147,17 @@ class RayEvaluator(Evaluator):
 
         lost_workers: list[int] = []
 
-        def on_lost(worker: Hashable) -> None:
-            lost_workers.append(int(worker))  # type: ignore[call-overload]
+        def on_lost(worker: Hashable) -> Hashable | None:
+            index = int(worker)  # type: ignore[call-overload]
+            if self._restarted(index, task.iteration):
+                return index
+            lost_workers.append(index)
+            return None
 
         # each call runs its chunk in lockstep on the actor's envs; two calls queued per actor hide the round trip
         size = max(1, min(self.envs_per_worker, task.n_jobs // (2 * len(self.actors))))
+        if simulators.uses_envpool(self.simulator_options or {}):
+            size = simulators.chunking(self.simulator_options or {}, task.n_jobs, len(self.actors), self.envs_per_worker)[0]
         workers: list[Hashable] = list(range(len(self.actors)))
         try:
             return schedule_jobs(task, chunks_of(task.n_jobs, size), workers, 2, submit, wait_any, on_lost)
@@ -147,6 +170,34 @@ class RayEvaluator(Evaluator):
                 self.actors.pop(index)
                 self.lost += 1
 
+    def _restarted(self, index: int, iteration: int) -> bool:
+        """Whether lost actor ``index`` is back (restarted by Ray within ``start_timeout``) and the budget allows it."""
+        if self.worker_restarts >= self.max_worker_restarts or not self._back(self.actors[index]):
+            return False
+        self.worker_restarts += 1
+        warnings.warn(
+            f"Ray actor {index} was lost during iteration {iteration} ({self.last_loss!r}); Ray restarted it and "
+            f"its unfinished jobs are run again (restart {self.worker_restarts} of at most "
+            f"{self.max_worker_restarts} in this learn call)",
+            WorkerRestartWarning,
+            stacklevel=2,
+        )
+        return True
+
+    def _back(self, actor: Any) -> bool:
+        """Whether ``actor`` answers within ``start_timeout`` (a restarting actor refuses calls for a while)."""
+        ray = import_ray()
+        deadline = time.monotonic() + self.start_timeout
+        while time.monotonic() < deadline:
+            try:
+                ray.get(actor.node_id.remote(), timeout=max(0.0, deadline - time.monotonic()))
+                return True
+            except ray.exceptions.ActorUnavailableError:  # still restarting
+                time.sleep(0.1)
+            except (ray.exceptions.RayError, TimeoutError):  # dead for good, or not placed in time
+                return False
+        return False
+
     def close(self) -> None:
         ray = import_ray()
         if ray.is_initialized():
@@ -156,20 +207,21 @@ class RayEvaluator(Evaluator):
 
 
 def build(setup: EngineSetup) -> RayEvaluator:
-    assert setup.env_factory is not None  # the registry made sure
     options = setup.options
     envs_per_worker = options.get("envs_per_worker", DEFAULT_ENVS_PER_WORKER)
     return RayEvaluator(
-        setup.env_factory,
-        setup.forward,
+        simulators.runner_factory(setup, envs_per_worker),
         options.get("n_workers"),
         envs_per_worker,
         options.get("address"),
         options.get("start_timeout", 60.0),
+        options.get("max_worker_restarts", DEFAULT_MAX_WORKER_RESTARTS),
+        options,
     )
 
 
-def check(options: dict[str, Any]) -> None:
+def check(options: dict[str, Any], env_id: str | None) -> None:
+    simulators.check_worker_backend(options, env_id)
     if "start_timeout" in options:
         check_positive_float("evaluator_kwargs['start_timeout']", options["start_timeout"])
     address = options.get("address")
@@ -180,7 +232,16 @@ def check(options: dict[str, Any]) -> None:
 
 BACKEND = Backend(
     "ray",
-    ("n_workers", "envs_per_worker", "env_factory", "address", "start_timeout"),
+    (
+        "n_workers",
+        "envs_per_worker",
+        "env_factory",
+        "address",
+        "start_timeout",
+        "max_worker_restarts",
+        "simulator",
+        "env_kwargs",
+    ),
     build,
     workers_build_envs=True,
     check=check,

@@ -8,11 +8,12 @@ from typing import Any
 from stable_baselines3.common.vec_env import VecEnv
 
 from sb3_gradfree.common.utils import check_positive_int
-from sb3_gradfree.engine import batched, processes, ray_actors, vecenv
+from sb3_gradfree.engine import batched, envpool_batch, processes, ray_actors, vecenv
 from sb3_gradfree.engine.base import Backend, EngineSetup, EnvFactory, Evaluator
 
 BACKENDS: dict[str, Backend] = {
-    backend.name: backend for backend in (batched.BACKEND, vecenv.BACKEND, processes.BACKEND, ray_actors.BACKEND)
+    backend.name: backend
+    for backend in (batched.BACKEND, vecenv.BACKEND, processes.BACKEND, ray_actors.BACKEND, envpool_batch.BACKEND)
 }
 #: the default: ``"batched"`` when the engine can reach raw envs (an env id, ``env_factory``, a DummyVecEnv), else
 #: ``"vecenv"``
@@ -54,7 +55,7 @@ def check_evaluator(evaluator: str, options: dict[str, Any], env_id: str | None)
             "without it the engine steps the envs of the given VecEnv"
         )
     if backend is not None:
-        backend.check(options)
+        backend.check(options, env_id)
 
 
 def resolve(evaluator: str, env_factory: EnvFactory | None, vec_env: VecEnv | None) -> Backend:
@@ -65,9 +66,9 @@ def resolve(evaluator: str, env_factory: EnvFactory | None, vec_env: VecEnv | No
     return BACKENDS["batched" if reachable else "vecenv"]
 
 
-def check_fits(evaluator: str, env_factory: EnvFactory | None, env: VecEnv) -> None:
+def check_fits(evaluator: str, env_factory: EnvFactory | None, env: VecEnv, env_id: str | None) -> None:
     """Raise a ``ValueError`` if the selected backend cannot serve this env."""
-    resolve(evaluator, env_factory, env).fits(env_factory, env)
+    resolve(evaluator, env_factory, env).fits(env_factory, env, env_id)
 
 
 def make_evaluator(evaluator: str, setup: EngineSetup) -> Evaluator:

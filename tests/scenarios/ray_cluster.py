@@ -1,4 +1,6 @@
-"""Train on a real two-worker-node Ray cluster, undisturbed and with one worker node killed mid-iteration.
+"""Train on a real Ray cluster (a head without CPUs, two worker nodes for the two actors and one spare), undisturbed,
+with the node of one actor removed mid-iteration (Ray restarts the actor on the spare node), with actors killed at ten
+random points, and with EnvPool as the simulator.
 
 Run inside a loopback-only network namespace (tests/test_ray.py does that), so every Ray address is 127.0.0.1.
 Usage: ``python -m tests.scenarios.ray_cluster OUT.json``; writes the final parameters and what happened.
@@ -10,34 +12,50 @@ import hashlib
 import json
 import sys
 import threading
+import warnings
 
 import ray
 from ray.cluster_utils import Cluster
 from stable_baselines3.common.callbacks import BaseCallback
 
-from tests.scenarios.settings import RAY_KWARGS, TIMESTEPS, make_reference_model
+from sb3_gradfree import WorkerRestartWarning
+from tests.scenarios.settings import RAY_KWARGS, TIMESTEPS, KillAtRandomPoints, make_reference_model
 
 
 class KillNodeDuringIteration(BaseCallback):
-    """At the start of iteration ``iteration``, remove ``node`` from the cluster shortly after its chunks were sent."""
+    """At the start of iteration ``iteration``, remove the node of actor 1 shortly after its chunks were sent."""
 
-    def __init__(self, cluster: Cluster, node, iteration: int, delay: float = 0.05) -> None:
+    def __init__(self, cluster: Cluster, iteration: int, delay: float = 0.05) -> None:
         super().__init__()
-        self.cluster, self.node, self.iteration, self.delay = cluster, node, iteration, delay
+        self.cluster, self.iteration, self.delay = cluster, iteration, delay
         self.killed = False
 
     def _on_rollout_start(self) -> None:
         if self.model.iteration == self.iteration and not self.killed:
             self.killed = True
-            threading.Timer(self.delay, self.cluster.remove_node, args=(self.node,), kwargs={"allow_graceful": False}).start()
+            node_id = ray.get(self.model._evaluator.actors[1].node_id.remote())
+            (node,) = [node for node in self.cluster.worker_nodes if node.node_id == node_id]
+            threading.Timer(self.delay, self.cluster.remove_node, args=(node,), kwargs={"allow_graceful": False}).start()
 
     def _on_step(self) -> bool:
         return True
 
 
-def train(address: str, callback: BaseCallback | None = None) -> dict:
-    model = make_reference_model(evaluator="ray", evaluator_kwargs={"address": address, **RAY_KWARGS})
-    model.learn(TIMESTEPS, callback=callback)
+class KillActors(KillAtRandomPoints):
+    """Kills a random actor (Ray restarts it) at random points."""
+
+    def kill(self) -> None:
+        actors = self.model._evaluator.actors
+        ray.kill(actors[int(self.rng.integers(len(actors)))], no_restart=False)
+
+
+def train(address: str, callback: BaseCallback | None = None, **options) -> dict:
+    model = make_reference_model(evaluator="ray", evaluator_kwargs={"address": address, **RAY_KWARGS, **options})
+    with warnings.catch_warnings(record=True) as warned:
+        warnings.simplefilter("always", WorkerRestartWarning)
+        model.learn(TIMESTEPS, callback=callback)
+    if isinstance(callback, KillAtRandomPoints):
+        callback.join()
     evaluator = model._evaluator
     node_ids = ray.get([actor.node_id.remote() for actor in evaluator.actors])
     theta = model.policy.parameters_vector()
@@ -47,6 +65,8 @@ def train(address: str, callback: BaseCallback | None = None) -> dict:
         "num_timesteps": model.num_timesteps,
         "episodes": len(model.ep_info_buffer),
         "lost_actors": evaluator.lost,
+        "worker_restarts": evaluator.worker_restarts,
+        "restart_warnings": sum(issubclass(warning.category, WorkerRestartWarning) for warning in warned),
         "surviving_actor_nodes": node_ids,
     }
     model.close()
@@ -55,12 +75,15 @@ def train(address: str, callback: BaseCallback | None = None) -> dict:
 
 def main(out_path: str) -> None:
     cluster = Cluster(initialize_head=True, head_node_args={"num_cpus": 0, "include_dashboard": False})
-    workers = [cluster.add_node(num_cpus=1) for _ in range(2)]
+    for _ in range(3):
+        cluster.add_node(num_cpus=1)
     cluster.wait_for_nodes()
     result = {"undisturbed": train(cluster.address)}
     result["node_addresses"] = sorted({node["NodeManagerAddress"] for node in ray.nodes()})
     result["n_alive_nodes"] = sum(node["Alive"] for node in ray.nodes())
-    result["killed"] = train(cluster.address, KillNodeDuringIteration(cluster, workers[1], iteration=2))
+    result["envpool"] = train(cluster.address, simulator="envpool")
+    result["actors_killed"] = train(cluster.address, KillActors(10, last_iteration=12, max_delay=0.03), max_worker_restarts=10)
+    result["node_removed"] = train(cluster.address, KillNodeDuringIteration(cluster, iteration=2))
     ray.shutdown()
     cluster.shutdown()
     with open(out_path, "w") as file:

@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import threading
+
+import numpy as np
+from stable_baselines3.common.callbacks import BaseCallback
+
 from sb3_gradfree import PopulationES
 
 ENV_ID = "LunarLanderContinuous-v3"
@@ -24,3 +29,32 @@ def make_reference_model(**kwargs) -> PopulationES:
         stats_window_size=10_000,
         **kwargs,
     )
+
+
+class KillAtRandomPoints(BaseCallback):
+    """Calls :meth:`kill` (a subclass's: kill a worker) a random delay (0 to ``max_delay`` s) after the start of
+    ``n_kills`` random iterations below ``last_iteration``: at a random point of that iteration, of a later one, or
+    between two."""
+
+    def __init__(self, n_kills: int, last_iteration: int, max_delay: float = 0.1, seed: int = 0) -> None:
+        super().__init__()
+        self.rng = np.random.default_rng(seed)
+        iterations = self.rng.choice(np.arange(1, last_iteration), n_kills, replace=False)
+        self.kills = dict(zip(iterations.tolist(), self.rng.uniform(0.0, max_delay, n_kills).tolist()))
+        self.timers: list[threading.Timer] = []
+
+    def kill(self) -> None:
+        raise NotImplementedError
+
+    def join(self) -> None:
+        """Wait for every kill that was started."""
+        for timer in self.timers:
+            timer.join()
+
+    def _on_rollout_start(self) -> None:
+        if self.model.iteration in self.kills:
+            self.timers.append(threading.Timer(self.kills.pop(self.model.iteration), self.kill))
+            self.timers[-1].start()
+
+    def _on_step(self) -> bool:
+        return True

@@ -1,0 +1,188 @@
+"""The ``"envpool"`` simulator and backend: the engine steps EnvPool's C++ batched envs (https://github.com/sail-sg/envpool)
+instead of gymnasium's Python ones, for the env ids EnvPool provides (e.g. ``LunarLanderContinuous-v3``,
+``BipedalWalker-v3``, the MuJoCo tasks).
+
+EnvPool fixes each env's seed when the pool is made (``reset(seed=...)`` is ignored), so a pool is made for each batch
+of jobs, with one env per job seeded by that job's episode seed (reduced to EnvPool's int32 range). The package's
+episode-seed semantics therefore hold as on every backend: a job's episode depends only on
+``(noise_seed, iteration, candidate, episode)``, and with common random numbers every candidate plays the same starts.
+Making a pool costs about 0.06 ms per env here, against several ms for an episode.
+
+EnvPool's dynamics are the same task as gymnasium's but not the same floating-point trajectory, so theta differs from
+the gymnasium backends' (it is the same on every EnvPool backend and worker count). ``predict``, ``evaluate_policy`` and
+``EvalCallback`` use the model's own gymnasium env. Install with ``pip install "sb3_gradfree[envpool]"``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from stable_baselines3.common.vec_env import VecEnv
+
+from sb3_gradfree.common.policies import BatchedMlp
+from sb3_gradfree.engine.base import Backend, EngineSetup, Evaluator
+from sb3_gradfree.engine.jobs import (
+    NON_FINITE_MESSAGE,
+    IterationTask,
+    JobResults,
+    JobSource,
+    ListSource,
+    NonFiniteError,
+    collected_obs_dim,
+)
+
+#: the pool's own settings, which the engine sets: not env kwargs
+POOL_SETTINGS = (
+    "num_envs",
+    "batch_size",
+    "num_threads",
+    "seed",
+    "env_seed",
+    "base_path",
+    "gym_reset_return_info",
+    "max_num_players",
+    "thread_affinity_offset",
+)
+INT32_SEEDS = 2**31 - 1
+
+
+def import_envpool() -> Any:
+    try:
+        import envpool
+    except ImportError as error:
+        raise ImportError('the "envpool" simulator needs EnvPool: pip install "sb3_gradfree[envpool]"') from error
+    return envpool
+
+
+def check_envpool_env(env_id: str | None, env_kwargs: Any) -> None:
+    """Raise a ``ValueError`` naming the setting if EnvPool cannot make this env (an ``ImportError`` if EnvPool is
+    missing)."""
+    envpool = import_envpool()
+    if env_id is None:
+        raise ValueError('the "envpool" simulator makes its envs from an env id: pass env as an env id (str)')
+    ids = envpool.list_all_envs()
+    if env_id not in ids:
+        shown = sorted(i for i in ids if "/" not in i)
+        raise ValueError(f"EnvPool has no env {env_id!r}; its env ids: {', '.join(shown)}")
+    if not isinstance(env_kwargs, dict):
+        raise ValueError(f"evaluator_kwargs['env_kwargs'] must be a dict of EnvPool env settings, got {env_kwargs!r}")
+    accepted = [key for key in envpool.make_spec(env_id).config._fields if key not in POOL_SETTINGS]
+    unknown = sorted(set(env_kwargs) - set(accepted))
+    if unknown:
+        raise ValueError(
+            f"evaluator_kwargs['env_kwargs'] {unknown} cannot be honoured by EnvPool's {env_id} "
+            f"(its settings: {', '.join(accepted)}); render_mode and other gym.make kwargs outside them are not supported"
+        )
+
+
+def pool_kwargs(env_id: str, env_kwargs: dict[str, Any]) -> dict[str, Any]:
+    """EnvPool settings for ``env_id``: gymnasium's time limit (the same task as ``gym.make(env_id)``), then the
+    user's ``env_kwargs``."""
+    limit = gym.spec(env_id).max_episode_steps if env_id in gym.registry else None
+    return {**({"max_episode_steps": limit} if limit is not None else {}), **env_kwargs}
+
+
+class PoolRunner:
+    """Runs jobs on EnvPool pools, one per batch of jobs, one env per job, stepped together (see the module).
+
+    :param env_id: an env id EnvPool provides
+    :param env_kwargs: EnvPool env settings (its spec's, e.g. ``max_episode_steps``)
+    :param forward: the batched forward pass of the policy
+    """
+
+    def __init__(self, env_id: str, env_kwargs: dict[str, Any], forward: BatchedMlp) -> None:
+        check_envpool_env(env_id, env_kwargs)
+        self.envpool = import_envpool()
+        self.env_id, self.kwargs, self.forward = env_id, pool_kwargs(env_id, env_kwargs), forward
+
+    def run(self, task: IterationTask, source: JobSource) -> None:
+        """Run every job ``source`` has now, in one pool; again while more arrive."""
+        while True:
+            jobs = []
+            while (job := source.next_job()) is not None:
+                jobs.append(job)
+            if not jobs:
+                return
+            self.run_batch(task, np.array(jobs), source)
+
+    def run_batch(self, task: IterationTask, jobs: np.ndarray, source: JobSource) -> None:
+        normalization = task.obs_normalization
+        collect = collected_obs_dim(task) is not None
+        n_jobs = len(jobs)
+        seeds = (task.seeds_of(jobs).astype(np.int64) % INT32_SEEDS).tolist()
+        pool = self.envpool.make(
+            self.env_id, env_type="gymnasium", num_envs=n_jobs, batch_size=n_jobs, num_threads=1, env_seed=seeds,
+            **self.kwargs,
+        )  # fmt: skip
+        try:
+            params = task.candidates.params(task.job_candidates[jobs])
+            obs = pool.reset()[0].reshape(n_jobs, -1).astype(np.float32, copy=False)
+            returns, lengths = np.zeros(n_jobs), np.zeros(n_jobs, dtype=np.int64)
+            obs_sum, obs_sq_sum = np.zeros(obs.shape), np.zeros(obs.shape)
+            active = np.arange(n_jobs)
+            layers = self.forward.bind(params)
+            while len(active):
+                if not np.isfinite(obs).all():
+                    raise NonFiniteError(NON_FINITE_MESSAGE)
+                if collect:
+                    obs_sum[active] += obs
+                    obs_sq_sum[active] += np.square(obs, dtype=np.float64)
+                actions = self.forward(obs if normalization is None else normalization(obs), layers)
+                new_obs, rewards, terminated, truncated, _ = pool.step(actions, env_id=active)
+                returns[active] += rewards.astype(np.float64)
+                lengths[active] += 1
+                running = ~(terminated | truncated)
+                if not running.all():
+                    active, obs = active[running], new_obs.reshape(len(running), -1)[running]
+                    layers = self.forward.bind(params[active])
+                else:
+                    obs = new_obs.reshape(len(active), -1)
+                obs = obs.astype(np.float32, copy=False)
+        finally:
+            pool.close()
+        for index, job in enumerate(jobs.tolist()):
+            if not math.isfinite(returns[index]):
+                raise NonFiniteError(NON_FINITE_MESSAGE)
+            moments = (obs_sum[index], obs_sq_sum[index]) if collect else (None, None)
+            source.finish(job, float(returns[index]), int(lengths[index]), *moments)
+
+    def close(self) -> None:
+        """Nothing to release: pools live for one batch."""
+
+
+class EnvPoolEvaluator(Evaluator):
+    """The engine on EnvPool in this process: each iteration's jobs in one pool."""
+
+    def __init__(self, runner: PoolRunner) -> None:
+        self.runner = runner
+
+    def evaluate(self, task: IterationTask) -> JobResults:
+        source = ListSource(np.arange(task.n_jobs), collected_obs_dim(task))
+        self.runner.run(task, source)
+        return source.results
+
+
+def build(setup: EngineSetup) -> EnvPoolEvaluator:
+    assert setup.env_id is not None  # the checks made sure
+    return EnvPoolEvaluator(PoolRunner(setup.env_id, setup.options.get("env_kwargs", {}), setup.forward))
+
+
+def check(options: dict[str, Any], env_id: str | None) -> None:
+    check_envpool_env(env_id, options.get("env_kwargs", {}))
+
+
+def fits(env_id: str | None, env: VecEnv) -> None:
+    """Raise a ``ValueError`` if EnvPool's env has other spaces than the model's env."""
+    check_envpool_env(env_id, {})
+    spec = import_envpool().make_spec(env_id)
+    if spec.observation_space.shape != env.observation_space.shape or spec.action_space != env.action_space:
+        raise ValueError(
+            f"EnvPool's {env_id} has observation space {spec.observation_space} and action space {spec.action_space}; "
+            f"the model's env has {env.observation_space} and {env.action_space}"
+        )
+
+
+BACKEND = Backend("envpool", ("env_kwargs",), build, check=check, fits=lambda factory, env, env_id: fits(env_id, env))
