@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The long benchmark runs in the background, resumable: SB3 DDPG and SAC of configs/main.yml (one driver each, so
 # that the two cores run one of each) and the seed report's studies at 20 seeds. Records go into the checkout
-# (commit them); checkpoints go to STATE, outside it, so that they survive a fresh checkout.
+# (commit them); checkpoints go to STATE, outside it, so that they survive a fresh checkout. The runs import the
+# package from a worktree of the commit they were started at (STATE/tree), so editing the checkout meanwhile cannot
+# change or break them.
 #   benchmarks/long_runs.sh start     # start, or resume from the last checkpoints
 #   benchmarks/long_runs.sh stop      # pause (kill; `start` resumes them), e.g. before timing anything
 #   benchmarks/long_runs.sh status    # what runs, and where each checkpointed run stands
@@ -12,11 +14,16 @@ mkdir -p "$STATE"
 case "${1:-status}" in
   start)
     . .venv/bin/activate
+    results=$(pwd)/benchmarks/results
+    git worktree remove --force "$STATE/tree" 2>/dev/null || true
+    git worktree add --detach "$STATE/tree" HEAD >/dev/null
+    cd "$STATE/tree"
+    export PYTHONPATH="$STATE/tree"
     for run in sac-zoo ddpg-zoo; do
-      setsid nohup python benchmarks/compare.py --config benchmarks/configs/main.yml --out benchmarks/results/main \
+      setsid nohup python benchmarks/compare.py --config benchmarks/configs/main.yml --out "$results/main" \
         --checkpoints "$STATE/main-checkpoints" --only "$run" >> "$STATE/$run.log" 2>&1 &
     done
-    setsid nohup python benchmarks/compare.py --config benchmarks/configs/studies.yml --out benchmarks/results/studies \
+    setsid nohup python benchmarks/compare.py --config benchmarks/configs/studies.yml --out "$results/studies" \
       --checkpoints "$STATE/studies-checkpoints" >> "$STATE/studies.log" 2>&1 &
     ;;
   stop)

@@ -201,6 +201,7 @@ def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask
     slot_params = np.zeros((n_slots, task.n_params), dtype=np.float32)
     layers = forward.bind(slot_params)
     obs = np.zeros((n_slots, obs_dim), dtype=np.float32)
+    scratch, squares, normalized = np.zeros(obs.shape), np.zeros(obs.shape), np.zeros_like(obs)
     obs_sum, obs_sq_sum = np.zeros((n_slots, obs_dim)), np.zeros((n_slots, obs_dim))
     # plain Python per-slot state: numpy scalar indexing would cost more than the bookkeeping itself
     slot_job, slot_return, slot_length = [-1] * n_slots, [0.0] * n_slots, [0] * n_slots
@@ -221,6 +222,15 @@ def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask
         moments = (obs_sum[slot].copy(), obs_sq_sum[slot].copy()) if collect else (None, None)
         source.finish(slot_job[slot], slot_return[slot], slot_length[slot], *moments)
 
+    def add_moments(active: list[int]) -> None:
+        if len(active) == n_slots:  # whole arrays: much cheaper than fancy indexing
+            np.add(obs_sum, obs, out=obs_sum)
+            np.square(obs, out=squares, dtype=np.float64)
+            np.add(obs_sq_sum, squares, out=obs_sq_sum)
+        else:
+            obs_sum[active] += obs[active]
+            obs_sq_sum[active] += np.square(obs[active], dtype=np.float64)
+
     active: list[int] = []
     idle: list[int] = []
     for slot in range(n_slots):
@@ -229,20 +239,24 @@ def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask
         if not np.isfinite(obs).all():
             raise NonFiniteError(NON_FINITE_MESSAGE)
         if collect:
-            obs_sum[active] += obs[active]
-            obs_sq_sum[active] += np.square(obs[active], dtype=np.float64)
-        actions = forward(obs if normalization is None else normalization(obs), layers)
-        still_active = []
+            add_moments(active)
+        actions = forward(obs if normalization is None else normalization.into(obs, scratch, normalized), layers)
+        still_active: list[int] = []
+        running: list[int] = []
+        running_obs: list[np.ndarray] = []
         for slot in active:
             new_obs, reward, terminated, truncated, _ = envs[slot].step(actions[slot])
             slot_return[slot] += float(reward)
             slot_length[slot] += 1
             if not (terminated or truncated):
-                obs[slot] = np.reshape(new_obs, -1)
-                still_active.append(slot)
+                running.append(slot)
+                running_obs.append(new_obs)
                 continue
             finish(slot)
             (still_active if start_next(slot) else idle).append(slot)
+        if running:  # one assignment for all envs: cheaper than one per env
+            obs[running] = np.array(running_obs).reshape(len(running), -1)
+            still_active.extend(running)
         while idle and start_next(idle[-1]):  # jobs may have arrived since an env went idle (a worker's pipe)
             still_active.append(idle.pop())
         active = still_active
