@@ -21,6 +21,17 @@ Measurements (all on gymnasium's ``gym.make("LunarLanderContinuous-v3")``, rende
   ``AsyncEval`` (2 workers); ``ars-seq-sb3-env``: ARS given the env id, as a user writes it: SB3 then builds the env
   with ``render_mode="rgb_array"``, which turns on LunarLander's particle bodies and makes each step much dearer.
 - ``memory-batched`` / ``memory-processes-2``: RSS over 1,000 iterations.
+
+``--suite presets`` measures what a user gets, the shipped presets of PopulationES and ZerothOrder (their constructor
+defaults), and writes ``benchmarks/results/throughput_presets.{json,md}``:
+
+- ``share-<algo>``: ``learn`` on the default engine (1 process), each env wrapped in a timer around its ``reset`` and
+  ``step`` (gym.make's wrappers included): the share of training wall time spent inside the simulator.
+- ``preset-<algo>-<backend>``: ``learn`` env steps/s on gymnasium's env (``batched``: the default engine;
+  ``processes-1`` / ``-2``) and on EnvPool's (``envpool``: this process; ``envpool-processes-1`` / ``-2``: a pool in
+  each worker process).
+- ``soak-iterations``: 10,000 iterations in one ``learn``; ``soak-cycles``: 100 ``learn`` / ``close`` cycles with two
+  worker processes. RSS, open file descriptors and live child processes, sampled along the way.
 """
 
 from __future__ import annotations
@@ -54,6 +65,16 @@ LEARN_BACKENDS = {
     "ray-2": ("ray", {"n_workers": 2}),
 }
 RESULTS = Path(__file__).resolve().parent / "results"
+#: the presets suite: both algorithms with their shipped defaults, on each backend
+PRESET_ALGOS = ("population_es", "zeroth_order")
+PRESET_BACKENDS = {
+    "batched": ("auto", {}),
+    "processes-1": ("processes", {"n_workers": 1}),
+    "processes-2": ("processes", {"n_workers": 2}),
+    "envpool": ("envpool", {}),
+    "envpool-processes-1": ("processes", {"n_workers": 1, "simulator": "envpool"}),
+    "envpool-processes-2": ("processes", {"n_workers": 2, "simulator": "envpool"}),
+}
 
 
 # ------------------------------------------------------------------------------------------------ memory helpers
@@ -232,8 +253,114 @@ def measure_memory(backend: str, n_iterations: int) -> dict:
     return {"samples": samples, "growth_mb_100_to_1000": samples[-1][1] - samples[0][1]}
 
 
+class TimedEnv(gym.Wrapper):
+    """Adds the wall time of every ``reset`` and ``step`` to ``TimedEnv.seconds`` (one process: a class counter)."""
+
+    seconds = 0.0
+
+    def reset(self, **kwargs):
+        start = time.perf_counter()
+        result = self.env.reset(**kwargs)
+        TimedEnv.seconds += time.perf_counter() - start
+        return result
+
+    def step(self, action):
+        start = time.perf_counter()
+        result = self.env.step(action)
+        TimedEnv.seconds += time.perf_counter() - start
+        return result
+
+
+def make_timed_env() -> gym.Env:
+    return TimedEnv(gym.make(ENV_ID))
+
+
+def make_preset_model(algo: str, evaluator: str, evaluator_kwargs: dict):
+    from sb3_gradfree import ALGORITHMS
+
+    return ALGORITHMS[algo]("MlpPolicy", ENV_ID, seed=SEED, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs)
+
+
+def measure_preset(algo: str, backend: str, n_steps: int, timed: bool = False) -> dict:
+    """``learn`` steps/s of a shipped preset on one backend; with ``timed``, the share of wall time inside the env."""
+    evaluator, kwargs = ("batched", {"env_factory": make_timed_env}) if timed else PRESET_BACKENDS[backend]
+    model = make_preset_model(algo, evaluator, kwargs).learn(WARMUP_STEPS)
+    TimedEnv.seconds = 0.0
+    start_steps, start = model.num_timesteps, time.perf_counter()
+    model.learn(n_steps, reset_num_timesteps=False)
+    seconds = time.perf_counter() - start
+    model.close()
+    result = {"steps": model.num_timesteps - start_steps, "seconds": seconds}
+    if timed:
+        result |= {"env_seconds": TimedEnv.seconds, "simulator_share": TimedEnv.seconds / seconds}
+    return result
+
+
+def open_fds() -> int:
+    return len(os.listdir("/proc/self/fd"))
+
+
+def live_children() -> int:
+    """Child processes of this one that have not exited (zombies excluded)."""
+    count = 0
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            count += int(fields[1]) == os.getpid() and fields[0] != "Z"
+    return count
+
+
+def soak_sample(label: int) -> dict:
+    return {"at": label, "rss_mb": rss_mb(os.getpid()), "open_fds": open_fds(), "children": live_children()}
+
+
+def measure_soak_iterations(n_iterations: int) -> dict:
+    """RSS, fds and children every 10 % of ``n_iterations`` iterations of a small PopulationES in one ``learn``."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    from sb3_gradfree import PopulationES
+
+    model = PopulationES.from_preset("seed-report", ENV_ID, n_perturbations=2, sigma=0.1, seed=SEED)
+    samples: list[dict] = []
+
+    class Sample(BaseCallback):
+        def _on_rollout_end(self) -> None:
+            if self.model.iteration % (n_iterations // 10) == 0:
+                samples.append(soak_sample(self.model.iteration))
+
+        def _on_step(self) -> bool:
+            return self.model.iteration < n_iterations
+
+    model.learn(10**9, callback=Sample())
+    return {"samples": samples, "iterations": model.iteration}
+
+
+def measure_soak_cycles(n_cycles: int) -> dict:
+    """RSS, fds and children after every 10 % of ``n_cycles`` learn / close cycles with two worker processes."""
+    model = make_preset_model("population_es", "processes", {"n_workers": 2})
+    samples = []
+    for cycle in range(1, n_cycles + 1):
+        model.learn(500, reset_num_timesteps=False)
+        model.close()
+        if cycle % (n_cycles // 10) == 0:
+            samples.append(soak_sample(cycle))
+    return {"samples": samples, "cycles": n_cycles}
+
+
 def run_measurement(name: str, args: argparse.Namespace) -> dict:
-    if name.startswith("ceiling-"):
+    if name.startswith("share-"):
+        result = measure_preset(name.removeprefix("share-"), "batched", args.preset_steps, timed=True)
+    elif name.startswith("preset-"):
+        algo, backend = next((a, name.removeprefix(f"preset-{a}-")) for a in PRESET_ALGOS if name.startswith(f"preset-{a}-"))
+        result = measure_preset(algo, backend, args.preset_steps)
+    elif name == "soak-iterations":
+        result = measure_soak_iterations(args.soak_iterations)
+    elif name == "soak-cycles":
+        result = measure_soak_cycles(args.soak_cycles)
+    elif name.startswith("ceiling-"):
         result = measure_ceiling(args.steps, int(name.split("-")[1]))
     elif name == "workload-1":
         result = measure_workload(args.steps)
@@ -256,19 +383,15 @@ def measurement_names() -> list[str]:
     return ["ceiling-1", "ceiling-2", "workload-1", *learn, "ars-seq", "ars-async-2", "ars-seq-sb3-env"]
 
 
+def preset_measurement_names() -> list[str]:
+    shares = [f"share-{algo}" for algo in PRESET_ALGOS]
+    return [*shares, *(f"preset-{algo}-{backend}" for algo in PRESET_ALGOS for backend in PRESET_BACKENDS)]
+
+
 def run_child(name: str, args: argparse.Namespace) -> dict:
-    command = [
-        sys.executable,
-        __file__,
-        "--measure",
-        name,
-        "--steps",
-        str(args.steps),
-        "--ars-steps",
-        str(args.ars_steps),
-        "--memory-iterations",
-        str(args.memory_iterations),
-    ]
+    command = [sys.executable, __file__, "--measure", name]
+    for option in ("steps", "ars_steps", "memory_iterations", "preset_steps", "soak_iterations", "soak_cycles"):
+        command += [f"--{option.replace('_', '-')}", str(getattr(args, option))]
     completed = subprocess.run(command, capture_output=True, text=True, check=False, env={**os.environ, "RAY_ADDRESS": ""})
     if completed.returncode != 0:
         raise RuntimeError(f"{name} failed:\n{completed.stderr[-4000:]}")
@@ -337,6 +460,92 @@ def write_markdown(record: dict, path: Path) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
+def summarise_presets(runs: dict[str, list[dict]], soak: dict[str, dict]) -> dict:
+    medians = {name: statistics.median(run["steps_per_s"] for run in results) for name, results in runs.items()}
+    rows = {
+        name: {
+            "steps_per_s_median": medians[name],
+            "steps_per_s_all": [round(run["steps_per_s"]) for run in results],
+            **(
+                {"simulator_share_median": statistics.median(run["simulator_share"] for run in results)}
+                if name.startswith("share-")
+                else {}
+            ),
+        }
+        for name, results in runs.items()
+    }
+    targets = {}
+    for algo in PRESET_ALGOS:
+        speed = {backend: medians[f"preset-{algo}-{backend}"] for backend in PRESET_BACKENDS}
+        targets |= {
+            f"{algo}: simulator share, default engine (>= 0.9)": rows[f"share-{algo}"]["simulator_share_median"],
+            f"{algo}: envpool / batched (>= 2.0)": speed["envpool"] / speed["batched"],
+            f"{algo}: envpool-processes-2 / envpool (>= 1.7)": speed["envpool-processes-2"] / speed["envpool"],
+            f"{algo}: envpool-processes-2 / envpool-processes-1": speed["envpool-processes-2"] / speed["envpool-processes-1"],
+            f"{algo}: processes-2 / batched": speed["processes-2"] / speed["batched"],
+            f"{algo}: processes-2 / processes-1": speed["processes-2"] / speed["processes-1"],
+            f"{algo}: processes-1 / batched": speed["processes-1"] / speed["batched"],
+        }
+    return {"rows": rows, "targets": targets, "soak": soak}
+
+
+def write_presets_markdown(record: dict, path: Path) -> None:
+    environment = record["environment"]
+    lines = [
+        "# Throughput of the shipped presets on LunarLanderContinuous-v3: simulator share, EnvPool, scaling, soak",
+        "",
+        f"Command: `{record['command']}`  ",
+        f"Date: {environment['date']}, commit {environment['git_commit'][:10]}  ",
+        f"Machine: {environment['machine']}  ",
+        "Versions: " + ", ".join(f"{k} {v}" for k, v in environment["versions"].items()) + "  ",
+        f"Settings: {json.dumps(record['settings'])}",
+        "",
+        "| measurement | env steps/s (median) | all repeats | simulator share (median) |",
+        "|---|---:|---|---:|",
+    ]
+    for name, row in record["summary"]["rows"].items():
+        share = f"{row['simulator_share_median']:.3f}" if "simulator_share_median" in row else "-"
+        lines.append(f"| {name} | {row['steps_per_s_median']:,.0f} | {row['steps_per_s_all']} | {share} |")
+    lines += ["", "| ratio | value |", "|---|---:|"]
+    lines += [f"| {name} | {value:.2f} |" for name, value in record["summary"]["targets"].items()]
+    lines += ["", "Soak (RSS MiB / open fds / live child processes):", ""]
+    for name, result in record["summary"]["soak"].items():
+        samples = ", ".join(f"{s['at']}: {s['rss_mb']:.0f} / {s['open_fds']} / {s['children']}" for s in result["samples"])
+        lines.append(f"- {name}: {samples}")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def main_presets(args: argparse.Namespace) -> None:
+    names = args.only or preset_measurement_names()
+    runs: dict[str, list[dict]] = {name: [] for name in names}
+    for round_index in range(args.repeats):
+        for name in names:
+            runs[name].append(run_child(name, args))
+            print(f"round {round_index + 1}/{args.repeats} {name}: {runs[name][-1]['steps_per_s']:,.0f} steps/s", flush=True)
+    if args.only:
+        return
+    soak = {name: run_child(name, args) for name in ("soak-iterations", "soak-cycles")}
+    record = {
+        "command": "bash benchmarks/throughput.sh " + " ".join(sys.argv[1:]),
+        "environment": environment(),
+        "settings": {
+            "env": ENV_ID,
+            "algorithms": "the shipped presets (constructor defaults), seed 0",
+            "steps": args.preset_steps,
+            "warmup_steps": WARMUP_STEPS,
+            "repeats": args.repeats,
+            "backends": PRESET_BACKENDS,
+            "soak_iterations": args.soak_iterations,
+            "soak_cycles": args.soak_cycles,
+        },
+        "runs": runs,
+        "summary": summarise_presets(runs, soak),
+    }
+    (RESULTS / "throughput_presets.json").write_text(json.dumps(record, indent=1) + "\n")
+    write_presets_markdown(record, RESULTS / "throughput_presets.md")
+    print((RESULTS / "throughput_presets.md").read_text())
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--repeats", type=int, default=3)
@@ -344,10 +553,17 @@ def main() -> None:
     parser.add_argument("--ars-steps", type=int, default=20_000)
     parser.add_argument("--memory-iterations", type=int, default=1_000)
     parser.add_argument("--only", nargs="*", help="run only these measurements (no files written)")
+    parser.add_argument("--suite", choices=["setting", "presets"], default="setting", help="seed setting or presets")
+    parser.add_argument("--preset-steps", type=int, default=300_000, help="env steps per presets-suite measurement")
+    parser.add_argument("--soak-iterations", type=int, default=10_000)
+    parser.add_argument("--soak-cycles", type=int, default=100)
     parser.add_argument("--measure", help=argparse.SUPPRESS)  # internal: one measurement in this (child) process
     args = parser.parse_args()
     if args.measure:
         print(json.dumps(run_measurement(args.measure, args)))
+        return
+    if args.suite == "presets":
+        main_presets(args)
         return
     names = args.only or measurement_names()
     runs: dict[str, list[dict]] = {name: [] for name in names}

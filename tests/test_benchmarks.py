@@ -16,6 +16,7 @@ COMPARE, REPORT = REPO_ROOT / "benchmarks" / "compare.py", REPO_ROOT / "benchmar
 STUDIES = REPO_ROOT / "benchmarks" / "configs" / "studies.yml"
 PRESETS = REPO_ROOT / "benchmarks" / "configs" / "presets.yml"
 MAIN = REPO_ROOT / "benchmarks" / "configs" / "main.yml"
+ENVPOOL = REPO_ROOT / "benchmarks" / "configs" / "envpool.yml"
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
@@ -108,6 +109,17 @@ def test_main_comparison_runs_the_new_strategies_and_the_evotorch_peer(tmp_path)
         assert record["env_steps"] >= record["settings"]["budget_steps"] and len(record["final_returns"]) == 3
         assert record["curve"][0]["steps"] == 0 and record["curve"][-1]["steps"] == record["env_steps"]
     assert read_record(tmp_path / "evotorch-pgpe__seed0.json.gz")["versions"]["evotorch"]
+
+
+def test_envpool_config_trains_on_envpool_and_evaluates_on_gymnasium(tmp_path):
+    done = run(str(COMPARE), "--quick", "--jobs", "2", "--config", str(ENVPOOL), "--out", str(tmp_path))
+    assert done.returncode == 0, done.stdout + done.stderr
+    names = yaml.safe_load(ENVPOOL.read_text())["runs"]
+    assert sorted(path.name for path in record_files(tmp_path)) == sorted(f"{name}__seed0.json.gz" for name in names)
+    for path in record_files(tmp_path):
+        record = read_record(path)
+        assert record["settings"]["hyperparams"]["evaluator"] in ("envpool", "processes")
+        assert len(record["final_returns"]) == 3 and record["env_steps"] >= 3000
 
 
 def test_lockstep_evaluation_plays_the_same_episodes_as_one_at_a_time():

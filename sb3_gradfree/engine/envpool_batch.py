@@ -109,45 +109,50 @@ class PoolRunner:
             self.run_batch(task, np.array(jobs), source)
 
     def run_batch(self, task: IterationTask, jobs: np.ndarray, source: JobSource) -> None:
-        normalization = task.obs_normalization
-        collect = collected_obs_dim(task) is not None
-        n_jobs = len(jobs)
+        """Run ``jobs`` in one pool, one env each, stepped together until every episode has ended."""
         seeds = (task.seeds_of(jobs).astype(np.int64) % INT32_SEEDS).tolist()
+        n_jobs = len(jobs)
         pool = self.envpool.make(
             self.env_id, env_type="gymnasium", num_envs=n_jobs, batch_size=n_jobs, num_threads=1, env_seed=seeds,
             **self.kwargs,
         )  # fmt: skip
         try:
-            params = task.candidates.params(task.job_candidates[jobs])
-            obs = pool.reset()[0].reshape(n_jobs, -1).astype(np.float32, copy=False)
-            returns, lengths = np.zeros(n_jobs), np.zeros(n_jobs, dtype=np.int64)
-            obs_sum, obs_sq_sum = np.zeros(obs.shape), np.zeros(obs.shape)
-            active = np.arange(n_jobs)
-            layers = self.forward.bind(params)
-            while len(active):
-                if not np.isfinite(obs).all():
-                    raise NonFiniteError(NON_FINITE_MESSAGE)
-                if collect:
-                    obs_sum[active] += obs
-                    obs_sq_sum[active] += np.square(obs, dtype=np.float64)
-                actions = self.forward(obs if normalization is None else normalization(obs), layers)
-                new_obs, rewards, terminated, truncated, _ = pool.step(actions, env_id=active)
-                returns[active] += rewards.astype(np.float64)
-                lengths[active] += 1
-                running = ~(terminated | truncated)
-                if not running.all():
-                    active, obs = active[running], new_obs.reshape(len(running), -1)[running]
-                    layers = self.forward.bind(params[active])
-                else:
-                    obs = new_obs.reshape(len(active), -1)
-                obs = obs.astype(np.float32, copy=False)
+            self.step_pool(pool, task, jobs, source)
         finally:
             pool.close()
-        for index, job in enumerate(jobs.tolist()):
-            if not math.isfinite(returns[index]):
+
+    def step_pool(self, pool: Any, task: IterationTask, jobs: np.ndarray, source: JobSource) -> None:
+        """Step every env of ``pool`` (env i plays job ``jobs[i]``) until its episode ends. The arrays hold the running
+        envs only, compacted when episodes end, so that each step is a few whole-array operations."""
+        normalization, collect = task.obs_normalization, collected_obs_dim(task) is not None
+        running = np.arange(len(jobs), dtype=np.int32)
+        params = task.candidates.params(task.job_candidates[jobs])
+        layers = self.forward.bind(params)
+        obs = pool.reset()[0].reshape(len(jobs), -1).astype(np.float32)
+        returns, lengths = np.zeros(len(jobs)), np.zeros(len(jobs), dtype=np.int64)
+        obs_sum, obs_sq_sum = np.zeros(obs.shape), np.zeros(obs.shape)
+        while len(running):
+            if not np.isfinite(obs).all():
                 raise NonFiniteError(NON_FINITE_MESSAGE)
-            moments = (obs_sum[index], obs_sq_sum[index]) if collect else (None, None)
-            source.finish(job, float(returns[index]), int(lengths[index]), *moments)
+            if collect:
+                obs_sum += obs
+                obs_sq_sum += np.square(obs, dtype=np.float64)
+            actions = self.forward(obs if normalization is None else normalization(obs), layers)
+            new_obs, rewards, terminated, truncated, _ = pool.step(actions, env_id=running)
+            returns += rewards
+            lengths += 1
+            obs = new_obs.reshape(len(running), -1).astype(np.float32, copy=False)
+            ended = terminated | truncated
+            if ended.any():
+                for index in np.flatnonzero(ended).tolist():
+                    if not math.isfinite(returns[index]):
+                        raise NonFiniteError(NON_FINITE_MESSAGE)
+                    moments = (obs_sum[index].copy(), obs_sq_sum[index].copy()) if collect else (None, None)
+                    source.finish(int(jobs[running[index]]), float(returns[index]), int(lengths[index]), *moments)
+                keep = ~ended
+                running, obs, params = running[keep], obs[keep], params[keep]
+                returns, lengths, obs_sum, obs_sq_sum = returns[keep], lengths[keep], obs_sum[keep], obs_sq_sum[keep]
+                layers = self.forward.bind(params)
 
     def close(self) -> None:
         """Nothing to release: pools live for one batch."""

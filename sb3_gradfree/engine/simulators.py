@@ -56,8 +56,9 @@ def runner_factory(setup: EngineSetup, n_envs: int) -> Callable[[], JobRunner]:
 
 def chunking(options: dict[str, Any], n_jobs: int, n_workers: int, envs_per_worker: int) -> tuple[int, int]:
     """Chunk size and chunks queued per worker. Gymnasium envs: small chunks, many queued, so that an env takes the
-    next job as soon as its episode ends. EnvPool: a worker's share in two chunks, so that its pool is large."""
+    next job as soon as its episode ends. EnvPool: a worker's share in one chunk, run as one pool (a pool cannot take
+    new jobs, and every pool pays for its longest episode)."""
     if uses_envpool(options):
-        return max(1, -(-n_jobs // (2 * n_workers))), 2
+        return max(1, -(-n_jobs // n_workers)), 1
     size = max(1, envs_per_worker // 4)
     return size, -(-envs_per_worker // size) + 1
