@@ -26,17 +26,20 @@ Measurements (all on gymnasium's ``gym.make("LunarLanderContinuous-v3")``, rende
 defaults), and writes ``benchmarks/results/throughput_presets.{json,md}``:
 
 - ``share-<algo>``: ``learn`` on the default engine (1 process), each env wrapped in a timer around its ``reset`` and
-  ``step`` (gym.make's wrappers included): the share of training wall time spent inside the simulator.
+  ``step`` (gym.make's wrappers included): the share of training wall time spent inside the simulator;
+  ``share-<algo>-envs8``: the same with 8 env copies in lockstep (the engine's earlier default).
 - ``preset-<algo>-<backend>``: ``learn`` env steps/s on gymnasium's env (``batched``: the default engine;
   ``processes-1`` / ``-2``) and on EnvPool's (``envpool``: this process; ``envpool-processes-1`` / ``-2``: a pool in
   each worker process).
 - ``soak-iterations``: 10,000 iterations in one ``learn``; ``soak-cycles``: 100 ``learn`` / ``close`` cycles with two
-  worker processes. RSS, open file descriptors and live child processes, sampled along the way.
+  worker processes (both on Pendulum-v1, see ``SOAK_ENV``); ``soak-box2d-env``: gymnasium's LunarLander alone,
+  10,000 resets. RSS, open file descriptors and live child processes, sampled along the way.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import multiprocessing as mp
 import os
@@ -281,9 +284,11 @@ def make_preset_model(algo: str, evaluator: str, evaluator_kwargs: dict):
     return ALGORITHMS[algo]("MlpPolicy", ENV_ID, seed=SEED, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs)
 
 
-def measure_preset(algo: str, backend: str, n_steps: int, timed: bool = False) -> dict:
-    """``learn`` steps/s of a shipped preset on one backend; with ``timed``, the share of wall time inside the env."""
-    evaluator, kwargs = ("batched", {"env_factory": make_timed_env}) if timed else PRESET_BACKENDS[backend]
+def measure_preset(algo: str, backend: str, n_steps: int, timed: bool = False, envs: int | None = None) -> dict:
+    """``learn`` steps/s of a shipped preset on one backend; with ``timed``, the share of wall time inside the env
+    (``envs``: env copies in lockstep, default the engine's)."""
+    timed_kwargs = {"env_factory": make_timed_env, **({"envs_per_worker": envs} if envs else {})}
+    evaluator, kwargs = ("batched", timed_kwargs) if timed else PRESET_BACKENDS[backend]
     model = make_preset_model(algo, evaluator, kwargs).learn(WARMUP_STEPS)
     TimedEnv.seconds = 0.0
     start_steps, start = model.num_timesteps, time.perf_counter()
@@ -317,13 +322,21 @@ def soak_sample(label: int) -> dict:
     return {"at": label, "rss_mb": rss_mb(os.getpid()), "open_fds": open_fds(), "children": live_children()}
 
 
+#: the soaks run on Pendulum-v1 with 20-step episodes: many iterations in little time, and a simulator whose own
+#: memory stays flat (gymnasium's Box2D LunarLander grows by about 1.6 KiB per reset by itself: ``soak-box2d-env``)
+SOAK_ENV = functools.partial(gym.make, "Pendulum-v1", max_episode_steps=20)
+
+
 def measure_soak_iterations(n_iterations: int) -> dict:
     """RSS, fds and children every 10 % of ``n_iterations`` iterations of a small PopulationES in one ``learn``."""
     from stable_baselines3.common.callbacks import BaseCallback
 
     from sb3_gradfree import PopulationES
 
-    model = PopulationES.from_preset("seed-report", ENV_ID, n_perturbations=2, sigma=0.1, seed=SEED)
+    kwargs = {"env_factory": SOAK_ENV}
+    model = PopulationES(
+        "MlpPolicy", "Pendulum-v1", n_perturbations=2, top_k=1, n_eval_episodes=1, seed=SEED, evaluator_kwargs=kwargs
+    )
     samples: list[dict] = []
 
     class Sample(BaseCallback):
@@ -340,7 +353,10 @@ def measure_soak_iterations(n_iterations: int) -> dict:
 
 def measure_soak_cycles(n_cycles: int) -> dict:
     """RSS, fds and children after every 10 % of ``n_cycles`` learn / close cycles with two worker processes."""
-    model = make_preset_model("population_es", "processes", {"n_workers": 2})
+    from sb3_gradfree import PopulationES
+
+    kwargs = {"env_factory": SOAK_ENV, "n_workers": 2}
+    model = PopulationES("MlpPolicy", "Pendulum-v1", seed=SEED, evaluator="processes", evaluator_kwargs=kwargs)
     samples = []
     for cycle in range(1, n_cycles + 1):
         model.learn(500, reset_num_timesteps=False)
@@ -350,9 +366,23 @@ def measure_soak_cycles(n_cycles: int) -> dict:
     return {"samples": samples, "cycles": n_cycles}
 
 
+def measure_box2d_env(n_resets: int) -> dict:
+    """The simulator alone: gymnasium's LunarLanderContinuous-v3, ``n_resets`` short episodes, RSS every 10 %."""
+    env, action, samples = gym.make(ENV_ID), np.zeros(2, dtype=np.float32), []
+    for episode in range(1, n_resets + 1):
+        env.reset(seed=episode)
+        for _ in range(60):
+            if any(env.step(action)[2:4]):
+                break
+        if episode % (n_resets // 10) == 0:
+            samples.append(soak_sample(episode))
+    return {"samples": samples, "resets": n_resets}
+
+
 def run_measurement(name: str, args: argparse.Namespace) -> dict:
     if name.startswith("share-"):
-        result = measure_preset(name.removeprefix("share-"), "batched", args.preset_steps, timed=True)
+        algo, _, envs = name.removeprefix("share-").partition("-envs")
+        result = measure_preset(algo, "batched", args.preset_steps, timed=True, envs=int(envs) if envs else None)
     elif name.startswith("preset-"):
         algo, backend = next((a, name.removeprefix(f"preset-{a}-")) for a in PRESET_ALGOS if name.startswith(f"preset-{a}-"))
         result = measure_preset(algo, backend, args.preset_steps)
@@ -360,6 +390,8 @@ def run_measurement(name: str, args: argparse.Namespace) -> dict:
         result = measure_soak_iterations(args.soak_iterations)
     elif name == "soak-cycles":
         result = measure_soak_cycles(args.soak_cycles)
+    elif name == "soak-box2d-env":
+        result = measure_box2d_env(args.soak_iterations)
     elif name.startswith("ceiling-"):
         result = measure_ceiling(args.steps, int(name.split("-")[1]))
     elif name == "workload-1":
@@ -384,7 +416,7 @@ def measurement_names() -> list[str]:
 
 
 def preset_measurement_names() -> list[str]:
-    shares = [f"share-{algo}" for algo in PRESET_ALGOS]
+    shares = [f"share-{algo}{envs}" for algo in PRESET_ALGOS for envs in ("", "-envs8")]
     return [*shares, *(f"preset-{algo}-{backend}" for algo in PRESET_ALGOS for backend in PRESET_BACKENDS)]
 
 
@@ -524,7 +556,7 @@ def main_presets(args: argparse.Namespace) -> None:
             print(f"round {round_index + 1}/{args.repeats} {name}: {runs[name][-1]['steps_per_s']:,.0f} steps/s", flush=True)
     if args.only:
         return
-    soak = {name: run_child(name, args) for name in ("soak-iterations", "soak-cycles")}
+    soak = {name: run_child(name, args) for name in ("soak-iterations", "soak-cycles", "soak-box2d-env")}
     record = {
         "command": "bash benchmarks/throughput.sh " + " ".join(sys.argv[1:]),
         "environment": environment(),

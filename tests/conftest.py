@@ -18,7 +18,7 @@ FAST_KWARGS = {
     PopulationES: dict(sigma=0.1, n_perturbations=2, top_k=1),
     CEM: dict(sigma=0.1, n_perturbations=4, elite_fraction=0.5),
     PGPE: dict(sigma=0.1, n_directions=1),
-    CMAES: dict(sigma=0.1, n_perturbations=3),
+    CMAES: dict(sigma=0.1, n_perturbations=3, n_eval_episodes=2),
 }
 
 

@@ -31,7 +31,7 @@ runs:
     preset: LunarLanderContinuous-v3
     budget_steps: 2000000
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
-  cem:                      # CEM("MlpPolicy", env): its (provisional) LunarLanderContinuous-v3 preset
+  cem:                      # CEM("MlpPolicy", env): its LunarLanderContinuous-v3 preset
     algo: cem
     preset: LunarLanderContinuous-v3
     budget_steps: 2000000

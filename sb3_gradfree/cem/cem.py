@@ -37,9 +37,9 @@ class CEM(PopulationBasedAlgorithm):
     remaining (the paper decreases it linearly, e.g. ``stable_baselines3.common.utils.get_linear_fn``). This is the
     method that sb3-contrib's long-open "Noisy Cross Entropy Method" pull request proposes.
 
-    The defaults are the ``LunarLanderContinuous-v3`` preset, from ``benchmarks/configs/search-strategies-3.yml``
-    (provisional: not yet benchmarked on 10 seeds): a linear policy on normalised observations, 64 candidates, 16
-    elites, extra noise 0.01, one episode per candidate.
+    The defaults are the ``LunarLanderContinuous-v3`` preset, from ``benchmarks/configs/search-strategies-3.yml``:
+    a linear policy on normalised observations, 64 candidates, 16 elites, extra noise 0.01, one episode per candidate
+    (10 of 10 benchmark seeds solved, in benchmarks/results/REPORT.md).
 
     The iteration reward (``train/iteration_reward``) is the elites' mean return; ``train/sigma`` is the mean of s,
     ``train/extra_noise`` the variance added. The distribution adapts itself, so SigmaAnnealingCallback does not apply.

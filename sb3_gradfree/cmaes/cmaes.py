@@ -50,9 +50,9 @@ class CMAES(PopulationBasedAlgorithm):
     n_perturbations * n_params * 4 bytes, to each worker. An iteration that a callback or Ctrl-C abandons is run
     again with the same candidates (pycma expects to be told the solutions it sent), as every algorithm here does.
 
-    The defaults are the ``LunarLanderContinuous-v3`` preset, from ``benchmarks/configs/search-strategies-3.yml``
-    (provisional: not yet benchmarked on 10 seeds): full CMA-ES on a linear policy (18 parameters), lambda = 24 (twice
-    pycma's default, which ended at 53 and 179 on two benchmark seeds), sigma0 0.5, two episodes per candidate.
+    The defaults are the ``LunarLanderContinuous-v3`` preset, from ``benchmarks/configs/search-strategies-4.yml``:
+    full CMA-ES on a linear policy (18 parameters), lambda = 24 (twice pycma's default), sigma0 0.5, eight episodes per
+    candidate (with two, noisy ranks left 3 of 10 benchmark seeds below 200).
 
     The iteration reward (``train/iteration_reward``) is the best candidate's return; ``train/sigma`` is CMA's sigma.
     The step size is CMA's own, so SigmaAnnealingCallback does not apply.
@@ -79,7 +79,7 @@ class CMAES(PopulationBasedAlgorithm):
         sigma: float = 0.5,
         separable: bool = False,
         cma_options: dict[str, Any] | None = None,
-        n_eval_episodes: int = 2,
+        n_eval_episodes: int = 8,
         n_center_episodes: int = 0,
         common_random_numbers: bool = True,
         evaluator: str = "auto",

@@ -1,6 +1,7 @@
 # Presets of CEM (sb3_gradfree.CEM.from_preset(name, env)). LunarLanderContinuous-v3 is the constructor defaults.
-# Provisional: the best CEM of the third search (benchmarks/configs/search-strategies-3.yml, cem-p64-en0.01: finals
-# 270.4, 229.8 and 232.6 after 2M env steps on search seeds 100-102). Not yet benchmarked.
+# The best CEM of the third search (benchmarks/configs/search-strategies-3.yml, cem-p64-en0.01: finals 270.4, 229.8
+# and 232.6 after 2M env steps on search seeds 100-102). Benchmarked in benchmarks/results/REPORT.md (main
+# comparison): 10 of 10 seeds end >= 200.
 
 LunarLanderContinuous-v3:
   n_perturbations: 64

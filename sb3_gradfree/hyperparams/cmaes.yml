@@ -1,12 +1,14 @@
 # Presets of CMAES (sb3_gradfree.CMAES.from_preset(name, env)). LunarLanderContinuous-v3 is the constructor defaults.
-# Provisional: the best CMAES of the third search (benchmarks/configs/search-strategies-3.yml, cmaes-p24-m2: finals
-# 238.8, 270.8 and 250.4 after 2M env steps on search seeds 100-102, 82 % of the held-out episodes >= 200). The first
-# preset (pycma's population of 12) ended at 53 and 179 on the main comparison's first two seeds. Not yet benchmarked.
+# The best CMAES of the fourth search (benchmarks/configs/search-strategies-4.yml, cmaes-p24-m8: finals 269.5, 261.0
+# and 261.6 after 2M env steps on search seeds 100-102, every held-out episode >= 200). Eight episodes per candidate
+# instead of the third search's two (cmaes-p24-m2 there: 238.8, 270.8, 250.4; 7 of 10 main-comparison seeds ended
+# >= 200): CMA's ranks, step size and covariance are then not misled by the episodes' noise. Benchmarked in
+# benchmarks/results/REPORT.md (main comparison).
 
 LunarLanderContinuous-v3:
   n_perturbations: 24
   sigma: 0.5
   separable: false
-  n_eval_episodes: 2
+  n_eval_episodes: 8
   common_random_numbers: true
   policy_kwargs: {net_arch: [], normalize_obs: true}
