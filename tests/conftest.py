@@ -1,11 +1,16 @@
 from __future__ import annotations
 
+import os
+import signal
+import time
+
 import gymnasium as gym
 import numpy as np
 import pytest
 from stable_baselines3.common.callbacks import BaseCallback
 
 from sb3_gradfree import ALGORITHMS, CEM, CMAES, PGPE, PopulationES, ZerothOrder
+from tests.scenarios.settings import KillAtRandomPoints
 
 ENV_ID = "LunarLanderContinuous-v3"
 #: every algorithm of the package (the registry): the program-level tests run on each
@@ -103,3 +108,20 @@ class RaiseOnStep(gym.Wrapper):
 
 def make_raising_env() -> gym.Env:
     return RaiseOnStep(gym.make(ENV_ID))
+
+
+class KillWorkers(KillAtRandomPoints):
+    """SIGKILLs a random worker process at random points."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.killed: list[float] = []
+        self.killed_pids: set[int] = set()
+
+    def kill(self) -> None:
+        # a worker killed at the end of an iteration is replaced only when the next one starts: spare it meanwhile
+        pids = [pid for pid in self.model._evaluator.pids if pid not in self.killed_pids]
+        pid = pids[int(self.rng.integers(len(pids)))]
+        os.kill(pid, signal.SIGKILL)
+        self.killed_pids.add(pid)
+        self.killed.append(time.monotonic())

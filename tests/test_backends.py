@@ -26,9 +26,16 @@ from sb3_gradfree import NonFiniteError, PopulationES
 from sb3_gradfree.common.policies import ObsNormalization
 from sb3_gradfree.common.timeline import lockstep_timeline
 from sb3_gradfree.engine import IterationTask, WorkerError, WorkerRestartWarning, run_jobs
-from tests.conftest import ENV_ID, Recorder, failing_env_factory, make_corrupt_env, make_model, make_raising_env
+from tests.conftest import (
+    ENV_ID,
+    KillWorkers,
+    Recorder,
+    failing_env_factory,
+    make_corrupt_env,
+    make_model,
+    make_raising_env,
+)
 from tests.netns import REPO_ROOT
-from tests.scenarios.settings import KillAtRandomPoints
 
 TIMESTEPS = 8_000
 KILL_TIMESTEPS = 20_000  # enough iterations for ten kills
@@ -163,23 +170,6 @@ def test_callbacks_on_backends(algo, backend, tmp_path):
     model.learn(100_000, callback=stop)
     assert model._episode_num == 5
     model.close()
-
-
-class KillWorkers(KillAtRandomPoints):
-    """SIGKILLs a random worker process at random points."""
-
-    def __init__(self, *args, **kwargs) -> None:
-        super().__init__(*args, **kwargs)
-        self.killed: list[float] = []
-        self.killed_pids: set[int] = set()
-
-    def kill(self) -> None:
-        # a worker killed at the end of an iteration is replaced only when the next one starts: spare it meanwhile
-        pids = [pid for pid in self.model._evaluator.pids if pid not in self.killed_pids]
-        pid = pids[int(self.rng.integers(len(pids)))]
-        os.kill(pid, signal.SIGKILL)
-        self.killed_pids.add(pid)
-        self.killed.append(time.monotonic())
 
 
 def test_workers_killed_at_random_points_are_replaced_and_change_nothing(tmp_path):

@@ -14,11 +14,11 @@ from gymnasium.envs.box2d.lunar_lander import LunarLander
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.vec_env import DummyVecEnv
 
-from sb3_gradfree import PopulationES, ZerothOrder
+from sb3_gradfree import PopulationES, WorkerRestartWarning, ZerothOrder
 from sb3_gradfree.engine import ExplicitCandidates, IterationTask, NonFiniteError
 from sb3_gradfree.engine.envpool_batch import PoolRunner
 from sb3_gradfree.engine.jobs import ListSource
-from tests.conftest import ENV_ID, Recorder, make_model
+from tests.conftest import ENV_ID, KillWorkers, Recorder, make_model
 
 TIMESTEPS = 6_000
 BACKENDS = {
@@ -55,6 +55,21 @@ def test_same_theta_on_every_envpool_backend(algo):
     for backend, model in models.items():
         assert model.policy.parameters_vector().tobytes() == reference.policy.parameters_vector().tobytes(), backend
         assert (model.num_timesteps, model._episode_num) == (reference.num_timesteps, reference._episode_num), backend
+
+
+def test_envpool_workers_killed_at_random_points_change_nothing():
+    reference = train(PopulationES, "processes-2", 25_000)
+    kill = KillWorkers(10, last_iteration=reference.iteration - 8)  # well before the end: every kill lands in learn
+    evaluator, kwargs = BACKENDS["processes-2"]
+    kwargs = {**kwargs, "max_worker_restarts": 10}
+    model = make_model(PopulationES, evaluator=evaluator, evaluator_kwargs=kwargs, seed=3)
+    with pytest.warns(WorkerRestartWarning):
+        model.learn(25_000, callback=kill)
+    kill.join()
+    assert len(kill.killed) == model._evaluator.worker_restarts == 10
+    model.close()
+    assert model.policy.parameters_vector().tobytes() == reference.policy.parameters_vector().tobytes()
+    assert model.num_timesteps == reference.num_timesteps
 
 
 def test_deterministic_for_a_seed_and_seed_dependent():
