@@ -1,7 +1,8 @@
 # Fifth search, for CMAES only: with eight episodes per candidate (the fourth search's best, cmaes-p24-m8) CMA runs
 # only about 50 iterations in 2M env steps, and on main-comparison seeds its step size was still growing (0.5 -> 2.3)
-# when the budget ended: sigma0 0.5 is too small for a linear policy on normalised observations. Larger sigma0 with
-# four episodes per candidate (about 100 iterations). 2M env steps on the third search's seeds.
+# when the budget ended: sigma0 0.5 is too small for a linear policy on normalised observations. Larger sigma0 (at
+# m 4 and m 8), and pycma's own population (12) at m 8 (about 100 iterations). 2M env steps on the third search's
+# seeds. (cmaes-p24-m4-s1, sigma0 1 at m 4, ended at 197.2 on seed 100 and was dropped.)
 #   python benchmarks/compare.py --jobs 2 --config benchmarks/configs/search-strategies-5.yml --out benchmarks/results/search/strategies-5
 env: LunarLanderContinuous-v3
 seeds: [100, 101, 102]       # search seeds: disjoint from the benchmark's seeds 0-9
@@ -13,11 +14,11 @@ evaluation:
   periodic_seed_offset: 20000000
 
 runs:
-  cmaes-p24-m4-s1:
+  cmaes-p12-m8:
     algo: cmaes
     preset: LunarLanderContinuous-v3
     budget_steps: 2000000
-    hyperparams: {n_eval_episodes: 4, sigma: 1.0}
+    hyperparams: {n_perturbations: 12, n_eval_episodes: 8}
   cmaes-p24-m4-s2:
     algo: cmaes
     preset: LunarLanderContinuous-v3
