@@ -27,7 +27,7 @@ defaults), and writes ``benchmarks/results/throughput_presets.{json,md}``:
 
 - ``share-<algo>``: ``learn`` on the default engine (1 process), each env wrapped in a timer around its ``reset`` and
   ``step`` (gym.make's wrappers included): the share of training wall time spent inside the simulator;
-  ``share-<algo>-envs8``: the same with 8 env copies in lockstep (the engine's earlier default).
+  ``share-<algo>-envs32``: the same with 32 env copies in lockstep instead of the default 8.
 - ``preset-<algo>-<backend>``: ``learn`` env steps/s on gymnasium's env (``batched``: the default engine;
   ``processes-1`` / ``-2``) and on EnvPool's (``envpool``: this process; ``envpool-processes-1`` / ``-2``: a pool in
   each worker process).
@@ -416,7 +416,7 @@ def measurement_names() -> list[str]:
 
 
 def preset_measurement_names() -> list[str]:
-    shares = [f"share-{algo}{envs}" for algo in PRESET_ALGOS for envs in ("", "-envs8")]
+    shares = [f"share-{algo}{envs}" for algo in PRESET_ALGOS for envs in ("", "-envs32")]
     return [*shares, *(f"preset-{algo}-{backend}" for algo in PRESET_ALGOS for backend in PRESET_BACKENDS)]
 
 
