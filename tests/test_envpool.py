@@ -16,7 +16,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv
 
 from sb3_gradfree import PopulationES, WorkerRestartWarning, ZerothOrder
 from sb3_gradfree.engine import ExplicitCandidates, IterationTask, NonFiniteError
-from sb3_gradfree.engine.envpool_batch import PoolRunner
+from sb3_gradfree.engine.envpool_batch import PoolRunner, PoolStep
 from sb3_gradfree.engine.jobs import ListSource
 from tests.conftest import ENV_ID, KillWorkers, Recorder, make_model
 
@@ -86,6 +86,18 @@ def test_a_jobs_episode_depends_only_on_its_seed():
     reordered = pool_returns(task, np.array([5, 0, 3]))
     np.testing.assert_array_equal(reordered, everything[[5, 0, 3]])
     assert len(set(everything.tolist())) == task.n_jobs  # distinct seeds: distinct starts
+
+
+def test_raw_pool_steps_give_what_public_steps_give(monkeypatch):
+    """The engine's raw EnvPool steps (``_send`` / ``_recv``) play the same episodes as EnvPool's public ``step``."""
+    import envpool
+
+    assert PoolStep(envpool.make(ENV_ID, env_type="gymnasium", num_envs=1)).raw  # the path the engine takes here
+    task = same_params_task(common_random_numbers=False)
+    raw = pool_returns(task, np.arange(task.n_jobs))
+    monkeypatch.setattr(PoolStep, "RAW_ACTIONS", ["a layout this EnvPool does not have"])
+    public = pool_returns(task, np.arange(task.n_jobs))
+    np.testing.assert_array_equal(raw, public)
 
 
 def test_common_random_numbers_give_equal_starts():

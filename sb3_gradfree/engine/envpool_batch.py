@@ -85,6 +85,39 @@ def pool_kwargs(env_id: str, env_kwargs: dict[str, Any]) -> dict[str, Any]:
     return {**({"max_episode_steps": limit} if limit is not None else {}), **env_kwargs}
 
 
+class PoolStep:
+    """One step of some envs of a pool: ``(actions, env_ids) -> (obs, rewards, ended)``.
+
+    EnvPool's public ``step`` converts its arguments and builds gymnasium's tuple and info dict on every call, about
+    55 us here, more than a LunarLander step costs in C++; the raw ``_send`` / ``_recv`` underneath take flat arrays
+    (about 30 us for one env). The raw path is used where the pool has the layout it expects (EnvPool 1.2: actions
+    ``env_id, players.env_id, action``; state with ``obs``, ``reward``, ``done``), the public one otherwise."""
+
+    RAW_ACTIONS = ["env_id", "players.env_id", "action"]
+
+    def __init__(self, pool: Any) -> None:
+        self.pool = pool
+        spec, keys = getattr(pool, "_spec", None), list(getattr(pool, "_state_keys", []))
+        self.raw = (
+            getattr(spec, "_action_keys", None) == self.RAW_ACTIONS
+            and {"obs", "reward", "done"} <= set(keys)
+            and hasattr(pool, "_send")
+            and hasattr(pool, "_recv")
+        )
+        if self.raw:
+            assert spec is not None
+            self.action_dtype = spec._action_spec[-1][0]
+            self.obs_at, self.reward_at, self.done_at = keys.index("obs"), keys.index("reward"), keys.index("done")
+
+    def __call__(self, actions: np.ndarray, env_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        if not self.raw:
+            obs, rewards, terminated, truncated, _ = self.pool.step(actions, env_id=env_ids)
+            return obs, rewards, terminated | truncated
+        self.pool._send([env_ids, env_ids, actions.astype(self.action_dtype, order="C", copy=False)])
+        state = self.pool._recv()
+        return state[self.obs_at], state[self.reward_at], state[self.done_at]
+
+
 class PoolRunner:
     """Runs jobs on EnvPool pools, one per batch of jobs, one env per job, stepped together (see the module).
 
@@ -123,35 +156,38 @@ class PoolRunner:
 
     def step_pool(self, pool: Any, task: IterationTask, jobs: np.ndarray, source: JobSource) -> None:
         """Step every env of ``pool`` (env i plays job ``jobs[i]``) until its episode ends. The arrays hold the running
-        envs only, compacted when episodes end, so that each step is a few whole-array operations."""
+        envs only, compacted when episodes end, so that each step is a few whole-array operations; every episode
+        starts at step 0, so its length is the step at which it ends."""
         normalization, collect = task.obs_normalization, collected_obs_dim(task) is not None
         running = np.arange(len(jobs), dtype=np.int32)
         params = task.candidates.params(task.job_candidates[jobs])
         layers = self.forward.bind(params)
         obs = pool.reset()[0].reshape(len(jobs), -1).astype(np.float32)
-        returns, lengths = np.zeros(len(jobs)), np.zeros(len(jobs), dtype=np.int64)
+        step = PoolStep(pool)
+        returns = np.zeros(len(jobs))
         obs_sum, obs_sq_sum = np.zeros(obs.shape), np.zeros(obs.shape)
+        scratch, normalized = np.zeros(obs.shape), np.zeros_like(obs)
+        length = 0
         while len(running):
             if not np.isfinite(obs).all():
                 raise NonFiniteError(NON_FINITE_MESSAGE)
             if collect:
                 obs_sum += obs
                 obs_sq_sum += np.square(obs, dtype=np.float64)
-            actions = self.forward(obs if normalization is None else normalization(obs), layers)
-            new_obs, rewards, terminated, truncated, _ = pool.step(actions, env_id=running)
+            actions = self.forward(obs if normalization is None else normalization.into(obs, scratch, normalized), layers)
+            new_obs, rewards, ended = step(actions, running)
             returns += rewards
-            lengths += 1
+            length += 1
             obs = new_obs.reshape(len(running), -1).astype(np.float32, copy=False)
-            ended = terminated | truncated
             if ended.any():
                 for index in np.flatnonzero(ended).tolist():
                     if not math.isfinite(returns[index]):
                         raise NonFiniteError(NON_FINITE_MESSAGE)
                     moments = (obs_sum[index].copy(), obs_sq_sum[index].copy()) if collect else (None, None)
-                    source.finish(int(jobs[running[index]]), float(returns[index]), int(lengths[index]), *moments)
+                    source.finish(int(jobs[running[index]]), float(returns[index]), length, *moments)
                 keep = ~ended
-                running, obs, params = running[keep], obs[keep], params[keep]
-                returns, lengths, obs_sum, obs_sq_sum = returns[keep], lengths[keep], obs_sum[keep], obs_sq_sum[keep]
+                running, obs, params, returns = running[keep], obs[keep], params[keep], returns[keep]
+                obs_sum, obs_sq_sum, scratch, normalized = obs_sum[keep], obs_sq_sum[keep], scratch[keep], normalized[keep]
                 layers = self.forward.bind(params)
 
     def close(self) -> None:
