@@ -547,13 +547,18 @@ def write_presets_markdown(record: dict, path: Path) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
-def main_presets(args: argparse.Namespace) -> None:
-    names = args.only or preset_measurement_names()
+def run_rounds(names: list[str], args: argparse.Namespace) -> dict[str, list[dict]]:
+    """Every measurement ``args.repeats`` times, in interleaved rounds (each in a fresh child process)."""
     runs: dict[str, list[dict]] = {name: [] for name in names}
     for round_index in range(args.repeats):
         for name in names:
             runs[name].append(run_child(name, args))
             print(f"round {round_index + 1}/{args.repeats} {name}: {runs[name][-1]['steps_per_s']:,.0f} steps/s", flush=True)
+    return runs
+
+
+def main_presets(args: argparse.Namespace) -> None:
+    runs = run_rounds(args.only or preset_measurement_names(), args)
     if args.only:
         return
     soak = {name: run_child(name, args) for name in ("soak-iterations", "soak-cycles", "soak-box2d-env")}
@@ -597,12 +602,7 @@ def main() -> None:
     if args.suite == "presets":
         main_presets(args)
         return
-    names = args.only or measurement_names()
-    runs: dict[str, list[dict]] = {name: [] for name in names}
-    for round_index in range(args.repeats):
-        for name in names:
-            runs[name].append(run_child(name, args))
-            print(f"round {round_index + 1}/{args.repeats} {name}: {runs[name][-1]['steps_per_s']:,.0f} steps/s", flush=True)
+    runs = run_rounds(args.only or measurement_names(), args)
     if args.only:
         return
     memory = {name: run_child(name, args) for name in ("memory-batched-8", "memory-processes-2")}

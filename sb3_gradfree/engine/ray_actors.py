@@ -155,9 +155,11 @@ class RayEvaluator(Evaluator):
             return None
 
         # each call runs its chunk in lockstep on the actor's envs; two calls queued per actor hide the round trip
-        size = max(1, min(self.envs_per_worker, task.n_jobs // (2 * len(self.actors))))
-        if simulators.uses_envpool(self.simulator_options or {}):
-            size = simulators.chunking(self.simulator_options or {}, task.n_jobs, len(self.actors), self.envs_per_worker)[0]
+        options = self.simulator_options or {}
+        if simulators.uses_envpool(options):  # an actor's share in one call, run as one pool
+            size = simulators.chunking(options, task.n_jobs, len(self.actors), self.envs_per_worker)[0]
+        else:
+            size = max(1, min(self.envs_per_worker, task.n_jobs // (2 * len(self.actors))))
         workers: list[Hashable] = list(range(len(self.actors)))
         try:
             return schedule_jobs(task, chunks_of(task.n_jobs, size), workers, 2, submit, wait_any, on_lost)
