@@ -53,15 +53,15 @@ class ObsNormalization:
     update: bool
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
-        return np.clip((obs - self.mean) / np.sqrt(self.var + self.epsilon), -self.clip_obs, self.clip_obs).astype(np.float32)
+        return self.into(obs, np.empty(np.shape(obs)), np.empty(np.shape(obs), dtype=np.float32))
 
     @functools.cached_property
     def std(self) -> np.ndarray:
         return np.sqrt(self.var + self.epsilon)
 
     def into(self, obs: np.ndarray, scratch: np.ndarray, out: np.ndarray) -> np.ndarray:
-        """``self(obs)`` written into ``out`` (float32), through ``scratch`` (float64, obs's shape): the same numbers
-        without temporaries (the engine calls it once per step)."""
+        """The normalised ``obs`` written into ``out`` (float32), through ``scratch`` (float64, obs's shape), without
+        temporaries (the engine calls it once per step)."""
         np.subtract(obs, self.mean, out=scratch)
         np.divide(scratch, self.std, out=scratch)
         np.maximum(scratch, -self.clip_obs, out=scratch)  # = np.clip for finite numbers, without its Python wrapper
