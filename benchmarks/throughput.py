@@ -27,7 +27,9 @@ defaults), and writes ``benchmarks/results/throughput_presets.{json,md}``:
 
 - ``share-<algo>``: ``learn`` on the default engine (1 process), each env wrapped in a timer around its ``reset`` and
   ``step`` (gym.make's wrappers included): the share of training wall time spent inside the simulator;
-  ``share-<algo>-envs32``: the same with 32 env copies in lockstep instead of the default 8.
+  ``share-<algo>-envs32``: the same with 32 env copies in lockstep instead of the default 8;
+  ``share-<algo>-envpool``: ``evaluator="envpool"`` (1 process) with a timer around each step of the pool: the share
+  inside EnvPool's C++ step, which bounds what any cut of the engine's own work could gain there.
 - ``preset-<algo>-<backend>``: ``learn`` env steps/s on gymnasium's env (``batched``: the default engine;
   ``processes-1`` / ``-2``) and on EnvPool's (``envpool``: this process; ``envpool-processes-1`` / ``-2``: a pool in
   each worker process).
@@ -284,11 +286,31 @@ def make_preset_model(algo: str, evaluator: str, evaluator_kwargs: dict):
     return ALGORITHMS[algo]("MlpPolicy", ENV_ID, seed=SEED, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs)
 
 
+def time_pool_steps() -> None:
+    """Adds the wall time of every EnvPool step the engine makes to ``TimedEnv.seconds`` (this process)."""
+    from sb3_gradfree.engine.envpool_batch import PoolStep
+
+    untimed = PoolStep.__call__
+
+    def timed_call(self, actions, env_ids):
+        start = time.perf_counter()
+        result = untimed(self, actions, env_ids)
+        TimedEnv.seconds += time.perf_counter() - start
+        return result
+
+    PoolStep.__call__ = timed_call
+
+
 def measure_preset(algo: str, backend: str, n_steps: int, timed: bool = False, envs: int | None = None) -> dict:
     """``learn`` steps/s of a shipped preset on one backend; with ``timed``, the share of wall time inside the env
-    (``envs``: env copies in lockstep, default the engine's)."""
-    timed_kwargs = {"env_factory": make_timed_env, **({"envs_per_worker": envs} if envs else {})}
-    evaluator, kwargs = ("batched", timed_kwargs) if timed else PRESET_BACKENDS[backend]
+    (``envs``: env copies in lockstep, default the engine's; backend ``envpool``: inside EnvPool's steps)."""
+    if timed and backend == "envpool":
+        time_pool_steps()
+        evaluator, kwargs = PRESET_BACKENDS[backend]
+    elif timed:
+        evaluator, kwargs = "batched", {"env_factory": make_timed_env, **({"envs_per_worker": envs} if envs else {})}
+    else:
+        evaluator, kwargs = PRESET_BACKENDS[backend]
     model = make_preset_model(algo, evaluator, kwargs).learn(WARMUP_STEPS)
     TimedEnv.seconds = 0.0
     start_steps, start = model.num_timesteps, time.perf_counter()
@@ -381,8 +403,9 @@ def measure_box2d_env(n_resets: int) -> dict:
 
 def run_measurement(name: str, args: argparse.Namespace) -> dict:
     if name.startswith("share-"):
-        algo, _, envs = name.removeprefix("share-").partition("-envs")
-        result = measure_preset(algo, "batched", args.preset_steps, timed=True, envs=int(envs) if envs else None)
+        algo, _, variant = name.removeprefix("share-").partition("-")
+        backend, envs = ("envpool", None) if variant == "envpool" else ("batched", variant.removeprefix("envs") or None)
+        result = measure_preset(algo, backend, args.preset_steps, timed=True, envs=int(envs) if envs else None)
     elif name.startswith("preset-"):
         algo, backend = next((a, name.removeprefix(f"preset-{a}-")) for a in PRESET_ALGOS if name.startswith(f"preset-{a}-"))
         result = measure_preset(algo, backend, args.preset_steps)
@@ -416,7 +439,7 @@ def measurement_names() -> list[str]:
 
 
 def preset_measurement_names() -> list[str]:
-    shares = [f"share-{algo}{envs}" for algo in PRESET_ALGOS for envs in ("", "-envs32")]
+    shares = [f"share-{algo}{variant}" for algo in PRESET_ALGOS for variant in ("", "-envs32", "-envpool")]
     return [*shares, *(f"preset-{algo}-{backend}" for algo in PRESET_ALGOS for backend in PRESET_BACKENDS)]
 
 
@@ -512,6 +535,7 @@ def summarise_presets(runs: dict[str, list[dict]], soak: dict[str, dict]) -> dic
         targets |= {
             f"{algo}: simulator share, default engine (>= 0.9)": rows[f"share-{algo}"]["simulator_share_median"],
             f"{algo}: envpool / batched (>= 2.0)": speed["envpool"] / speed["batched"],
+            f"{algo}: share inside EnvPool's steps, envpool engine": rows[f"share-{algo}-envpool"]["simulator_share_median"],
             f"{algo}: envpool-processes-2 / envpool (>= 1.7)": speed["envpool-processes-2"] / speed["envpool"],
             f"{algo}: envpool-processes-2 / envpool-processes-1": speed["envpool-processes-2"] / speed["envpool-processes-1"],
             f"{algo}: processes-2 / batched": speed["processes-2"] / speed["batched"],

@@ -6,7 +6,7 @@ from sb3_gradfree.algorithms import ALGORITHMS
 from sb3_gradfree.cem import CEM
 from sb3_gradfree.cmaes import CMAES
 from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
-from sb3_gradfree.common.policies import MlpPolicy
+from sb3_gradfree.common.policies import LinearPolicy, MlpPolicy
 from sb3_gradfree.engine import NonFiniteError, WorkerError, WorkerRestartWarning
 from sb3_gradfree.pgpe import PGPE
 from sb3_gradfree.population_es import PopulationES
@@ -20,6 +20,7 @@ __all__ = [
     "CEM",
     "CMAES",
     "PGPE",
+    "LinearPolicy",
     "MlpPolicy",
     "NonFiniteError",
     "PopulationES",

@@ -23,7 +23,7 @@ from sb3_gradfree.algorithms import ALGORITHMS
 from sb3_gradfree.common.base import PopulationBasedAlgorithm
 from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
 from sb3_gradfree.engine import registry
-from sb3_gradfree.hyperparams import load_preset, preset_names, shipped_presets
+from sb3_gradfree.hyperparams import auto_preset, load_preset, preset_names, shipped_presets
 from sb3_gradfree.population_es import PopulationES
 
 #: seed offset of the final evaluation envs, so they never replay a training seed's episodes
@@ -73,13 +73,16 @@ def parse_hyperparameters(pairs: Sequence[str], algo: type[PopulationBasedAlgori
 
 
 def preset_name(algo: type[PopulationBasedAlgorithm], preset: str, env_id: str) -> str | None:
-    """The preset to use: ``auto`` is the env's own if one is shipped, ``none`` none (the constructor defaults)."""
+    """The preset to use: ``auto`` is the env's own if one is shipped (else none, with a warning naming the shipped
+    ones), ``none`` none (the constructor defaults)."""
     names = preset_names(algo.algorithm_name) if algo.algorithm_name in shipped_presets() else []
-    if preset == "none" or (preset == "auto" and env_id not in names):
+    if preset == "auto":
+        return auto_preset(algo.algorithm_name, env_id) if names else None
+    if preset == "none":
         return None
-    if preset != "auto" and preset not in names:
+    if preset not in names:
         raise SystemExit(f"--preset: unknown preset {preset!r} of {algo.__name__}; accepted: auto, none, {', '.join(names)}")
-    return env_id if preset == "auto" else preset
+    return preset
 
 
 def evaluate(model: PopulationBasedAlgorithm, env_id: str, n_episodes: int, seed: int) -> tuple[float, float]:

@@ -11,6 +11,7 @@ from PIL import Image
 
 from sb3_gradfree import ALGORITHMS
 from sb3_gradfree.cli import main
+from sb3_gradfree.hyperparams import NoPresetWarning
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
@@ -58,9 +59,8 @@ def test_train_uses_the_env_preset_and_accepts_others(capsys):
     assert "preset LunarLanderContinuous-v3: {'n_perturbations': 16" in capsys.readouterr().out
     main(["train", "--preset", "seed-report", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar"])
     assert "preset seed-report: {'n_perturbations': 10, 'sigma': 0.5" in capsys.readouterr().out
-    main(
-        ["train", "--env", "Pendulum-v1", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar", "--hp", "top_k=1"]
-    )
+    with pytest.warns(NoPresetWarning, match="population_es has no preset for MountainCar-v0"):
+        main(["train", "--env", "MountainCar-v0", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar"])
     assert "preset None: the constructor defaults" in capsys.readouterr().out
     with pytest.raises(SystemExit, match="unknown preset 'fast' of PopulationES; accepted: auto, none, seed-report"):
         main(["train", "--preset", "fast"])

@@ -7,7 +7,7 @@ import inspect
 import pytest
 
 from sb3_gradfree import ALGORITHMS, PopulationES, ZerothOrder
-from sb3_gradfree.hyperparams import load_preset, preset_names, schedule_value, shipped_presets
+from sb3_gradfree.hyperparams import NoPresetWarning, load_preset, preset_names, schedule_value, shipped_presets
 from tests.conftest import ENV_ID
 
 #: the algorithms of the seed report, which have its presets and a discrete LunarLander one
@@ -50,8 +50,9 @@ def test_every_preset_builds_a_model_with_its_settings(algo):
     for name in preset_names(algo.algorithm_name):
         preset = load_preset(algo.algorithm_name, name)
         model = algo.from_preset(name, PRESET_ENVS.get(name, name), seed=0)
+        assert type(model.policy).__name__ == preset.pop("policy", "MlpPolicy")
         for key, value in preset.items():
-            if key != "policy_kwargs":
+            if key not in ("policy_kwargs", "n_timesteps"):
                 assert same_setting(getattr(model, key), value), (name, key)
         assert model.policy.normalize_obs == preset["policy_kwargs"]["normalize_obs"]
 
@@ -71,6 +72,13 @@ def test_unknown_preset_names_the_accepted_ones(algo):
         algo.from_preset("fast", ENV_ID)
     with pytest.raises(ValueError, match="needs env as an env id"):
         algo.from_preset("auto", None)
+
+
+def test_auto_without_a_preset_warns_and_uses_the_defaults(algo):
+    with pytest.warns(NoPresetWarning, match=r"no preset for Acrobot-v1.*presets are shipped for: .*LunarLanderContinuous-v3"):
+        model = algo.from_preset("auto", "Acrobot-v1", seed=0)
+    defaults = algo("MlpPolicy", "Acrobot-v1", seed=0)
+    assert model.policy.layer_sizes == defaults.policy.layer_sizes and model.sigma == defaults.sigma
 
 
 def test_presets_are_fresh_copies():

@@ -32,7 +32,7 @@ from sb3_gradfree.common.obs_statistics import (
     update_obs_statistics,
     vec_normalize_restored_on,
 )
-from sb3_gradfree.common.policies import MlpPolicy, check_spaces
+from sb3_gradfree.common.policies import LinearPolicy, MlpPolicy, check_spaces
 from sb3_gradfree.common.timeline import init_callback, replay_steps
 from sb3_gradfree.common.utils import (
     check_bool,
@@ -75,7 +75,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
 
     These parameters are shared by every algorithm (each algorithm's docstring lists only its own):
 
-    :param policy: policy class or alias (``"MlpPolicy"``)
+    :param policy: policy class or alias (``"MlpPolicy"``, ``"LinearPolicy"``)
     :param env: env or env id (a VecEnv with K envs evaluates K candidate episodes in lockstep)
     :param sigma: standard deviation of the perturbations (float, or Schedule where the algorithm does not adapt it
         itself); an annealing callback scales it by ``sigma_factor``
@@ -112,7 +112,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
     :param _init_setup_model: whether to build the policy at construction
     """
 
-    policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": MlpPolicy}
+    policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": MlpPolicy, "LinearPolicy": LinearPolicy}
     policy: MlpPolicy
     #: the algorithm's name in :data:`sb3_gradfree.ALGORITHMS`, in saved zips and for its presets
     #: (``sb3_gradfree/hyperparams/<name>.yml``)
@@ -202,14 +202,21 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
 
     @classmethod
     def from_preset(
-        cls: type[SelfPopulationBasedAlgorithm], name: str, env: GymEnv | str, policy: str = "MlpPolicy", **kwargs: Any
+        cls: type[SelfPopulationBasedAlgorithm],
+        name: str,
+        env: GymEnv | str,
+        policy: str | type[MlpPolicy] | None = None,
+        **kwargs: Any,
     ) -> SelfPopulationBasedAlgorithm:
         """A model with the hyperparameters of preset ``name`` (see :mod:`sb3_gradfree.hyperparams`), ``kwargs``
-        overriding them (a given ``policy_kwargs`` updates the preset's). ``name="auto"``: the preset named after
-        ``env`` (an env id), e.g. ``PopulationES.from_preset("seed-report", "LunarLanderContinuous-v3", seed=0)``."""
+        overriding them (a given ``policy_kwargs`` updates the preset's; ``policy`` defaults to the preset's, else
+        ``"MlpPolicy"``). ``name="auto"``: the preset named after ``env`` (an env id), or the constructor defaults with
+        a warning where none is shipped; e.g. ``PopulationES.from_preset("seed-report", "LunarLanderContinuous-v3")``."""
         from sb3_gradfree.hyperparams import preset_kwargs
 
-        return cls(policy, env, **preset_kwargs(cls.algorithm_name, name, env, kwargs))
+        kwargs = preset_kwargs(cls.algorithm_name, name, env, kwargs)
+        preset_policy = kwargs.pop("policy", "MlpPolicy")
+        return cls(preset_policy if policy is None else policy, env, **kwargs)
 
     # ----------------------------------------------------------------------------------------------- set-up
     def _setup_model(self) -> None:

@@ -78,11 +78,13 @@ class BatchedMlp:
     :param layer_sizes: input size, hidden sizes, output size
     :param activation: ``"relu"``, ``"tanh"`` or ``"identity"`` (hidden layers)
     :param action_space: Box (tanh output rescaled onto the bounds) or Discrete (argmax of the outputs)
+    :param bias: whether each layer has a bias (after its weight in the layout)
     """
 
-    def __init__(self, layer_sizes: list[int], activation: str, action_space: spaces.Space) -> None:
+    def __init__(self, layer_sizes: list[int], activation: str, action_space: spaces.Space, bias: bool = True) -> None:
         self.layer_sizes = layer_sizes
         self.activation = activation
+        self.bias = bias
         self.discrete = isinstance(action_space, spaces.Discrete)
         if isinstance(action_space, spaces.Discrete):
             self.start = int(action_space.start)
@@ -90,35 +92,38 @@ class BatchedMlp:
             self.low = action_space.low.reshape(1, -1).astype(np.float32)
             self.scale = (0.5 * (action_space.high - action_space.low)).reshape(1, -1).astype(np.float32)
             self.action_shape: tuple[int, ...] = action_space.shape
-        self.n_params = sum((n_in + 1) * n_out for n_in, n_out in pairwise(layer_sizes))
+        self.n_params = sum((n_in + bias) * n_out for n_in, n_out in pairwise(layer_sizes))
 
-    def bind(self, params: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
-        """Views of ``params`` (K, n_params) as per-layer weights (K, out, in) and biases (K, out, 1).
+    def bind(self, params: np.ndarray) -> list[tuple[np.ndarray, np.ndarray | None]]:
+        """Views of ``params`` (K, n_params) as per-layer weights (K, out, in) and biases (K, out, 1; None without).
 
         They stay valid while ``params`` is written in place (a slot that takes a new candidate).
         """
-        layers, offset = [], 0
+        layers: list[tuple[np.ndarray, np.ndarray | None]] = []
+        offset = 0
         for n_in, n_out in pairwise(self.layer_sizes):
             weight = params[:, offset : offset + n_in * n_out].reshape(len(params), n_out, n_in)
             offset += n_in * n_out
-            bias = params[:, offset : offset + n_out, None]
-            offset += n_out
+            bias = params[:, offset : offset + n_out, None] if self.bias else None
+            offset += n_out if self.bias else 0
             layers.append((weight, bias))
         return layers
 
-    def __call__(self, obs: np.ndarray, layers: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
+    def __call__(self, obs: np.ndarray, layers: list[tuple[np.ndarray, np.ndarray | None]]) -> np.ndarray:
         """Actions (in the env's action space) for a batch of K flat observations, one parameter set per row."""
         hidden = obs.reshape(len(obs), -1, 1).astype(np.float32, copy=False)
         for weight, bias in layers[:-1]:
             hidden = np.matmul(weight, hidden)
-            hidden += bias
+            if bias is not None:
+                hidden += bias
             if self.activation == "relu":
                 np.maximum(hidden, 0.0, out=hidden)
             elif self.activation == "tanh":
                 np.tanh(hidden, out=hidden)
         weight, bias = layers[-1]
         out = np.matmul(weight, hidden)
-        out += bias
+        if bias is not None:
+            out += bias
         out = out[:, :, 0]
         if self.discrete:
             return out.argmax(axis=1) + self.start
@@ -150,6 +155,7 @@ class MlpPolicy(BasePolicy):
     :param normalize_obs: normalise observations with the policy's own running statistics (see above)
     :param clip_obs: bound of the normalised observations (with ``normalize_obs``)
     :param normalize_images: SB3's flag (image observations are rejected, so it has no effect)
+    :param bias: whether every layer has a bias
     """
 
     #: added to the variance before the square root, as VecNormalize's default epsilon
@@ -164,8 +170,9 @@ class MlpPolicy(BasePolicy):
         normalize_obs: bool = False,
         clip_obs: float = 10.0,
         normalize_images: bool = True,
+        bias: bool = True,
     ) -> None:
-        check_spaces(observation_space, action_space, "MlpPolicy")
+        check_spaces(observation_space, action_space, type(self).__name__)
         if activation_fn not in ACTIVATIONS:
             names = ", ".join(f"nn.{cls.__name__}" for cls in ACTIVATIONS)
             raise ValueError(f"activation_fn must be one of {names}, got {activation_fn}")
@@ -176,19 +183,20 @@ class MlpPolicy(BasePolicy):
             raise ValueError(f"normalize_obs must be True or False, got {normalize_obs!r}")
         if isinstance(clip_obs, bool) or not isinstance(clip_obs, (int, float)) or not clip_obs > 0:
             raise ValueError(f"clip_obs must be a number > 0, got {clip_obs!r}")
+        if not isinstance(bias, bool):
+            raise ValueError(f"bias must be True or False, got {bias!r}")
         super().__init__(
             observation_space,
             action_space,
             normalize_images=normalize_images,
             squash_output=isinstance(action_space, spaces.Box),
         )
-        self.net_arch = net_arch
-        self.activation_fn = activation_fn
+        self.net_arch, self.activation_fn, self.bias = net_arch, activation_fn, bias
         n_out = int(action_space.n) if isinstance(action_space, spaces.Discrete) else spaces.flatdim(action_space)
         self.layer_sizes = [spaces.flatdim(observation_space), *net_arch, n_out]
         modules: list[nn.Module] = []
         for index, (n_in, n_hidden) in enumerate(pairwise(self.layer_sizes)):
-            modules.append(nn.Linear(n_in, n_hidden))
+            modules.append(nn.Linear(n_in, n_hidden, bias=bias))
             if index < len(net_arch):
                 modules.append(activation_fn())
         self.net = nn.Sequential(*modules)
@@ -205,7 +213,11 @@ class MlpPolicy(BasePolicy):
     def _get_constructor_parameters(self) -> dict[str, Any]:
         data = super()._get_constructor_parameters()
         data.update(
-            net_arch=self.net_arch, activation_fn=self.activation_fn, normalize_obs=self.normalize_obs, clip_obs=self.clip_obs
+            net_arch=self.net_arch,
+            activation_fn=self.activation_fn,
+            normalize_obs=self.normalize_obs,
+            clip_obs=self.clip_obs,
+            bias=self.bias,
         )
         return data
 
@@ -258,4 +270,40 @@ class MlpPolicy(BasePolicy):
 
     def batched_forward(self) -> BatchedMlp:
         """The numpy twin of this network used for candidate evaluation."""
-        return BatchedMlp(self.layer_sizes, ACTIVATIONS[self.activation_fn], self.action_space)
+        return BatchedMlp(self.layer_sizes, ACTIVATIONS[self.activation_fn], self.action_space, self.bias)
+
+
+class LinearPolicy(MlpPolicy):
+    """Deterministic linear policy: ``obs -> Linear -> tanh`` (Box actions; the argmax of the outputs for Discrete),
+    :class:`MlpPolicy` without a hidden layer. Linear policies suffice for the MuJoCo locomotion tasks (ARS, Mania et
+    al., 2018, https://arxiv.org/abs/1803.07055); EvoTorch's LunarLanderContinuous recipe uses one without bias.
+
+    :param observation_space: flat Box observation space
+    :param action_space: Box (finite bounds) or Discrete action space
+    :param bias: whether the layer has a bias
+    :param normalize_obs: normalise observations with the policy's own running statistics (see :class:`MlpPolicy`)
+    :param clip_obs: bound of the normalised observations (with ``normalize_obs``)
+    :param normalize_images: SB3's flag (image observations are rejected, so it has no effect)
+    """
+
+    def __init__(
+        self,
+        observation_space: spaces.Space,
+        action_space: spaces.Space,
+        bias: bool = True,
+        normalize_obs: bool = False,
+        clip_obs: float = 10.0,
+        normalize_images: bool = True,
+        net_arch: list[int] | None = None,
+    ) -> None:
+        if net_arch not in (None, []):
+            raise ValueError(f"LinearPolicy has no hidden layer: net_arch must be [] or left out, got {net_arch!r}")
+        super().__init__(
+            observation_space, action_space, net_arch=[], activation_fn=nn.Identity, normalize_obs=normalize_obs,
+            clip_obs=clip_obs, normalize_images=normalize_images, bias=bias,
+        )  # fmt: skip
+
+    def _get_constructor_parameters(self) -> dict[str, Any]:
+        data = super()._get_constructor_parameters()
+        del data["activation_fn"]
+        return data

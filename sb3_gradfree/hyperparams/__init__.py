@@ -10,13 +10,24 @@ from __future__ import annotations
 
 import copy
 import functools
+import warnings
 from importlib import resources
 from typing import Any
 
+import gymnasium as gym
 import yaml
 from stable_baselines3.common.utils import LinearSchedule
 
-__all__ = ["load_preset", "preset_kwargs", "preset_names", "schedule_value", "shipped_presets"]
+__all__ = [
+    "NoPresetWarning",
+    "auto_preset",
+    "env_presets",
+    "load_preset",
+    "preset_kwargs",
+    "preset_names",
+    "schedule_value",
+    "shipped_presets",
+]
 
 
 def shipped_presets() -> list[str]:
@@ -61,13 +72,41 @@ def schedule_value(value: Any) -> Any:
     return value
 
 
+class NoPresetWarning(UserWarning):
+    """``from_preset("auto", env_id)`` found no preset of the algorithm for the env: the constructor defaults are used."""
+
+
+def env_presets(algorithm: str) -> list[str]:
+    """The env ids that ``algorithm`` has a preset for (the presets named after an env id)."""
+    return [name for name in preset_names(algorithm) if name in gym.registry]
+
+
+def auto_preset(algorithm: str, env_id: str) -> str | None:
+    """The preset of ``algorithm`` named after ``env_id``, or None with a :class:`NoPresetWarning` naming the shipped
+    ones."""
+    if env_id in preset_names(algorithm):
+        return env_id
+    shipped = ", ".join(env_presets(algorithm))
+    warnings.warn(
+        f"{algorithm} has no preset for {env_id}: using the constructor defaults (tuned for LunarLanderContinuous-v3); "
+        f"presets are shipped for: {shipped}",
+        NoPresetWarning,
+        stacklevel=4,
+    )
+    return None
+
+
 def preset_kwargs(algorithm: str, name: str, env: Any, overrides: dict[str, Any]) -> dict[str, Any]:
     """The constructor keyword arguments of preset ``name`` with ``overrides`` on top (given ``policy_kwargs`` update
-    the preset's); ``name="auto"``: the preset named after ``env``, an env id."""
+    the preset's; a preset's ``policy`` is returned under that key); ``name="auto"``: the preset named after ``env``,
+    an env id, or none (the constructor defaults, with a :class:`NoPresetWarning`)."""
     if name == "auto":
         if not isinstance(env, str):
             raise ValueError('from_preset("auto", env) needs env as an env id (str) to pick the preset by')
-        name = env
+        found = auto_preset(algorithm, env)
+        if found is None:
+            return dict(overrides)
+        name = found
     hyperparameters = load_preset(algorithm, name)
     overrides = dict(overrides)
     policy_kwargs = {**hyperparameters.get("policy_kwargs", {}), **(overrides.pop("policy_kwargs", None) or {})}

@@ -1,0 +1,76 @@
+"""The policies: LinearPolicy beside MlpPolicy, in training, in SB3's predict and in save/load."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from sb3_gradfree import LinearPolicy, MlpPolicy, PopulationES, ZerothOrder
+from tests.conftest import ENV_ID, FAST_KWARGS
+
+
+def linear_model(algo, env=ENV_ID, bias=True, **kwargs):
+    kwargs = {**FAST_KWARGS.get(algo, {}), **kwargs}
+    return algo("LinearPolicy", env, policy_kwargs={"bias": bias, "normalize_obs": True}, **kwargs)
+
+
+@pytest.mark.parametrize("bias", [True, False])
+def test_linear_policy_trains_and_saves(algo, bias, tmp_path):
+    model = linear_model(algo, bias=bias, seed=0)
+    assert isinstance(model.policy, LinearPolicy)
+    assert model.policy.layer_sizes == [8, 2]
+    assert model.policy.n_params == 8 * 2 + 2 * bias
+    theta = model.policy.parameters_vector()
+    model.learn(1_500)
+    assert not np.array_equal(model.policy.parameters_vector(), theta)
+    model.save(tmp_path / "model.zip")
+    loaded = algo.load(tmp_path / "model.zip")
+    assert isinstance(loaded.policy, LinearPolicy) and loaded.policy.bias is bias
+    obs = np.stack([gym.make(ENV_ID).observation_space.sample() for _ in range(10)])
+    np.testing.assert_array_equal(loaded.predict(obs)[0], model.predict(obs)[0])
+
+
+@pytest.mark.parametrize("env_id", ["LunarLanderContinuous-v3", "CartPole-v1", "Pendulum-v1"])
+@pytest.mark.parametrize("bias", [True, False])
+def test_batched_forward_matches_predict(env_id, bias):
+    """The engine's numpy forward pass computes SB3's ``predict`` actions, with and without a bias."""
+    model = PopulationES("LinearPolicy", env_id, policy_kwargs={"bias": bias}, seed=3)
+    theta = np.random.default_rng(0).standard_normal(model.policy.n_params).astype(np.float32)
+    model.policy.load_parameters_vector(theta)
+    env = gym.make(env_id)
+    obs = np.stack([env.observation_space.sample() for _ in range(64)])
+    forward = model.policy.batched_forward()
+    batched = forward(obs, forward.bind(np.repeat(theta[None], len(obs), axis=0)))
+    predicted, _ = model.predict(obs, deterministic=True)
+    if isinstance(env.action_space, gym.spaces.Discrete):
+        np.testing.assert_array_equal(batched, predicted)
+    else:
+        np.testing.assert_allclose(batched, predicted, rtol=1e-5, atol=1e-5)
+
+
+def test_linear_policy_is_the_mlp_without_hidden_layer():
+    """Same parameters, same training: LinearPolicy is MlpPolicy with ``net_arch=[]``."""
+    mlp = ZerothOrder("MlpPolicy", ENV_ID, policy_kwargs={"net_arch": []}, seed=4).learn(2_000)
+    linear = ZerothOrder("LinearPolicy", ENV_ID, seed=4).learn(2_000)
+    assert type(mlp.policy) is MlpPolicy
+    np.testing.assert_array_equal(mlp.policy.parameters_vector(), linear.policy.parameters_vector())
+
+
+def test_no_bias_on_worker_processes_equals_in_process():
+    kwargs = dict(n_directions=2, top_directions=None, sigma=0.1, seed=5)
+    here = ZerothOrder("LinearPolicy", ENV_ID, policy_kwargs={"bias": False}, **kwargs).learn(2_000)
+    workers = ZerothOrder(
+        "LinearPolicy", ENV_ID, policy_kwargs={"bias": False}, evaluator="processes", evaluator_kwargs={"n_workers": 2}, **kwargs
+    ).learn(2_000)
+    workers.close()
+    np.testing.assert_array_equal(here.policy.parameters_vector(), workers.policy.parameters_vector())
+
+
+@pytest.mark.parametrize(
+    ("policy_kwargs", "match"),
+    [({"net_arch": [64]}, "LinearPolicy has no hidden layer: net_arch"), ({"bias": 1}, "bias must be True or False")],
+)
+def test_bad_linear_policy_kwargs(policy_kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        PopulationES("LinearPolicy", ENV_ID, policy_kwargs=policy_kwargs)
