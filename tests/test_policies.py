@@ -61,7 +61,12 @@ def test_no_bias_on_worker_processes_equals_in_process():
     kwargs = dict(n_directions=2, top_directions=None, sigma=0.1, seed=5)
     here = ZerothOrder("LinearPolicy", ENV_ID, policy_kwargs={"bias": False}, **kwargs).learn(2_000)
     workers = ZerothOrder(
-        "LinearPolicy", ENV_ID, policy_kwargs={"bias": False}, evaluator="processes", evaluator_kwargs={"n_workers": 2}, **kwargs
+        "LinearPolicy",
+        ENV_ID,
+        policy_kwargs={"bias": False},
+        evaluator="processes",
+        evaluator_kwargs={"n_workers": 2},
+        **kwargs,
     ).learn(2_000)
     workers.close()
     np.testing.assert_array_equal(here.policy.parameters_vector(), workers.policy.parameters_vector())
