@@ -39,6 +39,7 @@ import shutil
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
@@ -165,7 +166,7 @@ def build_model(spec: dict, env_id: str, seed: int) -> Any:
     if algo in OURS:
         if "preset" in spec:  # the package's preset, with the run's hyperparams on top
             return algo_class.from_preset(spec["preset"], env_id, seed=seed, **hyperparams)
-        return algo_class("MlpPolicy", env_id, seed=seed, **hyperparams)
+        return algo_class(hyperparams.pop("policy", "MlpPolicy"), env_id, seed=seed, **hyperparams)
     venv = training_env(spec, env_id, seed)
     if "action_noise_std" in hyperparams:
         from stable_baselines3.common.noise import NormalActionNoise
@@ -262,6 +263,7 @@ class Protocol:
         self.last_checkpoint_wall = 0.0
         self.callbacks: list = []  # the run's own callbacks, whose state the checkpoints keep
         self.restored_callbacks: list = []  # their state from the checkpoint resumed from
+        self.on_evaluation: Callable[[dict], None] | None = None
 
     def train_clock(self) -> tuple[float, float]:
         """Wall and CPU seconds of training so far, without the evaluations and the checkpoints."""
@@ -287,6 +289,8 @@ class Protocol:
             }
         )
         self.next_eval = (steps // self.every + 1) * self.every
+        if self.on_evaluation is not None:
+            self.on_evaluation(self.curve[-1])
 
     def out_of_time(self) -> bool:
         wall, cpu = self.train_clock()
@@ -493,12 +497,17 @@ def environment() -> dict:
     return {**provenance(), "torch_threads": torch.get_num_threads()}
 
 
+def run_env(config: dict, name: str) -> str:
+    """The env id of a run: its own ``env``, else the config's."""
+    return config["runs"][name].get("env", config.get("env"))
+
+
 def run_key(config: dict, name: str, seed: int) -> str:
     """What makes a run this run: a checkpoint of other settings is never resumed."""
     settings = {
         "spec": config["runs"][name],
         "evaluation": config["evaluation"],
-        "env": config["env"],
+        "env": run_env(config, name),
         "seed": seed,
         "threads": config.get("threads", 1),
     }
@@ -523,18 +532,22 @@ def train(protocol: Protocol, model: Any, spec: dict) -> int:
     return steps
 
 
-def run_one(config: dict, name: str, seed: int, checkpoints: Path | None) -> dict:
-    """Train one setting with one seed under the protocol (resuming from its last checkpoint); the record of the run."""
+def run_one(
+    config: dict, name: str, seed: int, checkpoints: Path | None, on_evaluation: Callable[[dict], None] | None = None
+) -> dict:
+    """Train one setting with one seed under the protocol (resuming from its last checkpoint); the record of the run.
+    ``on_evaluation`` is called with each periodic evaluation's entry of the curve (the preset search prunes there)."""
     import torch
 
     torch.set_num_threads(config.get("threads", 1))
-    spec, env_id = config["runs"][name], config["env"]
+    spec, env_id = config["runs"][name], run_env(config, name)
     evaluation = {**config["evaluation"], **spec.get("evaluation", {})}  # a run may evaluate less often (long runs)
     store = None
     if checkpoints is not None and spec["algo"] not in ("random", *PEERS):
         store = CheckpointStore(checkpoint_folder(checkpoints, name, seed), run_key(config, name, seed), report=note)
     every = config.get("checkpoint_every_seconds", DEFAULT_CHECKPOINT_EVERY_SECONDS)
     protocol = Protocol(env_id, evaluation, seed, spec, store, every)
+    protocol.on_evaluation = on_evaluation
     protocol.callbacks = extra_callbacks(spec)
     resumed = resume(store, spec, env_id) if store is not None else None
     if resumed is None:

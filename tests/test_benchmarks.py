@@ -166,3 +166,27 @@ def test_claim_verdicts_refuse_what_the_runs_cannot_tell():
     measured, result = report.verdict(level, runs)
     assert result == "disagrees" and "90% coverage" in measured
     assert report.verdict({**level, "value": 7.5}, runs)[1] == "agrees"
+
+
+def test_preset_search_prunes_confirms_and_resumes(tmp_path):
+    """benchmarks/tune.py on CartPole with tiny budgets: trials, Optuna's pruner, the confirmation on every search seed,
+    the summary; started again it adds no trial (the study is resumed from its SQLite file)."""
+    config = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())
+    config["startup_trials"], config["warmup_evaluations"] = 1, 1
+    config["evaluation"].update(every_steps=1000, episodes=2, final_episodes=3)
+    config["envs"] = {"CartPole-v1": {"budget_steps": 3000}}
+    (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
+    tune = str(REPO_ROOT / "benchmarks" / "tune.py")
+    common = ["--config", str(tmp_path / "tune.yml"), "--env", "CartPole-v1", "--algo", "zeroth_order"]
+    common += ["--storage", str(tmp_path / "studies"), "--out", str(tmp_path / "out")]
+    done = run(tune, *common, "--trials", "4", "--confirm", "1")
+    assert done.returncode == 0, done.stdout + done.stderr
+    summary = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())
+    assert len(summary["trials"]) == 4 and {trial["state"] for trial in summary["trials"]} <= {"COMPLETE", "PRUNED"}
+    assert [trial["seed"] for trial in summary["trials"]] == [100, 101, 102, 100]
+    chosen = summary["chosen"]
+    assert len(chosen["finals"]) == 3 and "policy" in chosen["kwargs"]  # its own seed and the two others
+    assert "Chosen: trial" in (tmp_path / "out" / "CartPole-v1" / "zeroth_order.md").read_text()
+    again = run(tune, *common, "--trials", "4")
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert len(json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())["trials"]) == 4

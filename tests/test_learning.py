@@ -1,5 +1,6 @@
 """Learning regression: with a fixed seed and a fixed env-step budget, the shipped presets (the constructor defaults)
-solve LunarLanderContinuous-v3, and the seed's plain algorithms still clearly improve.
+solve LunarLanderContinuous-v3, the seed's plain algorithms still clearly improve, and a linear policy learns
+CartPole-v1 and MuJoCo's Swimmer-v5.
 
 Deterministic (fixed seeds for the policy, the noise, the training envs and the evaluation envs), so it cannot flake;
 a change that breaks solving or learning makes it fail.
@@ -33,8 +34,8 @@ PLAIN_RUNS = {ZerothOrder: 150_000, PopulationES: 160_000}
 MIN_IMPROVEMENT = 75.0
 
 
-def held_out_return(model) -> float:
-    env = Monitor(gym.make(ENV_ID))
+def held_out_return(model, env_id: str = ENV_ID) -> float:
+    env = Monitor(gym.make(env_id))
     env.reset(seed=EVAL_SEED)
     mean, _ = evaluate_policy(model, env, n_eval_episodes=N_EVAL_EPISODES)
     return float(mean)
@@ -61,3 +62,21 @@ def test_seed_algorithm_improves_clearly(algo):
     print(f"{algo.__name__}: held-out return {before:.1f} -> {after:.1f} after {model.num_timesteps} steps")
     assert np.isfinite(after)
     assert after >= before + MIN_IMPROVEMENT
+
+
+#: beyond LunarLander, the general path: LinearPolicy with the constructor defaults on a classic-control task and on a
+#: MuJoCo task, (algorithm, seed, env-step budget, held-out return it must reach). Measured here (20 held-out episodes
+#: before -> after): CartPole-v1 48.6 -> 472.4 after 57,568 steps; Swimmer-v5 0.8 -> 34.5 after 160,000 steps.
+OTHER_ENV_RUNS = {"CartPole-v1": (ZerothOrder, 0, 50_000, 400.0), "Swimmer-v5": (ZerothOrder, 0, 150_000, 25.0)}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("env_id", list(OTHER_ENV_RUNS))
+def test_other_envs_learn(env_id):
+    algo, seed, budget, target = OTHER_ENV_RUNS[env_id]
+    model = algo("LinearPolicy", env_id, seed=seed)
+    before = held_out_return(model, env_id)
+    model.learn(budget)
+    after = held_out_return(model, env_id)
+    print(f"{algo.__name__} on {env_id}: held-out return {before:.1f} -> {after:.1f} after {model.num_timesteps} steps")
+    assert before < target <= after

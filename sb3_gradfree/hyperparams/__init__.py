@@ -1,9 +1,11 @@
 """Presets: named hyperparameter sets of each algorithm, shipped as YAML next to this file (as rl-baselines3-zoo's).
 
-``<algorithm>.yml`` maps a preset name to keyword arguments of the algorithm. A preset named after an env id holds the
-settings tuned for that env (by ``benchmarks/search.py``; the file says how they were chosen and measured);
-``seed-report`` is the seed report's exact algorithm. Load one with :func:`load_preset`, or build a model from it
-with ``PopulationES.from_preset(name, env)``; ``sb3-gradfree train`` uses the env's preset when there is one.
+``<algorithm>.yml`` maps a preset name to keyword arguments of the algorithm, and optionally its ``policy`` and its
+env-step budget ``n_timesteps`` (rl-baselines3-zoo's keys). A preset named after an env id holds the settings tuned
+for that env (by ``benchmarks/search.py`` or ``benchmarks/tune.py``; the file says how they were chosen and
+measured); ``seed-report`` is the seed report's exact algorithm. Load one with :func:`load_preset`, or build a model
+from it with ``PopulationES.from_preset(name, env)``; ``from_preset("auto", env_id)`` and ``sb3-gradfree train``
+use the env's preset when there is one.
 """
 
 from __future__ import annotations
@@ -108,6 +110,7 @@ def preset_kwargs(algorithm: str, name: str, env: Any, overrides: dict[str, Any]
             return dict(overrides)
         name = found
     hyperparameters = load_preset(algorithm, name)
+    hyperparameters.pop("n_timesteps", None)  # the preset's budget (rl-baselines3-zoo's key), not a constructor argument
     overrides = dict(overrides)
     policy_kwargs = {**hyperparameters.get("policy_kwargs", {}), **(overrides.pop("policy_kwargs", None) or {})}
     kwargs = {**hyperparameters, **overrides}

@@ -1,0 +1,26 @@
+# The preset search (benchmarks/tune.py): Optuna trials on search seeds 100-102 (the suite benchmark uses 0-9), each
+# trained under the benchmark protocol for the env's budget_steps, shorter than the suite's budgets (CPU is the
+# constraint here), and pruned by Optuna's median pruner on its periodic evaluations after warmup_evaluations.
+#   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30
+#   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --confirm 3
+seeds: [100, 101, 102]
+startup_trials: 5             # random trials before TPE, and trials before the pruner prunes
+warmup_evaluations: 3         # no pruning before this many periodic evaluations
+evaluation:
+  every_steps: 50000
+  episodes: 5
+  final_episodes: 20          # env seeds final_seed_offset + i: disjoint from every training and periodic-eval seed
+  final_seed_offset: 10000000
+  periodic_seed_offset: 20000000
+
+envs:
+  CartPole-v1: {budget_steps: 50000, evaluation: {every_steps: 5000}}
+  Acrobot-v1: {budget_steps: 200000, evaluation: {every_steps: 20000}}
+  MountainCarContinuous-v0: {budget_steps: 500000}
+  Pendulum-v1: {budget_steps: 500000}
+  LunarLander-v3: {budget_steps: 1000000, evaluation: {every_steps: 100000}}
+  BipedalWalker-v3: {budget_steps: 2000000, evaluation: {every_steps: 200000}}
+  Swimmer-v5: {budget_steps: 1000000, evaluation: {every_steps: 100000}}
+  Hopper-v5: {budget_steps: 1500000, evaluation: {every_steps: 150000}}
+  HalfCheetah-v5: {budget_steps: 2000000, evaluation: {every_steps: 200000}}
+  Walker2d-v5: {budget_steps: 2000000, evaluation: {every_steps: 200000}}

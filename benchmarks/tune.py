@@ -1,0 +1,249 @@
+"""Preset search with Optuna: for one env and one algorithm, trials drawn from the algorithm's search space
+(sb3_gradfree/hyperparams/search_spaces.py), each trained under the benchmark protocol (benchmarks/compare.py) on one
+search seed, pruned on its periodic evaluations; then the best trials again on every search seed.
+
+Read top to bottom: settings (benchmarks/configs/tune.yml), one trial, the search, the confirmation, the summary.
+
+- A trial trains on search seed ``seeds[trial.number % len(seeds)]`` (never a benchmark seed) for the env's
+  ``budget_steps``. Its periodic evaluations (the protocol's fixed-seed episodes) go to Optuna's pruner (median,
+  after the env's warm-up evaluations); its value is the mean return of the final policy over ``final_episodes``
+  held-out episodes.
+- The study lives in an SQLite file under ``--storage`` (outside the checkout): a killed search resumes with the
+  next trial when started again (the trial that was running is marked failed and not counted).
+- ``--confirm K`` runs the K best finished trials on the search seeds they have not played; the preset is the trial
+  with the best mean over all search seeds. The summary (every trial's parameters, value, steps, CPU seconds, and
+  the confirmation) goes to ``benchmarks/results/tune/<env>/<algo>.json``, a table of the trials to ``<algo>.md``.
+
+Usage::
+
+    python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30        # resumable
+    python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --confirm 3       # then the best 3 on all seeds
+    python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --summary         # rewrite the summary only
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+from pathlib import Path
+
+import optuna
+import yaml
+from compare import run_one
+from provenance import provenance
+
+from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES, trial_kwargs
+
+ROOT = Path(__file__).resolve().parent
+DEFAULT_CONFIG = ROOT / "configs" / "tune.yml"
+RESULTS = ROOT / "results" / "tune"
+
+
+# ------------------------------------------------------------------------------------------------ settings
+def load_settings(path: Path, env_id: str, algo: str) -> dict:
+    config = yaml.safe_load(path.read_text())
+    if env_id not in config["envs"]:
+        raise SystemExit(f"--env: {env_id} is not in {path}; its envs: {', '.join(config['envs'])}")
+    if algo not in SEARCH_SPACES:
+        raise SystemExit(f"--algo: {algo!r} has no search space; accepted: {', '.join(SEARCH_SPACES)}")
+    env = config["envs"][env_id]
+    return {
+        "env": env_id,
+        "algo": algo,
+        "seeds": config["seeds"],
+        "budget_steps": env["budget_steps"],
+        "evaluation": {**config["evaluation"], **env.get("evaluation", {})},
+        "warmup_evaluations": env.get("warmup_evaluations", config["warmup_evaluations"]),
+        "startup_trials": config["startup_trials"],
+    }
+
+
+# ------------------------------------------------------------------------------------------------ one trial
+def train_trial(settings: dict, kwargs: dict, seed: int, trial: optuna.Trial | None = None) -> dict:
+    """One training run under the benchmark protocol; with ``trial``, its periodic evaluations are reported to the
+    pruner, which may stop it (``optuna.TrialPruned``)."""
+    spec = {"algo": settings["algo"], "budget_steps": settings["budget_steps"], "hyperparams": kwargs}
+    config = {"env": settings["env"], "evaluation": settings["evaluation"], "runs": {"trial": spec}}
+
+    def report(entry: dict) -> None:
+        if trial is None or entry["steps"] == 0:
+            return
+        trial.report(entry["mean"], step=entry["steps"])
+        if trial.should_prune():
+            raise optuna.TrialPruned(f"pruned at {entry['steps']} env steps: {entry['mean']:.1f}")
+
+    record = run_one(config, "trial", seed, None, on_evaluation=report)
+    return {
+        "seed": seed,
+        "final_mean": record["final_mean"],
+        "final_std": record["final_std"],
+        "env_steps": record["env_steps"],
+        "train_cpu_s": record["train_cpu_s"],
+        "curve": [[entry["steps"], round(entry["mean"], 1)] for entry in record["curve"]],
+    }
+
+
+def objective(settings: dict):
+    def run(trial: optuna.Trial) -> float:
+        kwargs = SEARCH_SPACES[settings["algo"]](trial)
+        seed = settings["seeds"][trial.number % len(settings["seeds"])]
+        trial.set_user_attr("seed", seed)
+        result = train_trial(settings, kwargs, seed, trial)
+        for key in ("final_std", "env_steps", "train_cpu_s", "curve"):
+            trial.set_user_attr(key, result[key])
+        return result["final_mean"]
+
+    return run
+
+
+# ------------------------------------------------------------------------------------------------ the search
+def study(settings: dict, storage: Path) -> optuna.Study:
+    storage.mkdir(parents=True, exist_ok=True)
+    database = storage / f"{settings['env']}__{settings['algo']}.db"
+    pruner = optuna.pruners.MedianPruner(
+        n_startup_trials=settings["startup_trials"],
+        n_warmup_steps=settings["warmup_evaluations"] * settings["evaluation"]["every_steps"],
+    )
+    return optuna.create_study(
+        study_name=f"{settings['env']}__{settings['algo']}",
+        storage=f"sqlite:///{database}",
+        load_if_exists=True,
+        direction="maximize",
+        sampler=optuna.samplers.TPESampler(n_startup_trials=settings["startup_trials"], seed=0, multivariate=True),
+        pruner=pruner,
+    )
+
+
+def search(the_study: optuna.Study, settings: dict, n_trials: int) -> None:
+    """Run trials until the study has ``n_trials`` finished or pruned ones."""
+    for stale in the_study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
+        the_study.tell(stale.number, state=optuna.trial.TrialState.FAIL)  # its process was killed
+    done = (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED)
+    remaining = n_trials - len(the_study.get_trials(deepcopy=False, states=done))
+    if remaining > 0:
+        the_study.optimize(objective(settings), n_trials=remaining, gc_after_trial=True)
+
+
+# ------------------------------------------------------------------------------------------------ confirmation
+def confirmation(the_study: optuna.Study, trial: optuna.trial.FrozenTrial) -> list[dict]:
+    """The trial's runs on the other search seeds (a study attribute: a finished trial's own cannot change)."""
+    return the_study.user_attrs.get(f"confirmation-{trial.number}", [])
+
+
+def confirm(the_study: optuna.Study, settings: dict, k: int) -> None:
+    """The ``k`` best finished trials on every search seed they have not played."""
+    for trial in best_trials(the_study, k):
+        runs = confirmation(the_study, trial)
+        played = {trial.user_attrs["seed"], *(run["seed"] for run in runs)}
+        for seed in settings["seeds"]:
+            if seed in played:
+                continue
+            result = train_trial(settings, trial_kwargs(settings["algo"], trial.params), seed)
+            result.pop("curve")
+            runs.append(result)
+            the_study.set_user_attr(f"confirmation-{trial.number}", runs)
+            print(f"trial {trial.number} seed {seed}: {result['final_mean']:.1f}", flush=True)
+
+
+def best_trials(the_study: optuna.Study, k: int) -> list[optuna.trial.FrozenTrial]:
+    complete = the_study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
+    return sorted(complete, key=lambda trial: -trial.value)[:k]
+
+
+def all_seed_finals(the_study: optuna.Study, trial: optuna.trial.FrozenTrial) -> list[float]:
+    return [trial.value, *(run["final_mean"] for run in confirmation(the_study, trial))]
+
+
+# ------------------------------------------------------------------------------------------------ summary
+def summary(the_study: optuna.Study, settings: dict) -> dict:
+    trials = []
+    for trial in the_study.get_trials(deepcopy=False):
+        attrs = trial.user_attrs
+        trials.append(
+            {
+                "number": trial.number,
+                "state": trial.state.name,
+                "params": trial.params,
+                "seed": attrs.get("seed"),
+                "value": trial.value,
+                "final_std": attrs.get("final_std"),
+                "env_steps": attrs.get("env_steps"),
+                "train_cpu_s": attrs.get("train_cpu_s"),
+                "pruned_at": max(trial.intermediate_values, default=None) if trial.state.name == "PRUNED" else None,
+                "confirmation": confirmation(the_study, trial),
+            }
+        )
+    confirmed = [trial for trial in the_study.get_trials(deepcopy=False) if confirmation(the_study, trial)]
+    chosen = max(confirmed, key=lambda trial: statistics.mean(all_seed_finals(the_study, trial)), default=None)
+    return {
+        "command": f"python benchmarks/tune.py --env {settings['env']} --algo {settings['algo']}",
+        "settings": settings,
+        "trials": trials,
+        "chosen": None
+        if chosen is None
+        else {
+            "number": chosen.number,
+            "finals": all_seed_finals(the_study, chosen),
+            "kwargs": trial_kwargs(settings["algo"], chosen.params),
+        },
+        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        **provenance(),
+    }
+
+
+def write_summary(record: dict, folder: Path) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    algo = record["settings"]["algo"]
+    (folder / f"{algo}.json").write_text(json.dumps(record, indent=1, default=str) + "\n")
+    lines = [
+        f"# Preset search: {algo} on {record['settings']['env']}",
+        "",
+        f"Command: `{record['command']}` (settings in benchmarks/configs/tune.yml)  ",
+        f"Budget {record['settings']['budget_steps']:,} env steps per trial, search seeds {record['settings']['seeds']}.",
+        "",
+        "| trial | state | seed | final (held-out) | CPU s | confirmation finals | parameters |",
+        "|---:|---|---:|---:|---:|---|---|",
+    ]
+    ranked = sorted(record["trials"], key=lambda trial: -(trial["value"] if trial["value"] is not None else -1e18))
+    for trial in ranked:
+        value = "-" if trial["value"] is None else f"{trial['value']:.1f}"
+        if trial["state"] == "PRUNED":
+            value = f"pruned at {trial['pruned_at']:,}"
+        cpu = "-" if trial["train_cpu_s"] is None else f"{trial['train_cpu_s']:.0f}"
+        confirmation = ", ".join(f"{run['final_mean']:.1f}" for run in trial["confirmation"]) or "-"
+        lines.append(
+            f"| {trial['number']} | {trial['state']} | {trial['seed']} | {value} | {cpu} | {confirmation} | "
+            f"{json.dumps(trial['params'], default=str)} |"
+        )
+    if record["chosen"] is not None:
+        chosen = record["chosen"]
+        finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])
+        lines += ["", f"Chosen: trial {chosen['number']} (finals on the search seeds: {finals}):", "", "```yaml"]
+        lines += [yaml.safe_dump({record["settings"]["env"]: chosen["kwargs"]}, sort_keys=False).strip(), "```"]
+    (folder / f"{algo}.md").write_text("\n".join(lines) + "\n")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
+    parser.add_argument("--env", required=True)
+    parser.add_argument("--algo", required=True)
+    parser.add_argument("--trials", type=int, default=0, help="finished or pruned trials the study should have")
+    parser.add_argument("--confirm", type=int, default=0, help="the best K trials on every search seed")
+    parser.add_argument("--summary", action="store_true", help="only rewrite the summary")
+    parser.add_argument("--storage", type=Path, default=Path("/work/bench-state/tune"), help="folder of the studies")
+    parser.add_argument("--out", type=Path, default=RESULTS)
+    args = parser.parse_args()
+    optuna.logging.set_verbosity(optuna.logging.INFO)
+    settings = load_settings(args.config, args.env, args.algo)
+    the_study = study(settings, args.storage)
+    if not args.summary:
+        search(the_study, settings, args.trials)
+        confirm(the_study, settings, args.confirm)
+    write_summary(summary(the_study, settings), args.out / args.env)
+
+
+if __name__ == "__main__":
+    main()
