@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The preset search of benchmarks/tune.py for several envs, every algorithm in turn, resumable (a study continues from
+# its SQLite file in STATE/tune). It imports the package from a worktree of the commit it was started at (STATE/tune-tree),
+# and writes the summaries into this checkout's benchmarks/results/tune/.
+#   TRIALS=20 CONFIRM=3 bash benchmarks/tune.sh CartPole-v1 Acrobot-v1
+set -euo pipefail
+cd "$(dirname "$0")/.."
+STATE=${STATE:-/work/bench-state}
+TRIALS=${TRIALS:-20}
+CONFIRM=${CONFIRM:-3}
+ALGOS=${ALGOS:-"zeroth_order population_es cem pgpe cmaes"}
+results=$(pwd)/benchmarks/results/tune
+python=$(pwd)/.venv/bin/python
+git worktree remove --force "$STATE/tune-tree" 2>/dev/null || true
+git worktree add --detach "$STATE/tune-tree" HEAD >/dev/null
+cd "$STATE/tune-tree"
+export PYTHONPATH="$STATE/tune-tree"
+for env in "$@"; do
+  for algo in $ALGOS; do
+    "$python" benchmarks/tune.py --env "$env" --algo "$algo" --trials "$TRIALS" --confirm "$CONFIRM" \
+      --storage "$STATE/tune" --out "$results"
+  done
+done
