@@ -54,6 +54,7 @@ def load_settings(path: Path, env_id: str, algo: str) -> dict:
         "algo": algo,
         "seeds": config["seeds"],
         "budget_steps": env["budget_steps"],
+        "hyperparams": env.get("hyperparams", {}),  # fixed for every trial (e.g. the survival-bonus offset)
         "evaluation": {**config["evaluation"], **env.get("evaluation", {})},
         "warmup_evaluations": env.get("warmup_evaluations", config["warmup_evaluations"]),
         "startup_trials": config["startup_trials"],
@@ -64,7 +65,11 @@ def load_settings(path: Path, env_id: str, algo: str) -> dict:
 def train_trial(settings: dict, kwargs: dict, seed: int, trial: optuna.Trial | None = None) -> dict:
     """One training run under the benchmark protocol; with ``trial``, its periodic evaluations are reported to the
     pruner, which may stop it (``optuna.TrialPruned``)."""
-    spec = {"algo": settings["algo"], "budget_steps": settings["budget_steps"], "hyperparams": kwargs}
+    spec = {
+        "algo": settings["algo"],
+        "budget_steps": settings["budget_steps"],
+        "hyperparams": {**settings["hyperparams"], **kwargs},
+    }
     config = {"env": settings["env"], "evaluation": settings["evaluation"], "runs": {"trial": spec}}
 
     def report(entry: dict) -> None:
@@ -186,7 +191,7 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
         else {
             "number": chosen.number,
             "finals": all_seed_finals(the_study, chosen),
-            "kwargs": trial_kwargs(settings["algo"], chosen.params),
+            "kwargs": {**settings["hyperparams"], **trial_kwargs(settings["algo"], chosen.params)},
         },
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         **provenance(),

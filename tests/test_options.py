@@ -8,6 +8,7 @@ import math
 import gymnasium as gym
 import numpy as np
 import pytest
+from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.logger import configure
@@ -30,6 +31,7 @@ ALL_OPTIONS = {
         common_random_numbers=True,
         noise_correlation=0.5,
         weight_decay=1e-3,
+        reward_offset=-0.5,
         policy_kwargs=dict(normalize_obs=True),
     ),
     PopulationES: dict(
@@ -39,6 +41,7 @@ ALL_OPTIONS = {
         common_random_numbers=True,
         noise_correlation=0.5,
         weight_decay=1e-3,
+        reward_offset=-0.5,
         policy_kwargs=dict(normalize_obs=True),
     ),
 }
@@ -260,6 +263,7 @@ def test_bad_population_es_options(name, value, message):
         ("noise_correlation", 1.0, r"noise_correlation must be a number in \[0, 1\)"),
         ("noise_correlation", -0.1, r"noise_correlation must be a number in \[0, 1\)"),
         ("weight_decay", 1.5, r"weight_decay must be a number in \[0, 1\)"),
+        ("reward_offset", math.nan, "reward_offset must be a finite number"),
         ("common_random_numbers", "no", "common_random_numbers must be True or False"),
         ("policy_kwargs", dict(normalize_obs="yes"), "normalize_obs must be True or False"),
         ("policy_kwargs", dict(clip_obs=0), "clip_obs must be a number > 0"),
@@ -293,6 +297,32 @@ def test_weight_decay_shrinks_the_updated_theta(algo):
     assert undecayed.iteration == decayed.iteration == 1
     expected = (0.9 * undecayed.policy.parameters_vector()).astype(np.float32)
     np.testing.assert_array_equal(decayed.policy.parameters_vector(), expected)
+
+
+class FirstIteration(BaseCallback):
+    """The first iteration's mean candidate return (the training objective) and the episodes the callbacks saw."""
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_rollout_end(self) -> None:
+        if not hasattr(self, "objective"):
+            self.objective = self.logger.name_to_value["train/candidate_return_mean"]
+            self.episodes = [(info["r"], info["l"]) for info in self.model.ep_info_buffer]
+
+
+def test_reward_offset_shifts_the_objective_by_the_episode_lengths_only(algo):
+    runs = {}
+    for offset in (0.0, -1.0):
+        model, record = make_model(algo, seed=6, n_eval_episodes=2, reward_offset=offset), FirstIteration()
+        model.learn(1, callback=record)
+        runs[offset] = (model, record)
+    (plain_model, plain_record), (offset_model, offset_record) = runs[0.0], runs[-1.0]
+    assert offset_record.episodes == plain_record.episodes  # the same episodes, with the env's own rewards
+    n_jobs = len(plain_record.episodes)
+    assert offset_record.objective == pytest.approx(plain_record.objective - plain_model.num_timesteps / n_jobs)
+    if algo is ZerothOrder:  # its step weighs R+ - R-, which the lengths change (PopulationES's argmax may not)
+        assert not np.array_equal(plain_model.policy.parameters_vector(), offset_model.policy.parameters_vector())
 
 
 # ------------------------------------------------------------------------------------------------ annealing on the centre

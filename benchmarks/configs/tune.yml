@@ -1,6 +1,7 @@
 # The preset search (benchmarks/tune.py): Optuna trials on search seeds 100-102 (the suite benchmark uses 0-9), each
 # trained under the benchmark protocol for the env's budget_steps, shorter than the suite's budgets (CPU is the
-# constraint here), and pruned by Optuna's median pruner on its periodic evaluations after warmup_evaluations.
+# constraint here), and pruned by Optuna's median pruner on its periodic evaluations after warmup_evaluations. An env's
+# hyperparams are fixed for every trial: the survival-bonus offsets of the zoo's ARS settings (alive_bonus_offset).
 #   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30
 #   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --confirm 3
 seeds: [100, 101, 102]
@@ -19,8 +20,8 @@ envs:
   MountainCarContinuous-v0: {budget_steps: 500000}
   Pendulum-v1: {budget_steps: 500000}
   LunarLander-v3: {budget_steps: 1000000, evaluation: {every_steps: 100000}}
-  BipedalWalker-v3: {budget_steps: 2000000, evaluation: {every_steps: 200000}}
+  BipedalWalker-v3: {budget_steps: 2000000, evaluation: {every_steps: 200000}, hyperparams: {reward_offset: -0.1}}
   Swimmer-v5: {budget_steps: 1000000, evaluation: {every_steps: 100000}}
-  Hopper-v5: {budget_steps: 1500000, evaluation: {every_steps: 150000}}
+  Hopper-v5: {budget_steps: 1500000, evaluation: {every_steps: 150000}, hyperparams: {reward_offset: -1.0}}
   HalfCheetah-v5: {budget_steps: 2000000, evaluation: {every_steps: 200000}}
-  Walker2d-v5: {budget_steps: 2000000, evaluation: {every_steps: 200000}}
+  Walker2d-v5: {budget_steps: 2000000, evaluation: {every_steps: 200000}, hyperparams: {reward_offset: -1.0}}

@@ -36,6 +36,7 @@ from sb3_gradfree.common.policies import LinearPolicy, MlpPolicy, check_spaces
 from sb3_gradfree.common.timeline import init_callback, replay_steps
 from sb3_gradfree.common.utils import (
     check_bool,
+    check_finite_float,
     check_positive_float,
     check_positive_int,
     check_saved_algorithm,
@@ -91,6 +92,10 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         noise_t = rho * noise_(t-1) + sqrt(1 - rho^2) * eps_t (each row keeps unit variance); 0: independent noise
     :param weight_decay: lambda of decoupled weight decay, theta <- (1 - lambda) * theta after each update (Loshchilov
         & Hutter, 2019, https://arxiv.org/abs/1711.05101; OpenAI ES uses an L2 penalty, Salimans et al., 2017); 0: none
+    :param reward_offset: added to every env step's reward in the candidates' returns, the training objective only
+        (ARS's survival-bonus offset, Mania et al., 2018, https://arxiv.org/abs/1803.07055: -1 removes Hopper's and
+        Walker2d's alive bonus of 1 per step); ``predict``, evaluations, Monitor and the callbacks' episodes see the
+        env's own rewards
     :param evaluator: where candidate episodes run (:mod:`sb3_gradfree.engine.registry`): ``"batched"`` (the engine
         loop in this process: K env copies stepped in lockstep, either built by ``env_factory`` or the K envs of the
         given DummyVecEnv), ``"processes"`` (persistent worker processes), ``"ray"`` (Ray actors), ``"vecenv"`` (any
@@ -133,6 +138,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         common_random_numbers: bool = False,
         noise_correlation: float = 0.0,
         weight_decay: float = 0.0,
+        reward_offset: float = 0.0,
         evaluator: str = "auto",
         evaluator_kwargs: dict[str, Any] | None = None,
         policy_kwargs: dict[str, Any] | None = None,
@@ -152,6 +158,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         check_bool("common_random_numbers", common_random_numbers)
         check_unit_interval("noise_correlation", noise_correlation)
         check_unit_interval("weight_decay", weight_decay)
+        check_finite_float("reward_offset", reward_offset)
         self.evaluator = evaluator
         self.evaluator_kwargs = dict(evaluator_kwargs or {})
         #: the env id the model was made with (its envs are rebuilt from it); None when it was given an env object
@@ -182,6 +189,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         self.common_random_numbers = bool(common_random_numbers)
         self.noise_correlation = float(noise_correlation)
         self.weight_decay = float(weight_decay)
+        self.reward_offset = float(reward_offset)
         #: the last iteration's standard-normal noise (AR(1) state, with noise_correlation > 0), saved with the model
         self.noise_state: np.ndarray | None = None
         #: multiplies the sigma schedule; changed by SigmaAnnealingCallback, saved with the model
@@ -406,7 +414,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         if not replay_steps(self, results, callback):
             return False
         update_obs_statistics(self, task, results)
-        returns = results.per_candidate(task)
+        returns = results.per_candidate(task, self.reward_offset)
         candidate_returns = returns[: candidates.n_candidates, : self.n_eval_episodes].mean(axis=1)
         update = self._tell(candidates, candidate_returns)
         new_theta = update.theta

@@ -105,10 +105,11 @@ class JobResults:
             assert obs_sum is not None and obs_sq_sum is not None
             self.obs_sum[jobs], self.obs_sq_sum[jobs] = obs_sum, obs_sq_sum
 
-    def per_candidate(self, task: IterationTask) -> np.ndarray:
-        """Returns as (n_candidates, max(n_episodes)), NaN where a candidate has fewer episodes."""
+    def per_candidate(self, task: IterationTask, reward_offset: float = 0.0) -> np.ndarray:
+        """Returns as (n_candidates, max(n_episodes)), NaN where a candidate has fewer episodes; ``reward_offset`` is
+        added to each step's reward (to each return, ``reward_offset`` times its length)."""
         table = np.full((task.n_candidates, int(task.n_episodes.max())), np.nan)
-        table[task.job_candidates, task.job_episodes] = self.returns
+        table[task.job_candidates, task.job_episodes] = self.returns + reward_offset * self.lengths
         return table
 
 
