@@ -11,8 +11,9 @@ Read top to bottom: settings (benchmarks/configs/tune.yml), one trial, the searc
 - The study lives in an SQLite file under ``--storage`` (outside the checkout): a killed search resumes with the
   next trial when started again (the trial that was running is marked failed and not counted).
 - ``--confirm K`` runs the K best finished trials on the search seeds they have not played; the preset is the trial
-  with the best mean over all search seeds. The summary (every trial's parameters, value, steps, CPU seconds, and
-  the confirmation) goes to ``benchmarks/results/tune/<env>/<algo>.json``, a table of the trials to ``<algo>.md``.
+  with the best mean over all search seeds (the cheaper in CPU seconds among equal ones). The summary (every
+  trial's parameters, value, steps, CPU seconds, and the confirmation) goes to
+  ``benchmarks/results/tune/<env>/<algo>.json``, a table of the trials to ``<algo>.md``.
 
 Usage::
 
@@ -28,6 +29,7 @@ import json
 import statistics
 import time
 from pathlib import Path
+from typing import Any
 
 import optuna
 import yaml
@@ -54,6 +56,7 @@ def load_settings(path: Path, env_id: str, algo: str) -> dict:
         "algo": algo,
         "seeds": config["seeds"],
         "budget_steps": env["budget_steps"],
+        "n_timesteps": env["n_timesteps"],
         "hyperparams": env.get("hyperparams", {}),  # fixed for every trial (e.g. the survival-bonus offset)
         "evaluation": {**config["evaluation"], **env.get("evaluation", {})},
         "warmup_evaluations": env.get("warmup_evaluations", config["warmup_evaluations"]),
@@ -157,11 +160,33 @@ def best_trials(the_study: optuna.Study, k: int) -> list[optuna.trial.FrozenTria
     return sorted(complete, key=lambda trial: -trial.value)[:k]
 
 
+def preference(the_study: optuna.Study, trial: optuna.trial.FrozenTrial) -> tuple[float, float]:
+    """The best trial: the highest mean final over the search seeds; among equal ones (e.g. CartPole's cap of 500), the
+    one that trained in the fewest CPU seconds."""
+    cpu = [trial.user_attrs["train_cpu_s"], *(run["train_cpu_s"] for run in confirmation(the_study, trial))]
+    return statistics.mean(all_seed_finals(the_study, trial)), -statistics.mean(cpu)
+
+
 def all_seed_finals(the_study: optuna.Study, trial: optuna.trial.FrozenTrial) -> list[float]:
     return [trial.value, *(run["final_mean"] for run in confirmation(the_study, trial))]
 
 
 # ------------------------------------------------------------------------------------------------ summary
+def rounded(value: Any) -> Any:
+    """Floats to 3 significant digits (what the preset file ships), recursively."""
+    if isinstance(value, float):
+        return float(f"{value:.3g}")
+    if isinstance(value, dict):
+        return {key: rounded(item) for key, item in value.items()}
+    return value
+
+
+def preset_entry(settings: dict, kwargs: dict) -> dict:
+    """The chosen trial as an entry of the presets file: the env's budget, its fixed hyperparams, the trial's
+    keyword arguments (rounded)."""
+    return {"n_timesteps": settings["n_timesteps"], **settings["hyperparams"], **rounded(kwargs)}
+
+
 def summary(the_study: optuna.Study, settings: dict) -> dict:
     trials = []
     for trial in the_study.get_trials(deepcopy=False):
@@ -181,7 +206,7 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
             }
         )
     confirmed = [trial for trial in the_study.get_trials(deepcopy=False) if confirmation(the_study, trial)]
-    chosen = max(confirmed, key=lambda trial: statistics.mean(all_seed_finals(the_study, trial)), default=None)
+    chosen = max(confirmed, key=lambda trial: preference(the_study, trial), default=None)
     return {
         "command": f"python benchmarks/tune.py --env {settings['env']} --algo {settings['algo']}",
         "settings": settings,
@@ -191,7 +216,8 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
         else {
             "number": chosen.number,
             "finals": all_seed_finals(the_study, chosen),
-            "kwargs": {**settings["hyperparams"], **trial_kwargs(settings["algo"], chosen.params)},
+            "kwargs": trial_kwargs(settings["algo"], chosen.params),
+            "preset": preset_entry(settings, trial_kwargs(settings["algo"], chosen.params)),
         },
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         **provenance(),
@@ -225,8 +251,8 @@ def write_summary(record: dict, folder: Path) -> None:
     if record["chosen"] is not None:
         chosen = record["chosen"]
         finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])
-        lines += ["", f"Chosen: trial {chosen['number']} (finals on the search seeds: {finals}):", "", "```yaml"]
-        lines += [yaml.safe_dump({record["settings"]["env"]: chosen["kwargs"]}, sort_keys=False).strip(), "```"]
+        lines += ["", f"Chosen: trial {chosen['number']} (finals on the search seeds: {finals}); as a preset:", "", "```yaml"]
+        lines += [yaml.safe_dump({record["settings"]["env"]: chosen["preset"]}, sort_keys=False).strip(), "```"]
     (folder / f"{algo}.md").write_text("\n".join(lines) + "\n")
 
 

@@ -174,7 +174,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     config = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())
     config["startup_trials"], config["warmup_evaluations"] = 1, 1
     config["evaluation"].update(every_steps=1000, episodes=2, final_episodes=3)
-    config["envs"] = {"CartPole-v1": {"budget_steps": 3000}}
+    config["envs"] = {"CartPole-v1": {"n_timesteps": 3000, "budget_steps": 3000}}
     (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
     tune = str(REPO_ROOT / "benchmarks" / "tune.py")
     common = ["--config", str(tmp_path / "tune.yml"), "--env", "CartPole-v1", "--algo", "zeroth_order"]
@@ -186,6 +186,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     assert [trial["seed"] for trial in summary["trials"]] == [100, 101, 102, 100]
     chosen = summary["chosen"]
     assert len(chosen["finals"]) == 3 and "policy" in chosen["kwargs"]  # its own seed and the two others
+    assert chosen["preset"]["n_timesteps"] == 3000 and chosen["preset"]["policy"] == chosen["kwargs"]["policy"]
     assert "Chosen: trial" in (tmp_path / "out" / "CartPole-v1" / "zeroth_order.md").read_text()
     again = run(tune, *common, "--trials", "4")
     assert again.returncode == 0, again.stdout + again.stderr

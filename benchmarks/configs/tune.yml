@@ -2,6 +2,8 @@
 # trained under the benchmark protocol for the env's budget_steps, shorter than the suite's budgets (CPU is the
 # constraint here), and pruned by Optuna's median pruner on its periodic evaluations after warmup_evaluations. An env's
 # hyperparams are fixed for every trial: the survival-bonus offsets of the zoo's ARS settings (alive_bonus_offset).
+# n_timesteps: the budget of the preset the search finds (the zoo's ARS budget for the env; BipedalWalker and Walker2d
+# capped at 20M, against the zoo's 100M and 75M), written into the preset and run by the suite benchmark.
 #   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30
 #   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --confirm 3
 seeds: [100, 101, 102]
@@ -15,13 +17,13 @@ evaluation:
   periodic_seed_offset: 20000000
 
 envs:
-  CartPole-v1: {budget_steps: 50000, evaluation: {every_steps: 5000}}
-  Acrobot-v1: {budget_steps: 200000, evaluation: {every_steps: 20000}}
-  MountainCarContinuous-v0: {budget_steps: 500000}
-  Pendulum-v1: {budget_steps: 500000}
-  LunarLander-v3: {budget_steps: 1000000, evaluation: {every_steps: 100000}}
-  BipedalWalker-v3: {budget_steps: 2000000, evaluation: {every_steps: 200000}, hyperparams: {reward_offset: -0.1}}
-  Swimmer-v5: {budget_steps: 1000000, evaluation: {every_steps: 100000}}
-  Hopper-v5: {budget_steps: 1500000, evaluation: {every_steps: 150000}, hyperparams: {reward_offset: -1.0}}
-  HalfCheetah-v5: {budget_steps: 2000000, evaluation: {every_steps: 200000}}
-  Walker2d-v5: {budget_steps: 2000000, evaluation: {every_steps: 200000}, hyperparams: {reward_offset: -1.0}}
+  CartPole-v1: {n_timesteps: 50000, budget_steps: 50000, evaluation: {every_steps: 5000}}
+  Acrobot-v1: {n_timesteps: 500000, budget_steps: 200000, evaluation: {every_steps: 20000}}
+  MountainCarContinuous-v0: {n_timesteps: 500000, budget_steps: 500000}
+  Pendulum-v1: {n_timesteps: 2000000, budget_steps: 500000}
+  LunarLander-v3: {n_timesteps: 2000000, budget_steps: 1000000, evaluation: {every_steps: 100000}}
+  BipedalWalker-v3: {n_timesteps: 20000000, budget_steps: 2000000, evaluation: {every_steps: 200000}, hyperparams: {reward_offset: -0.1}}
+  Swimmer-v5: {n_timesteps: 2000000, budget_steps: 1000000, evaluation: {every_steps: 100000}}
+  Hopper-v5: {n_timesteps: 7000000, budget_steps: 1500000, evaluation: {every_steps: 150000}, hyperparams: {reward_offset: -1.0}}
+  HalfCheetah-v5: {n_timesteps: 12500000, budget_steps: 2000000, evaluation: {every_steps: 200000}}
+  Walker2d-v5: {n_timesteps: 20000000, budget_steps: 2000000, evaluation: {every_steps: 200000}, hyperparams: {reward_offset: -1.0}}
