@@ -25,6 +25,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
 import statistics
 import time
@@ -36,6 +37,7 @@ import yaml
 from compare import run_one
 from provenance import provenance
 
+from sb3_gradfree import ALGORITHMS
 from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES, trial_kwargs
 
 ROOT = Path(__file__).resolve().parent
@@ -181,10 +183,20 @@ def rounded(value: Any) -> Any:
     return value
 
 
+#: constructor arguments that are not hyperparameters (a preset leaves them to the user)
+NOT_HYPERPARAMETERS = {"self", "policy", "env", "evaluator", "evaluator_kwargs", "policy_kwargs", "stats_window_size",
+                       "tensorboard_log", "verbose", "seed", "device", "_init_setup_model", "cma_options"}  # fmt: skip
+
+
 def preset_entry(settings: dict, kwargs: dict) -> dict:
-    """The chosen trial as an entry of the presets file: the env's budget, its fixed hyperparams, the trial's
-    keyword arguments (rounded)."""
-    return {"n_timesteps": settings["n_timesteps"], **settings["hyperparams"], **rounded(kwargs)}
+    """The chosen trial as an entry of the presets file: the env's budget, the policy, every hyperparameter of the
+    algorithm spelled out (the trial's, rounded; the env's fixed ones; the constructor defaults for the others, so
+    that the preset does not change when a default does), the policy's settings last."""
+    signature = inspect.signature(ALGORITHMS[settings["algo"]].__init__).parameters
+    defaults = {name: parameter.default for name, parameter in signature.items() if name not in NOT_HYPERPARAMETERS}
+    chosen = {**defaults, **settings["hyperparams"], **rounded(kwargs)}
+    policy, policy_kwargs = chosen.pop("policy"), chosen.pop("policy_kwargs")
+    return {"n_timesteps": settings["n_timesteps"], "policy": policy, **chosen, "policy_kwargs": policy_kwargs}
 
 
 def summary(the_study: optuna.Study, settings: dict) -> dict:

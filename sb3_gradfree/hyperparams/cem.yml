@@ -11,3 +11,21 @@ LunarLanderContinuous-v3:
   n_eval_episodes: 1
   common_random_numbers: true
   policy_kwargs: {net_arch: [], normalize_obs: true}
+
+# CartPole-v1: the preset search's choice (benchmarks/tune.py, benchmarks/configs/tune.yml: 20 Optuna trials of
+# 50k env steps on search seeds 100-102, the best 3 rerun on every search seed; trial 0, finals
+# 500.0, 462.8, 500.0; benchmarks/results/tune/CartPole-v1/cem.md). n_timesteps: the zoo's ARS budget.
+CartPole-v1:
+  n_timesteps: 50000
+  policy: LinearPolicy
+  n_perturbations: 32
+  sigma: 0.542
+  elite_fraction: 0.269
+  extra_noise: 0.0075
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: false, normalize_obs: false}

@@ -12,3 +12,20 @@ LunarLanderContinuous-v3:
   n_eval_episodes: 8
   common_random_numbers: true
   policy_kwargs: {net_arch: [], normalize_obs: true}
+
+# CartPole-v1: the preset search's choice (benchmarks/tune.py, benchmarks/configs/tune.yml: 20 Optuna trials of
+# 50k env steps on search seeds 100-102, the best 3 rerun on every search seed; trial 3, finals
+# 500.0, 500.0, 500.0; benchmarks/results/tune/CartPole-v1/cmaes.md). n_timesteps: the zoo's ARS budget.
+CartPole-v1:
+  n_timesteps: 50000
+  policy: MlpPolicy
+  n_perturbations: 16
+  sigma: 0.195
+  separable: false
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: true
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: true

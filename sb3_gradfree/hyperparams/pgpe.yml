@@ -18,3 +18,27 @@ LunarLanderContinuous-v3:
   n_eval_episodes: 1
   common_random_numbers: true
   policy_kwargs: {net_arch: [], normalize_obs: false}
+
+# CartPole-v1: the preset search's choice (benchmarks/tune.py, benchmarks/configs/tune.yml: 20 Optuna trials of
+# 50k env steps on search seeds 100-102, the best 3 rerun on every search seed; trial 7, finals
+# 500.0, 500.0, 496.4; benchmarks/results/tune/CartPole-v1/pgpe.md). n_timesteps: the zoo's ARS budget.
+CartPole-v1:
+  n_timesteps: 50000
+  policy: MlpPolicy
+  learning_rate: 0.342
+  sigma: 0.0687
+  n_directions: 8
+  max_speed: null
+  momentum: 0.9
+  stdev_learning_rate: 0.113
+  stdev_max_change: 0.2
+  fitness_shaping: centered_ranks
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: true

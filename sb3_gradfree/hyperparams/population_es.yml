@@ -40,3 +40,23 @@ LunarLander-v3:
   noise_correlation: 0.0
   weight_decay: 0.0
   policy_kwargs: {net_arch: [128], normalize_obs: true}
+
+# CartPole-v1: the preset search's choice (benchmarks/tune.py, benchmarks/configs/tune.yml: 20 Optuna trials of
+# 50k env steps on search seeds 100-102, the best 3 rerun on every search seed; trial 7, finals
+# 500.0, 493.4, 500.0; benchmarks/results/tune/CartPole-v1/population_es.md). n_timesteps: the zoo's ARS budget.
+CartPole-v1:
+  n_timesteps: 50000
+  policy: MlpPolicy
+  n_perturbations: 64
+  sigma: 0.418
+  n_eval_episodes: 2
+  elitism: false
+  top_k: 2
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [64]
+    normalize_obs: true

@@ -47,3 +47,23 @@ LunarLander-v3:
   noise_correlation: 0.0
   weight_decay: 0.0
   policy_kwargs: {net_arch: [128], normalize_obs: true}
+
+# CartPole-v1: the preset search's choice (benchmarks/tune.py, benchmarks/configs/tune.yml: 20 Optuna trials of
+# 50k env steps on search seeds 100-102, the best 3 rerun on every search seed; trial 12, finals
+# 500.0, 500.0, 500.0; benchmarks/results/tune/CartPole-v1/zeroth_order.md). n_timesteps: the zoo's ARS budget.
+CartPole-v1:
+  n_timesteps: 50000
+  policy: LinearPolicy
+  learning_rate: 1.01
+  sigma: 0.157
+  n_eval_episodes: 1
+  n_directions: 4
+  top_directions: null
+  normalize_step: true
+  fitness_shaping: none
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: false, normalize_obs: true}
