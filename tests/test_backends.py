@@ -212,8 +212,8 @@ def test_worker_loss_beyond_the_restart_budget_raises_and_training_resumes():
 
 
 def test_non_finite_data_from_a_worker_leaves_theta_unchanged():
-    factory = functools.partial(make_corrupt_env, after=600)
-    model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"n_workers": 2, "env_factory": factory})
+    factory = functools.partial(make_corrupt_env, after=300)  # each env copy reaches it well within the budget
+    model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"n_workers": 2, "env_factory": factory}, seed=0)
     record = Recorder()
     with pytest.raises(NonFiniteError):
         model.learn(5_000, callback=record)
