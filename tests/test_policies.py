@@ -31,24 +31,6 @@ def test_linear_policy_trains_and_saves(algo, bias, tmp_path):
     np.testing.assert_array_equal(loaded.predict(obs)[0], model.predict(obs)[0])
 
 
-@pytest.mark.parametrize("env_id", ["LunarLanderContinuous-v3", "CartPole-v1", "Pendulum-v1"])
-@pytest.mark.parametrize("bias", [True, False])
-def test_batched_forward_matches_predict(env_id, bias):
-    """The engine's numpy forward pass computes SB3's ``predict`` actions, with and without a bias."""
-    model = PopulationES("LinearPolicy", env_id, policy_kwargs={"bias": bias}, seed=3)
-    theta = np.random.default_rng(0).standard_normal(model.policy.n_params).astype(np.float32)
-    model.policy.load_parameters_vector(theta)
-    env = gym.make(env_id)
-    obs = np.stack([env.observation_space.sample() for _ in range(64)])
-    forward = model.policy.batched_forward()
-    batched = forward(obs, forward.bind(np.repeat(theta[None], len(obs), axis=0)))
-    predicted, _ = model.predict(obs, deterministic=True)
-    if isinstance(env.action_space, gym.spaces.Discrete):
-        np.testing.assert_array_equal(batched, predicted)
-    else:
-        np.testing.assert_allclose(batched, predicted, rtol=1e-5, atol=1e-5)
-
-
 def test_linear_policy_is_the_mlp_without_hidden_layer():
     """Same parameters, same training: LinearPolicy is MlpPolicy with ``net_arch=[]``."""
     mlp = ZerothOrder("MlpPolicy", ENV_ID, policy_kwargs={"net_arch": []}, seed=4).learn(2_000)

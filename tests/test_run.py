@@ -44,13 +44,18 @@ def test_other_action_spaces(algo, env_id):
     assert env.action_space.contains(action)
 
 
-@pytest.mark.parametrize("env_id", ["LunarLanderContinuous-v3", "LunarLander-v3", "Pendulum-v1"])
-def test_batched_forward_matches_predict(env_id):
+@pytest.mark.parametrize("env_id", ["LunarLanderContinuous-v3", "LunarLander-v3", "Pendulum-v1", "CartPole-v1"])
+@pytest.mark.parametrize(
+    ("policy", "policy_kwargs"),
+    [("MlpPolicy", {}), ("MlpPolicy", {"bias": False}), ("LinearPolicy", {}), ("LinearPolicy", {"bias": False})],
+)
+def test_batched_forward_matches_predict(env_id, policy, policy_kwargs):
     """The numpy forward pass used in training computes the same actions as SB3's ``predict``."""
-    model = PopulationES("MlpPolicy", env_id, seed=3)
+    model = PopulationES(policy, env_id, policy_kwargs=policy_kwargs, seed=3)
+    theta = np.random.default_rng(0).standard_normal(model.policy.n_params).astype(np.float32)
+    model.policy.load_parameters_vector(theta)  # nonzero biases (torch initialises them near zero)
     env = gym.make(env_id)
     obs = np.stack([env.observation_space.sample() for _ in range(64)])
-    theta = model.policy.parameters_vector()
     forward = model.policy.batched_forward()
     params = np.repeat(theta[None], len(obs), axis=0)
     batched = forward(obs, forward.bind(params))
