@@ -20,6 +20,7 @@ Usage::
     python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30        # resumable
     python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --confirm 3       # then the best 3 on all seeds
     python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --summary         # rewrite the summary only
+    python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --summary --write-preset  # ship the choice
 """
 
 from __future__ import annotations
@@ -43,6 +44,7 @@ from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES, trial_kwargs
 ROOT = Path(__file__).resolve().parent
 DEFAULT_CONFIG = ROOT / "configs" / "tune.yml"
 RESULTS = ROOT / "results" / "tune"
+PRESETS = ROOT.parent / "sb3_gradfree" / "hyperparams"
 
 
 # ------------------------------------------------------------------------------------------------ settings
@@ -268,6 +270,26 @@ def write_summary(record: dict, folder: Path) -> None:
     (folder / f"{algo}.md").write_text("\n".join(lines) + "\n")
 
 
+def write_preset(record: dict, presets: Path) -> None:
+    """The chosen trial as the env's entry of the algorithm's presets file (replacing an earlier one): a comment that
+    says where it comes from, then the entry."""
+    settings, chosen = record["settings"], record["chosen"]
+    if chosen is None:
+        raise SystemExit("--write-preset: no trial is confirmed yet (run with --confirm K first)")
+    env, algo = settings["env"], settings["algo"]
+    finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])
+    comment = (
+        f"# {env}: the preset search's choice (benchmarks/tune.py, configs/tune.yml: {len(record['trials'])} Optuna trials of "
+        f"{settings['budget_steps']:,} env steps\n# on search seeds {settings['seeds']}, the best rerun on every search seed; "
+        f"trial {chosen['number']}, finals {finals};\n# benchmarks/results/tune/{env}/{algo}.md). n_timesteps: the zoo's "
+        "ARS budget for the env.\n"
+    )
+    entry = comment + yaml.safe_dump({env: chosen["preset"]}, sort_keys=False, default_flow_style=None)
+    path = presets / f"{algo}.yml"
+    blocks = [block for block in path.read_text().rstrip("\n").split("\n\n") if f"\n{env}:" not in f"\n{block}"]
+    path.write_text("\n\n".join([*blocks, entry.rstrip("\n")]) + "\n")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
@@ -276,6 +298,8 @@ def main() -> None:
     parser.add_argument("--trials", type=int, default=0, help="finished or pruned trials the study should have")
     parser.add_argument("--confirm", type=int, default=0, help="the best K trials on every search seed")
     parser.add_argument("--summary", action="store_true", help="only rewrite the summary")
+    parser.add_argument("--write-preset", action="store_true", help="put the chosen trial into the presets file")
+    parser.add_argument("--presets", type=Path, default=PRESETS, help="folder of the presets files")
     parser.add_argument("--storage", type=Path, default=Path("/work/bench-state/tune"), help="folder of the studies")
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args()
@@ -285,7 +309,10 @@ def main() -> None:
     if not args.summary:
         search(the_study, settings, args.trials)
         confirm(the_study, settings, args.confirm)
-    write_summary(summary(the_study, settings), args.out / args.env)
+    record = summary(the_study, settings)
+    write_summary(record, args.out / args.env)
+    if args.write_preset:
+        write_preset(record, args.presets)
 
 
 if __name__ == "__main__":

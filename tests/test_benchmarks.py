@@ -10,6 +10,7 @@ import sys
 import yaml
 
 from benchmarks.records import read_record, record_files, write_record
+from sb3_gradfree.hyperparams import load_preset
 from tests.netns import REPO_ROOT
 
 COMPARE, REPORT = REPO_ROOT / "benchmarks" / "compare.py", REPO_ROOT / "benchmarks" / "report.py"
@@ -188,6 +189,10 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     assert len(chosen["finals"]) == 3 and "policy" in chosen["kwargs"]  # its own seed and the two others
     assert chosen["preset"]["n_timesteps"] == 3000 and chosen["preset"]["policy"] == chosen["kwargs"]["policy"]
     assert "Chosen: trial" in (tmp_path / "out" / "CartPole-v1" / "zeroth_order.md").read_text()
-    again = run(tune, *common, "--trials", "4")
+    shutil.copytree(REPO_ROOT / "sb3_gradfree" / "hyperparams", tmp_path / "presets")
+    again = run(tune, *common, "--trials", "4", "--write-preset", "--presets", str(tmp_path / "presets"))
     assert again.returncode == 0, again.stdout + again.stderr
     assert len(json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())["trials"]) == 4
+    presets = yaml.safe_load((tmp_path / "presets" / "zeroth_order.yml").read_text())
+    assert presets["CartPole-v1"] == chosen["preset"]  # the shipped entry replaced by this search's choice
+    assert presets["LunarLanderContinuous-v3"] == load_preset("zeroth_order", "LunarLanderContinuous-v3")  # the others kept

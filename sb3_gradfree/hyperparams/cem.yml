@@ -12,9 +12,9 @@ LunarLanderContinuous-v3:
   common_random_numbers: true
   policy_kwargs: {net_arch: [], normalize_obs: true}
 
-# CartPole-v1: the preset search's choice (benchmarks/tune.py, benchmarks/configs/tune.yml: 20 Optuna trials of
-# 50k env steps on search seeds 100-102, the best 3 rerun on every search seed; trial 0, finals
-# 500.0, 462.8, 500.0; benchmarks/results/tune/CartPole-v1/cem.md). n_timesteps: the zoo's ARS budget.
+# CartPole-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 50,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 0, finals 500.0, 462.8, 500.0;
+# benchmarks/results/tune/CartPole-v1/cem.md). n_timesteps: the zoo's ARS budget for the env.
 CartPole-v1:
   n_timesteps: 50000
   policy: LinearPolicy

@@ -48,9 +48,9 @@ LunarLander-v3:
   weight_decay: 0.0
   policy_kwargs: {net_arch: [128], normalize_obs: true}
 
-# CartPole-v1: the preset search's choice (benchmarks/tune.py, benchmarks/configs/tune.yml: 20 Optuna trials of
-# 50k env steps on search seeds 100-102, the best 3 rerun on every search seed; trial 12, finals
-# 500.0, 500.0, 500.0; benchmarks/results/tune/CartPole-v1/zeroth_order.md). n_timesteps: the zoo's ARS budget.
+# CartPole-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 50,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 12, finals 500.0, 500.0, 500.0;
+# benchmarks/results/tune/CartPole-v1/zeroth_order.md). n_timesteps: the zoo's ARS budget for the env.
 CartPole-v1:
   n_timesteps: 50000
   policy: LinearPolicy
