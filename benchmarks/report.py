@@ -36,6 +36,8 @@ from records import read_record, record_files
 
 ROOT = Path(__file__).resolve().parent
 SOLVED = 200.0
+#: the ARS paper's thresholds for the MuJoCo tasks (Mania et al., 2018, https://arxiv.org/abs/1803.07055, Table 1)
+ARS_THRESHOLDS = {"Swimmer-v5": 325.0, "Hopper-v5": 3120.0, "HalfCheetah-v5": 3430.0, "Walker2d-v5": 4390.0}
 WATTS_PER_CORE = 10.0  # assumption: a busy server core draws about 10 W (no measurement)
 BOOTSTRAP = 2_000
 
@@ -63,14 +65,26 @@ def bootstrap_ci(values: np.ndarray, statistic, seed: int = 0) -> tuple[float, f
     return float(low), float(high)
 
 
-def first_solve(record: dict) -> dict | None:
-    return next((point for point in record["curve"] if point["mean"] >= SOLVED), None)
+def threshold(env_id: str) -> float | None:
+    """The return that counts as solving ``env_id``: the ARS paper's for the MuJoCo tasks, else gymnasium's
+    ``reward_threshold`` (None where it has none, e.g. Pendulum-v1; 200 for LunarLander)."""
+    if env_id in ARS_THRESHOLDS:
+        return ARS_THRESHOLDS[env_id]
+    import gymnasium as gym
+
+    return gym.spec(env_id).reward_threshold
 
 
-def summary_row(name: str, records: list[dict]) -> dict:
+def first_solve(record: dict, solved: float | None = SOLVED) -> dict | None:
+    """The first periodic evaluation with mean >= ``solved`` (None if none, or no threshold)."""
+    return next((point for point in record["curve"] if solved is not None and point["mean"] >= solved), None)
+
+
+def summary_row(name: str, records: list[dict], solved: float | None = SOLVED) -> dict:
+    """The row of one run setting; ``solved``: the threshold (None: no success rate, solved count or time to solve)."""
     finals = np.array([record["final_mean"] for record in records])
     episodes = np.concatenate([record["final_returns"] for record in records])
-    solves = [point for point in map(first_solve, records) if point is not None]
+    solves = [point for record in records if (point := first_solve(record, solved)) is not None]
     cpu = np.array([record["train_cpu_s"] for record in records])
     return {
         "name": name,
@@ -80,8 +94,8 @@ def summary_row(name: str, records: list[dict]) -> dict:
         "final_std": float(finals.std()),
         "iqm": iqm(finals),
         "iqm_ci": bootstrap_ci(finals, iqm),
-        "success_rate": float((episodes >= SOLVED).mean()),
-        "solved": int((finals >= SOLVED).sum()),
+        "success_rate": None if solved is None else float((episodes >= solved).mean()),
+        "solved": None if solved is None else int((finals >= solved).sum()),
         "solve_steps": float(np.median([p["steps"] for p in solves])) if solves else None,
         "solve_wall_s": float(np.median([p["train_wall_s"] for p in solves])) if solves else None,
         "solve_cpu_s": float(np.median([p["train_cpu_s"] for p in solves])) if solves else None,

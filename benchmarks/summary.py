@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from report import load, summary_row
+from report import load, summary_row, threshold
 
 
 def number(value: float | None, digits: int = 1) -> str:
@@ -19,15 +19,19 @@ def number(value: float | None, digits: int = 1) -> str:
 
 def table(folder: Path) -> list[str]:
     lines = [
-        "| run | seeds | solved | final (mean ± std over seeds) | held-out ≥ 200 | first ≥ 200: env steps | wall s | CPU s |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
+        "| run | env | threshold | seeds | solved | final (mean ± std over seeds) | held-out ≥ threshold | "
+        "first ≥ threshold: env steps | wall s | CPU s |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for name, records in sorted(load(folder).items()):
-        row = summary_row(name, records)
+        env_id = records[0]["env"]
+        solved = threshold(env_id)
+        row = summary_row(name, records, solved)
+        share = "-" if row["success_rate"] is None else f"{row['success_rate']:.1%}"
         lines.append(
-            f"| {name} | {row['seeds']} | {row['solved']} | {row['final_mean']:.1f} ± {row['final_std']:.1f} | "
-            f"{row['success_rate']:.1%} | {number(row['solve_steps'], 0)} | {number(row['solve_wall_s'])} | "
-            f"{number(row['solve_cpu_s'])} |"
+            f"| {name} | {env_id} | {number(solved, 0)} | {row['seeds']} | {row['solved'] if solved is not None else '-'} | "
+            f"{row['final_mean']:.1f} ± {row['final_std']:.1f} | {share} | {number(row['solve_steps'], 0)} | "
+            f"{number(row['solve_wall_s'])} | {number(row['solve_cpu_s'])} |"
         )
     return lines
 
@@ -39,9 +43,10 @@ def main() -> None:
     lines = [
         f"# Summary of {args.folder}",
         "",
-        f"Command: `python benchmarks/summary.py {args.folder}`. Medians over the seeds that reached an evaluation "
-        "≥ 200; seconds of training only (evaluations excluded). CPU seconds count worker processes only once they "
-        "have exited: read wall seconds for runs with worker backends.",
+        f"Command: `python benchmarks/summary.py {args.folder}`. Threshold: gymnasium's `reward_threshold` of the env, "
+        "the ARS paper's for the MuJoCo tasks. Medians over the seeds that reached an evaluation ≥ the threshold; "
+        "seconds of training only (evaluations excluded). CPU seconds count worker processes only once they have "
+        "exited: read wall seconds for runs with worker backends.",
         "",
         *table(args.folder),
     ]

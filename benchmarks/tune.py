@@ -278,8 +278,9 @@ def write_preset(record: dict, presets: Path) -> None:
         raise SystemExit("--write-preset: no trial is confirmed yet (run with --confirm K first)")
     env, algo = settings["env"], settings["algo"]
     finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])
+    n_trials = sum(trial["state"] in ("COMPLETE", "PRUNED") for trial in record["trials"])
     comment = (
-        f"# {env}: the preset search's choice (benchmarks/tune.py, configs/tune.yml: {len(record['trials'])} Optuna trials of "
+        f"# {env}: the preset search's choice (benchmarks/tune.py, configs/tune.yml: {n_trials} Optuna trials of "
         f"{settings['budget_steps']:,} env steps\n# on search seeds {settings['seeds']}, the best rerun on every search seed; "
         f"trial {chosen['number']}, finals {finals};\n# benchmarks/results/tune/{env}/{algo}.md). n_timesteps: the zoo's "
         "ARS budget for the env.\n"

@@ -196,3 +196,22 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     presets = yaml.safe_load((tmp_path / "presets" / "zeroth_order.yml").read_text())
     assert presets["CartPole-v1"] == chosen["preset"]  # the shipped entry replaced by this search's choice
     assert presets["LunarLanderContinuous-v3"] == load_preset("zeroth_order", "LunarLanderContinuous-v3")  # the others kept
+
+
+def test_thresholds_per_env():
+    """Solving is gymnasium's reward_threshold, the ARS paper's for the MuJoCo tasks, and undefined for Pendulum."""
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    from report import summary_row, threshold
+
+    assert [threshold(env) for env in ("LunarLanderContinuous-v3", "CartPole-v1", "Hopper-v5", "Pendulum-v1")] == [
+        200.0,
+        475.0,
+        3120.0,
+        None,
+    ]
+    curve = [{"steps": 0, "mean": -900.0, "train_wall_s": 0.0, "train_cpu_s": 0.0}]
+    record = {"final_mean": -150.0, "final_returns": [-150.0], "curve": curve, "env_steps": 1, "train_cpu_s": 1.0,
+              "train_wall_s": 1.0}  # fmt: skip
+    row = summary_row("pendulum", [record], threshold("Pendulum-v1"))
+    assert row["solved"] is None and row["success_rate"] is None and row["solve_steps"] is None
+    assert summary_row("pendulum", [record], -200.0)["solved"] == 1

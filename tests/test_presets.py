@@ -75,9 +75,9 @@ def test_unknown_preset_names_the_accepted_ones(algo):
 
 
 def test_auto_without_a_preset_warns_and_uses_the_defaults(algo):
-    with pytest.warns(NoPresetWarning, match=r"no preset for Acrobot-v1.*presets are shipped for: .*LunarLanderContinuous-v3"):
-        model = algo.from_preset("auto", "Acrobot-v1", seed=0)
-    defaults = algo("MlpPolicy", "Acrobot-v1", seed=0)
+    with pytest.warns(NoPresetWarning, match=r"no preset for MountainCar-v0.*shipped for: .*LunarLanderContinuous-v3"):
+        model = algo.from_preset("auto", "MountainCar-v0", seed=0)
+    defaults = algo("MlpPolicy", "MountainCar-v0", seed=0)
     assert model.policy.layer_sizes == defaults.policy.layer_sizes and model.sigma == defaults.sigma
 
 

@@ -29,3 +29,23 @@ CartPole-v1:
   weight_decay: 0.0
   reward_offset: 0.0
   policy_kwargs: {bias: false, normalize_obs: false}
+
+# Acrobot-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 200,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 17, finals -83.4, -150.6, -121.2;
+# benchmarks/results/tune/Acrobot-v1/cem.md). n_timesteps: the zoo's ARS budget for the env.
+Acrobot-v1:
+  n_timesteps: 500000
+  policy: MlpPolicy
+  n_perturbations: 64
+  sigma: 0.0806
+  elite_fraction: 0.207
+  extra_noise: 0.00896
+  n_eval_episodes: 2
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: false

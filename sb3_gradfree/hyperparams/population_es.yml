@@ -60,3 +60,23 @@ CartPole-v1:
   policy_kwargs:
     net_arch: [64]
     normalize_obs: true
+
+# Acrobot-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 200,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 20, finals -79.3, -75.7, -77.2;
+# benchmarks/results/tune/Acrobot-v1/population_es.md). n_timesteps: the zoo's ARS budget for the env.
+Acrobot-v1:
+  n_timesteps: 500000
+  policy: MlpPolicy
+  n_perturbations: 32
+  sigma: 0.234
+  n_eval_episodes: 1
+  elitism: false
+  top_k: 2
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: false

@@ -67,3 +67,23 @@ CartPole-v1:
   weight_decay: 0.0
   reward_offset: 0.0
   policy_kwargs: {bias: false, normalize_obs: true}
+
+# Acrobot-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 200,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 20, finals -82.3, -81.8, -80.8;
+# benchmarks/results/tune/Acrobot-v1/zeroth_order.md). n_timesteps: the zoo's ARS budget for the env.
+Acrobot-v1:
+  n_timesteps: 500000
+  policy: LinearPolicy
+  learning_rate: 0.788
+  sigma: 0.326
+  n_eval_episodes: 1
+  n_directions: 4
+  top_directions: null
+  normalize_step: true
+  fitness_shaping: none
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: true, normalize_obs: true}
