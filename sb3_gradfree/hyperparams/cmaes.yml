@@ -29,3 +29,20 @@ CartPole-v1:
   policy_kwargs:
     net_arch: [32]
     normalize_obs: true
+
+# Acrobot-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 200,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 3, finals -75.7, -87.0, -84.0;
+# benchmarks/results/tune/Acrobot-v1/cmaes.md). n_timesteps: the zoo's ARS budget for the env.
+Acrobot-v1:
+  n_timesteps: 500000
+  policy: MlpPolicy
+  n_perturbations: 16
+  sigma: 0.195
+  separable: false
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: true
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: true

@@ -42,3 +42,25 @@ CartPole-v1:
   policy_kwargs:
     net_arch: [32]
     normalize_obs: true
+
+# Acrobot-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 200,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 14, finals -81.9, -93.1, -76.8;
+# benchmarks/results/tune/Acrobot-v1/pgpe.md). n_timesteps: the zoo's ARS budget for the env.
+Acrobot-v1:
+  n_timesteps: 500000
+  policy: LinearPolicy
+  learning_rate: 0.418
+  sigma: 0.69
+  n_directions: 16
+  max_speed: null
+  momentum: 0.9
+  stdev_learning_rate: 0.0576
+  stdev_max_change: 0.2
+  fitness_shaping: centered_ranks
+  n_eval_episodes: 2
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: true, normalize_obs: false}
