@@ -52,7 +52,7 @@ from provenance import provenance
 from records import SUFFIX, existing_record, read_record, record_path, write_record
 
 from sb3_gradfree import ALGORITHMS
-from sb3_gradfree.hyperparams import schedule_value
+from sb3_gradfree.hyperparams import load_preset, preset_names, schedule_value
 
 ROOT = Path(__file__).resolve().parent
 DEFAULT_CONFIG = ROOT / "configs" / "compare.yml"
@@ -83,7 +83,24 @@ def load_config(path: Path, quick: bool) -> dict:
                 spec["budget_iterations"] = quick_settings["budget_iterations"]
             if "learning_starts" in spec.get("hyperparams", {}):
                 spec["hyperparams"]["learning_starts"] = quick_settings["learning_starts"]
+    for name, spec in config["runs"].items():
+        if "budget_steps" not in spec:
+            spec["budget_steps"] = run_preset(config, name)["n_timesteps"]
     return config
+
+
+def run_preset(config: dict, name: str) -> dict:
+    """The package preset a run of ours trains with (``preset: auto``: the one named after the run's env; a
+    benchmark never falls back to the defaults)."""
+    spec = config["runs"][name]
+    preset = spec.get("preset")
+    if spec["algo"] not in OURS or preset is None:
+        raise SystemExit(f"run {name}: budget_steps is missing (only a run of ours with a preset may take its n_timesteps)")
+    if preset == "auto":
+        preset = run_env(config, name)
+        if preset not in preset_names(spec["algo"]):
+            raise SystemExit(f"run {name}: {spec['algo']} has no preset for {preset}")
+    return load_preset(spec["algo"], preset)
 
 
 # ------------------------------------------------------------------------------------------------ envs
@@ -176,7 +193,7 @@ def build_model(spec: dict, env_id: str, seed: int) -> Any:
         hyperparams["action_noise"] = NormalActionNoise(np.zeros(n_actions), std * np.ones(n_actions))
     if isinstance(hyperparams.get("train_freq"), list):
         hyperparams["train_freq"] = tuple(hyperparams["train_freq"])
-    return algo_class("MlpPolicy", venv, seed=seed, **hyperparams)
+    return algo_class(hyperparams.pop("policy", "MlpPolicy"), venv, seed=seed, **hyperparams)
 
 
 def extra_callbacks(spec: dict) -> list:
@@ -504,13 +521,16 @@ def run_env(config: dict, name: str) -> str:
 
 def run_key(config: dict, name: str, seed: int) -> str:
     """What makes a run this run: a checkpoint of other settings is never resumed."""
+    spec = config["runs"][name]
     settings = {
-        "spec": config["runs"][name],
+        "spec": spec,
         "evaluation": config["evaluation"],
         "env": run_env(config, name),
         "seed": seed,
         "threads": config.get("threads", 1),
     }
+    if spec["algo"] in OURS and "preset" in spec:  # a changed preset makes another run
+        settings["preset"] = run_preset(config, name)
     return hashlib.sha256(json.dumps(settings, sort_keys=True, default=str).encode()).hexdigest()[:20]
 
 

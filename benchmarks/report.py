@@ -719,6 +719,86 @@ def presets_lines(presets: dict[str, list[dict]], out: Path, planned: dict[str, 
     return lines
 
 
+# ------------------------------------------------------------------------------------------------ suite
+#: the suite's goal against the zoo's ARS: our CPU seconds at most this share of its (measured here)
+SUITE_CPU_SHARE = 0.2
+
+
+def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | None, zoo: dict | None) -> list[str]:
+    """The rows of one env: each run of the suite (the recommended algorithm first), then the zoo's published ARS."""
+    solved = threshold(env_id)
+    names = sorted(runs, key=lambda name: (runs[name][0]["algo"] != recommended, runs[name][0]["algo"] == "ars", name))
+    ars = next((runs[name] for name in names if runs[name][0]["algo"] == "ars"), None)
+    lines = []
+    for name in names:
+        records, row = runs[name], summary_row(name, runs[name], solved)
+        algo = records[0]["algo"] + (" (recommended)" if records[0]["algo"] == recommended else "")
+        if records[0]["algo"] == "ars":
+            algo = "ARS, the zoo's settings (run here)"
+        cpu_share = "-"
+        if ars is not None and records[0]["algo"] != "ars":
+            cpu_share = f"{row['train_cpu_s'] / summary_row('ars', ars, solved)['train_cpu_s']:.2f}"
+        solved_cell = "-" if solved is None else f"{row['solved']}/{row['seeds']}"
+        lines.append(
+            f"| {env_id} | {algo} | {row['seeds']} | {row['env_steps']:,} | {row['final_mean']:.1f} ± {row['final_std']:.1f} "
+            f"| {solved_cell} | {fmt(row['solve_steps'])} | {fmt(row['solve_cpu_s'])} | {row['train_cpu_s']:,.0f} "
+            f"| {cpu_share} | {suite_goal(records, zoo, cpu_share)} |"
+        )
+    if zoo is not None:
+        lines.append(
+            f"| {env_id} | ARS, the zoo's published run ({zoo['zoo_env']}) | 1 | {zoo['n_timesteps']:,} | "
+            f"{zoo['mean']:.1f} ± {zoo['std']:.1f} (episodes) | - | - | - | - | - | - |"
+        )
+    return lines
+
+
+def suite_goal(records: list[dict], zoo: dict | None, cpu_share: str) -> str:
+    """Whether a run of ours meets the suite's goal against the zoo's ARS: a mean final at or above the zoo's
+    published mean, within its env-step budget, with at most SUITE_CPU_SHARE of the CPU seconds of its ARS run here."""
+    if zoo is None or records[0]["algo"] == "ars":
+        return "-"
+    final = float(np.mean([record["final_mean"] for record in records]))
+    steps = max(record["env_steps"] for record in records)
+    final_ok, steps_ok = final >= zoo["mean"], steps <= zoo["n_timesteps"]
+    parts = [f"final {'>=' if final_ok else '<'} zoo's", f"steps {'<=' if steps_ok else '>'} zoo's"]
+    if cpu_share == "-":
+        return f"{'open' if final_ok and steps_ok else 'not met'}: {', '.join(parts)}, CPU not compared (no ARS run here)"
+    cpu_ok = float(cpu_share) <= SUITE_CPU_SHARE
+    parts.append(f"CPU share {'<=' if cpu_ok else '>'} {SUITE_CPU_SHARE}")
+    return f"{'met' if final_ok and steps_ok and cpu_ok else 'not met'}: {', '.join(parts)}"
+
+
+def suite_lines(suite: dict[str, list[dict]], config: dict, zoo: dict, planned: dict[str, int]) -> list[str]:
+    by_env: dict[str, dict[str, list[dict]]] = defaultdict(dict)
+    for name, records in suite.items():
+        by_env[records[0]["env"]][name] = records
+    lines = [
+        "## Suite: the env presets on RL Zoo's control suite and MuJoCo, beside the zoo's ARS",
+        "",
+        "Made from the records of `python benchmarks/compare.py --jobs 2 --config benchmarks/configs/suite.yml --out "
+        'benchmarks/results/suite`. Each run of ours trains with the env\'s preset (`from_preset("auto", env_id)`, '
+        "found by `benchmarks/tune.py` on search seeds 100-102) for its `n_timesteps`, on benchmark seeds 0-4 for the "
+        "algorithm README recommends for the env and 0-1 for the others; ARS with the zoo's settings runs under the "
+        "same protocol. Final: the mean over seeds of each seed's 100 held-out episodes (± the std over seeds). "
+        "Threshold: gymnasium's `reward_threshold`, the ARS paper's for MuJoCo (Swimmer 325, Hopper 3120, "
+        "HalfCheetah 3430, Walker2d 4390), none for Pendulum; solved: final >= threshold; env steps and training "
+        "CPU seconds to the first periodic evaluation >= threshold, medians over the seeds that got there. CPU share: "
+        "median training CPU seconds over those of the ARS run here. The zoo's published numbers are single runs "
+        f"(source: {zoo['source']}, configs/zoo_ars.yml). Goal: final at or above the zoo's, within its env-step "
+        f"budget, with at most {SUITE_CPU_SHARE:.0%} of ARS's CPU seconds.",
+        "",
+        *incomplete_lines(suite, planned, "suite.yml"),
+        "| env | algorithm | seeds | env steps | final (mean ± std over seeds) | solved | env steps to threshold | "
+        "CPU s to threshold | train CPU s | CPU share of ARS | goal against the zoo's ARS |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|",
+    ]
+    recommended = config.get("recommended", {})
+    config_order = list(dict.fromkeys(spec["env"] for spec in config["runs"].values()))
+    for env_id in sorted(by_env, key=lambda env: config_order.index(env) if env in config_order else len(config_order)):
+        lines += suite_env_rows(env_id, by_env[env_id], recommended.get(env_id), zoo["envs"].get(env_id))
+    return [*lines, ""]
+
+
 def write_report(
     runs: dict[str, list[dict]],
     out: Path,
@@ -732,7 +812,9 @@ def write_report(
     presets_planned: dict[str, int] | None = None,
     main_runs: dict[str, list[dict]] | None = None,
     main_planned: dict[str, int] | None = None,
+    suite: tuple[dict[str, list[dict]], dict, dict] | None = None,
 ) -> Path:
+    """REPORT.md and its figures; ``suite``: the suite's records, its config and the zoo's published numbers."""
     out.mkdir(parents=True, exist_ok=True)
     plot_curves(runs, "steps", "env steps", out / "curves_steps.png")
     plot_curves(runs, "train_wall_s", "training wall-clock seconds (evaluations excluded)", out / "curves_wall.png")
@@ -752,6 +834,8 @@ def write_report(
         lines += main_comparison_lines(main_runs, out, main_planned or {})
     if presets:
         lines += presets_lines(presets, out, presets_planned or {})
+    if suite and suite[0]:
+        lines += suite_lines(*suite, planned_seeds(suite[1]))
     if main_runs or presets:
         lines += [
             "## History: the side-by-side comparison before the presets (the seed report's settings, DDPG at 60k "
@@ -820,6 +904,9 @@ def main() -> None:
     parser.add_argument("--presets-config", type=Path, default=ROOT / "configs" / "presets.yml")
     parser.add_argument("--main", type=Path, default=ROOT / "results" / "main", help="records of main.yml")
     parser.add_argument("--main-config", type=Path, default=ROOT / "configs" / "main.yml")
+    parser.add_argument("--suite", type=Path, default=ROOT / "results" / "suite", help="records of suite.yml")
+    parser.add_argument("--suite-config", type=Path, default=ROOT / "configs" / "suite.yml")
+    parser.add_argument("--zoo", type=Path, default=ROOT / "configs" / "zoo_ars.yml", help="the zoo's published ARS")
     parser.add_argument("--claims", type=Path, default=ROOT / "configs" / "claims.yml")
     parser.add_argument("--notes", type=Path, default=ROOT / "configs" / "report_notes.md", help="discussion, appended")
     args = parser.parse_args()
@@ -841,11 +928,13 @@ def main() -> None:
     main_runs = load(args.main) if args.main.is_dir() else {}
     main_config = yaml.safe_load(args.main_config.read_text())
     main_runs = {name: main_runs[name] for name in main_config["runs"] if name in main_runs}  # config order
+    suite_runs = load(args.suite) if args.suite.is_dir() else {}
+    suite = (suite_runs, yaml.safe_load(args.suite_config.read_text()), yaml.safe_load(args.zoo.read_text()))
     claims = yaml.safe_load(args.claims.read_text())["claims"]
     notes = args.notes.read_text() if args.notes.exists() else None
     command = (
         f"python benchmarks/report.py --results {shown(args.results)} --studies {shown(args.studies)} "
-        f"--presets {shown(args.presets)} --main {shown(args.main)} --out {shown(args.out)}"
+        f"--presets {shown(args.presets)} --main {shown(args.main)} --suite {shown(args.suite)} --out {shown(args.out)}"
     )
     report = write_report(
         runs,
@@ -860,6 +949,7 @@ def main() -> None:
         planned_seeds(presets_config),
         main_runs,
         planned_seeds(main_config),
+        suite,
     )
     print(f"wrote {report}")
 

@@ -215,3 +215,46 @@ def test_thresholds_per_env():
     row = summary_row("pendulum", [record], threshold("Pendulum-v1"))
     assert row["solved"] is None and row["success_rate"] is None and row["solve_steps"] is None
     assert summary_row("pendulum", [record], -200.0)["solved"] == 1
+
+
+SUITE = REPO_ROOT / "benchmarks" / "configs" / "suite.yml"
+
+
+def test_suite_runs_the_env_presets_and_reports_beside_the_zoo(tmp_path):
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import compare
+    import report
+
+    config = compare.load_config(SUITE, quick=False)
+    for name, spec in config["runs"].items():  # a run of ours trains for its preset's n_timesteps
+        if spec["algo"] != "ars":
+            assert spec["budget_steps"] == load_preset(spec["algo"], spec["env"])["n_timesteps"], name
+    recommended = config["recommended"]
+    for name, spec in config["runs"].items():  # 5 seeds for README's recommendation, at least 2 for every other run
+        seeds = len(spec.get("seeds", config["seeds"]))
+        assert seeds >= (5 if recommended.get(spec["env"]) == spec["algo"] else 2), name
+    names = ["CartPole-v1.zeroth_order", "CartPole-v1.pgpe", "CartPole-v1.ars-zoo"]
+    done = run(str(COMPARE), "--quick", "--jobs", "2", "--config", str(SUITE), "--out", str(tmp_path), "--only", *names)
+    assert done.returncode == 0, done.stdout + done.stderr
+    pgpe = read_record(tmp_path / "CartPole-v1.pgpe__seed0.json.gz")
+    assert pgpe["env"] == "CartPole-v1" and len(pgpe["final_returns"]) == 3
+    zoo = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "zoo_ars.yml").read_text())
+    lines = report.suite_lines(report.load(tmp_path), config, zoo, report.planned_seeds(config))
+    rows = [line for line in lines if line.startswith("| CartPole-v1 |")]
+    assert rows[0].startswith("| CartPole-v1 | zeroth_order (recommended) | 1 |")  # the recommended algorithm first
+    assert "ARS, the zoo's settings (run here)" in rows[2] and "the zoo's published run" in rows[3]
+    assert all(("met:" in row) for row in rows[:2]) and "CPU share" in rows[0]
+
+
+def test_a_suite_run_without_a_preset_is_refused(tmp_path):
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import compare
+
+    config = {"seeds": [0], "evaluation": {}, "runs": {"bare": {"env": "MountainCar-v0", "algo": "cem", "preset": "auto"}}}
+    (tmp_path / "suite.yml").write_text(yaml.safe_dump(config))
+    try:
+        compare.load_config(tmp_path / "suite.yml", quick=False)
+    except SystemExit as error:
+        assert "cem has no preset for MountainCar-v0" in str(error)
+    else:
+        raise AssertionError("a run of ours with no preset for its env must not fall back to the defaults")

@@ -1,0 +1,65 @@
+# The suite benchmark: the package's env presets (sb3_gradfree/hyperparams/*.yml, found by benchmarks/tune.py on search
+# seeds 100-102) on benchmark seeds 0-9, each for its preset's n_timesteps (at most the zoo's ARS budget for the env;
+# Walker2d-v5 and BipedalWalker-v3 capped at 20M), and sb3-contrib ARS with the zoo's settings (rl_zoo3 2.9.2,
+# hyperparams/ars.yml; its v4 MuJoCo settings on the v5 tasks) under the same protocol. Per env: 5 seeds for the algorithm
+# README recommends there, 2 for the others. A run of ours names no budget: it trains for its preset's n_timesteps.
+# Thresholds and the zoo's published numbers: benchmarks/report.py, benchmarks/configs/zoo_ars.yml.
+#   python benchmarks/compare.py --config benchmarks/configs/suite.yml --out benchmarks/results/suite --jobs 2 \
+#     --checkpoints /work/bench-state/suite-checkpoints
+# An env's runs are added once its presets are shipped (a run of ours with `preset: auto` and no preset fails to load).
+seeds: [0, 1]
+checkpoint_every_seconds: 600
+evaluation:
+  every_steps: 10000
+  episodes: 10
+  final_episodes: 100       # env seeds final_seed_offset + i: disjoint from every training and periodic-eval seed
+  final_seed_offset: 10000000
+  periodic_seed_offset: 20000000
+
+#: README's recommendation per env (5 seeds; the others 2): the best mean final of the search's confirmation
+recommended:
+  CartPole-v1: zeroth_order
+  Acrobot-v1: population_es
+
+x-recommended: &recommended [0, 1, 2, 3, 4]
+x-pendulum-ars: &pendulum-ars   # the zoo's Pendulum-v1 settings, which its Acrobot, MountainCarContinuous and LunarLander reuse
+  learning_rate: 0.018
+  n_delta: 4
+  n_top: 1
+  delta_std: 0.1
+  zero_policy: false
+  policy_kwargs: {net_arch: [16]}
+
+runs:
+  CartPole-v1.zeroth_order: {env: CartPole-v1, algo: zeroth_order, preset: auto, seeds: *recommended, evaluation: {every_steps: 5000}}
+  CartPole-v1.population_es: {env: CartPole-v1, algo: population_es, preset: auto, evaluation: {every_steps: 5000}}
+  CartPole-v1.cem: {env: CartPole-v1, algo: cem, preset: auto, evaluation: {every_steps: 5000}}
+  CartPole-v1.pgpe: {env: CartPole-v1, algo: pgpe, preset: auto, evaluation: {every_steps: 5000}}
+  CartPole-v1.cmaes: {env: CartPole-v1, algo: cmaes, preset: auto, evaluation: {every_steps: 5000}}
+  CartPole-v1.ars-zoo: {env: CartPole-v1, algo: ars, budget_steps: 50000, seeds: *recommended, evaluation: {every_steps: 5000},
+                        hyperparams: {policy: LinearPolicy, n_delta: 2}}
+
+  Acrobot-v1.population_es: {env: Acrobot-v1, algo: population_es, preset: auto, seeds: *recommended, evaluation: {every_steps: 20000}}
+  Acrobot-v1.zeroth_order: {env: Acrobot-v1, algo: zeroth_order, preset: auto, evaluation: {every_steps: 20000}}
+  Acrobot-v1.cem: {env: Acrobot-v1, algo: cem, preset: auto, evaluation: {every_steps: 20000}}
+  Acrobot-v1.pgpe: {env: Acrobot-v1, algo: pgpe, preset: auto, evaluation: {every_steps: 20000}}
+  Acrobot-v1.cmaes: {env: Acrobot-v1, algo: cmaes, preset: auto, evaluation: {every_steps: 20000}}
+  Acrobot-v1.ars-zoo: {env: Acrobot-v1, algo: ars, budget_steps: 500000, normalize_obs: true, seeds: *recommended,
+                       evaluation: {every_steps: 20000}, hyperparams: *pendulum-ars}
+
+  # the zoo's ARS where no preset of ours is shipped yet (its runs of ours are added with the presets)
+  MountainCarContinuous-v0.ars-zoo: {env: MountainCarContinuous-v0, algo: ars, budget_steps: 500000, normalize_obs: true,
+                                     seeds: *recommended, evaluation: {every_steps: 20000},
+                                     hyperparams: {<<: *pendulum-ars, delta_std: 0.2}}
+  Pendulum-v1.ars-zoo: {env: Pendulum-v1, algo: ars, budget_steps: 2000000, normalize_obs: true, seeds: *recommended,
+                        evaluation: {every_steps: 50000}, hyperparams: *pendulum-ars}
+  Swimmer-v5.ars-zoo: {env: Swimmer-v5, algo: ars, budget_steps: 2000000, evaluation: {every_steps: 50000},
+                       hyperparams: {policy: LinearPolicy, learning_rate: 0.02, delta_std: 0.01, n_delta: 1, n_top: 1}}
+  Hopper-v5.ars-zoo: {env: Hopper-v5, algo: ars, budget_steps: 7000000, normalize_obs: true, evaluation: {every_steps: 100000},
+                      hyperparams: {policy: LinearPolicy, learning_rate: 0.01, delta_std: 0.025, n_delta: 8, n_top: 4,
+                                    alive_bonus_offset: -1}}
+
+quick:
+  seeds: [0]
+  budget_steps: {zeroth_order: 3000, population_es: 3000, cem: 3000, pgpe: 3000, cmaes: 3000, ars: 3000}
+  evaluation: {every_steps: 1000, episodes: 2, final_episodes: 3}
