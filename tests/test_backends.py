@@ -332,6 +332,31 @@ def test_workers_exit_when_the_main_process_is_killed(tmp_path):
     assert _wait_dead(pids)
 
 
+LIGHT_WORKERS_SCRIPT = """
+import sys
+from pathlib import Path
+from sb3_gradfree import PopulationES
+with open(sys.argv[1], "a") as imports:  # each interpreter that runs this script's top level adds a line
+    imports.write(__name__ + "\\n")
+if __name__ == "__main__":
+    model = PopulationES("MlpPolicy", "LunarLanderContinuous-v3", n_perturbations=2, top_k=1, evaluator="processes",
+                         evaluator_kwargs={"n_workers": 2}).learn(1_000)
+    for pid in model._evaluator.pids:
+        print(pid, "libtorch" in Path(f"/proc/{pid}/maps").read_text(), flush=True)
+    model.close()
+"""
+
+
+def test_workers_load_neither_torch_nor_the_main_script(tmp_path):
+    script, imports = tmp_path / "light.py", tmp_path / "imports.txt"
+    script.write_text(LIGHT_WORKERS_SCRIPT)
+    done = subprocess.run([sys.executable, str(script), str(imports)], cwd=tmp_path, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    workers = [line.split() for line in done.stdout.splitlines()]
+    assert len(workers) == 2 and all(loaded == "False" for _, loaded in workers)  # torch's library is not mapped
+    assert imports.read_text() == "__main__\n"  # the workers did not run the script again
+
+
 def test_an_error_that_cannot_be_pickled_still_reaches_the_user():
     model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"n_workers": 1, "env_factory": make_raising_env})
     with pytest.raises(WorkerError, match=r"TwoPartError: broken/simulator \(raised in a worker\)"):

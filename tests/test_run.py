@@ -147,3 +147,17 @@ def test_schedules(annealed_algo):
     assert sigmas[0] == pytest.approx(0.15)
     assert all(later < earlier for earlier, later in pairwise(sigmas))
     assert sigmas[-1] >= 0.05
+
+
+def test_public_names_load_on_first_use():
+    import sb3_gradfree
+
+    assert {name: getattr(sb3_gradfree, name).__name__ for name in ("PopulationES", "MlpPolicy")} == {
+        "PopulationES": "PopulationES",
+        "MlpPolicy": "MlpPolicy",
+    }
+    assert all(hasattr(sb3_gradfree, name) for name in sb3_gradfree.__all__) and set(sb3_gradfree.__all__) <= set(
+        dir(sb3_gradfree)
+    )
+    with pytest.raises(AttributeError, match="has no attribute 'Nope'"):
+        sb3_gradfree.Nope  # noqa: B018

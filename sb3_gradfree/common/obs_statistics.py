@@ -12,7 +12,7 @@ import numpy as np
 from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize, unwrap_vec_normalize
 
-from sb3_gradfree.common.policies import ObsNormalization
+from sb3_gradfree.engine.forward import ObsNormalization
 from sb3_gradfree.engine.jobs import IterationTask, JobResults
 
 if TYPE_CHECKING:

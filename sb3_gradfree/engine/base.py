@@ -8,20 +8,24 @@ from abc import ABC, abstractmethod
 from collections import deque
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import gymnasium as gym
 import numpy as np
-from stable_baselines3.common.vec_env import VecEnv
 
-from sb3_gradfree.common.policies import BatchedMlp
+from sb3_gradfree.engine.forward import BatchedMlp
 from sb3_gradfree.engine.jobs import IterationTask, JobResults, collected_obs_dim
+
+if TYPE_CHECKING:  # SB3 imports torch, which the worker processes need not load
+    from stable_baselines3.common.vec_env import VecEnv
 
 EnvFactory = Callable[[], gym.Env]
 
 
 #: lost workers (processes or Ray actors) replaced per ``learn`` call before a loss raises :class:`WorkerError`
 DEFAULT_MAX_WORKER_RESTARTS = 3
+#: env copies one process steps in lockstep when it builds them itself (batching the forward pass over them)
+DEFAULT_ENVS_PER_WORKER = 8
 
 
 class WorkerError(RuntimeError):

@@ -6,12 +6,9 @@ import gymnasium as gym
 import numpy as np
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecEnvWrapper, VecNormalize
 
-from sb3_gradfree.common.policies import BatchedMlp
-from sb3_gradfree.engine.base import Backend, EngineSetup, EnvFactory, Evaluator
+from sb3_gradfree.engine.base import DEFAULT_ENVS_PER_WORKER, Backend, EngineSetup, EnvFactory, Evaluator
+from sb3_gradfree.engine.forward import BatchedMlp
 from sb3_gradfree.engine.jobs import IterationTask, JobResults, run_jobs
-
-#: env copies one process steps in lockstep when it builds them itself (batching the forward pass over them)
-DEFAULT_ENVS_PER_WORKER = 8
 
 
 def raw_envs(env: VecEnv | None) -> list[gym.Env] | None:

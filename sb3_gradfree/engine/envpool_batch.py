@@ -16,14 +16,13 @@ the gymnasium backends' (it is the same on every EnvPool backend and worker coun
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import gymnasium as gym
 import numpy as np
-from stable_baselines3.common.vec_env import VecEnv
 
-from sb3_gradfree.common.policies import BatchedMlp
 from sb3_gradfree.engine.base import Backend, EngineSetup, Evaluator
+from sb3_gradfree.engine.forward import BatchedMlp
 from sb3_gradfree.engine.jobs import (
     NON_FINITE_MESSAGE,
     IterationTask,
@@ -33,6 +32,9 @@ from sb3_gradfree.engine.jobs import (
     NonFiniteError,
     collected_obs_dim,
 )
+
+if TYPE_CHECKING:  # SB3 imports torch, which the worker processes need not load
+    from stable_baselines3.common.vec_env import VecEnv
 
 #: the pool's own settings, which the engine sets: not env kwargs
 POOL_SETTINGS = (

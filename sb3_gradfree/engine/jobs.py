@@ -22,8 +22,8 @@ from typing import Any, Protocol
 import gymnasium as gym
 import numpy as np
 
-from sb3_gradfree.common.policies import BatchedMlp, ObsNormalization
 from sb3_gradfree.engine.candidates import Candidates
+from sb3_gradfree.engine.forward import BatchedMlp, ObsNormalization
 from sb3_gradfree.engine.noise import episode_seeds
 
 

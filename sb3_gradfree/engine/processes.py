@@ -3,16 +3,22 @@ envs.
 
 Workers receive the iteration's task once per iteration (with their first chunk of jobs) and regenerate the
 candidates from it; they send back only returns, lengths (and observation moments when normalising).
+
+A worker is a fresh interpreter (``python -c``, as multiprocessing's spawn) that imports only the engine: numpy and
+gymnasium, not torch and SB3, and not the main script either (which multiprocessing's spawn would import again), so it
+starts in a fraction of a second. It gets its job runner cloudpickled over a socket pair.
 """
 
 from __future__ import annotations
 
 import contextlib
 import functools
-import multiprocessing as mp
 import os
 import pickle
 import signal
+import socket
+import subprocess
+import sys
 import time
 import traceback
 import warnings
@@ -22,11 +28,12 @@ from collections.abc import Callable, Hashable
 from multiprocessing.connection import Connection, wait
 from typing import Any
 
+import cloudpickle
 import numpy as np
-from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper
 
 from sb3_gradfree.engine import simulators
 from sb3_gradfree.engine.base import (
+    DEFAULT_ENVS_PER_WORKER,
     DEFAULT_MAX_WORKER_RESTARTS,
     Backend,
     EngineSetup,
@@ -36,7 +43,6 @@ from sb3_gradfree.engine.base import (
     chunks_of,
     schedule_jobs,
 )
-from sb3_gradfree.engine.batched import DEFAULT_ENVS_PER_WORKER
 from sb3_gradfree.engine.jobs import IterationTask, JobResults, JobRunner, ListSource, collected_obs_dim
 
 #: environment variables that make BLAS / OpenMP single-threaded in worker processes
@@ -96,19 +102,25 @@ def portable(error: Exception) -> Exception:
         return WorkerError(f"{type(error).__name__}: {error} (raised in a worker)\n{trace}")
 
 
-def _worker_main(conn: Connection, make_runner: CloudpickleWrapper) -> None:
+#: what a worker process runs: its end of the socket pair is file descriptor argv[1]
+WORKER_BOOTSTRAP = "import sys; from sb3_gradfree.engine.processes import _worker_main; _worker_main(int(sys.argv[1]))"
+
+
+def _worker_main(fd: int) -> None:
     """Loop of a worker process.
 
-    In: ``(task_id, task or None, chunk_id, jobs)`` (the task comes with a worker's first chunk of an iteration), or
-    None to stop. Out: ``("ok", task_id, chunk_id, JobResults)`` per chunk, ``("error", task_id, None, exception)``
-    when running a task failed (its later chunks are dropped), ``("start-error", ...)`` when the envs cannot be built.
+    First in: the cloudpickled ``make_runner``. Then in: ``(task_id, task or None, chunk_id, jobs)`` (the task comes
+    with a worker's first chunk of an iteration), or None to stop. Out: ``("ok", task_id, chunk_id, JobResults)`` per
+    chunk, ``("error", task_id, None, exception)`` when running a task failed (its later chunks are dropped),
+    ``("start-error", ...)`` when the envs cannot be built.
     """
-    import torch
-
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle; workers stay usable
-    torch.set_num_threads(1)
+    os.set_inheritable(fd, False)  # processes the envs may start must not keep the pipe open
+    conn = Connection(fd)
     try:
-        runner: JobRunner = make_runner.var()
+        runner: JobRunner = pickle.loads(conn.recv_bytes())()
+    except EOFError:
+        return
     except Exception as error:
         conn.send(("start-error", None, None, portable(error)))
         return
@@ -148,6 +160,53 @@ def _worker_main(conn: Connection, make_runner: CloudpickleWrapper) -> None:
 
 def gym_chunking(n_jobs: int, n_workers: int, envs_per_worker: int) -> tuple[int, int]:
     return simulators.chunking({}, n_jobs, n_workers, envs_per_worker)
+
+
+class WorkerProcess:
+    """A worker's interpreter, with the few methods of ``multiprocessing.Process`` that the evaluator uses."""
+
+    def __init__(self, popen: subprocess.Popen) -> None:
+        self.popen = popen
+
+    @property
+    def pid(self) -> int:
+        return self.popen.pid
+
+    @property
+    def exitcode(self) -> int | None:
+        """None while it runs; else its exit status, negative for the signal that killed it."""
+        return self.popen.poll()
+
+    def is_alive(self) -> bool:
+        return self.popen.poll() is None
+
+    def join(self, timeout: float | None = None) -> None:
+        with contextlib.suppress(subprocess.TimeoutExpired):
+            self.popen.wait(timeout)
+
+    def terminate(self) -> None:
+        with contextlib.suppress(ProcessLookupError):
+            self.popen.terminate()
+
+
+def start_worker(payload: bytes) -> tuple[WorkerProcess, Connection]:
+    """Start a worker interpreter (single-threaded BLAS, the main process's ``sys.path``) and send it ``payload``,
+    its cloudpickled job runner factory."""
+    parent_end, child_end = socket.socketpair()
+    environment = {
+        **os.environ,
+        **SINGLE_THREAD_ENV,
+        "PYTHONPATH": os.pathsep.join(path or os.getcwd() for path in sys.path),
+    }
+    with child_end:
+        popen = subprocess.Popen(
+            [sys.executable, "-c", WORKER_BOOTSTRAP, str(child_end.fileno())],
+            pass_fds=(child_end.fileno(),),
+            env=environment,
+        )
+    connection = Connection(parent_end.detach())
+    connection.send_bytes(payload)
+    return WorkerProcess(popen), connection
 
 
 def _stop_workers(processes: list[Any], connections: list[Connection], graceful: bool = True) -> None:
@@ -194,7 +253,7 @@ class ProcessEvaluator(Evaluator):
         chunking: Callable[[int, int, int], tuple[int, int]] = gym_chunking,
     ) -> None:
         self.envs_per_worker, self.max_worker_restarts, self.chunking = envs_per_worker, max_worker_restarts, chunking
-        self._arguments = (CloudpickleWrapper(make_runner),)
+        self._payload = cloudpickle.dumps(make_runner)
         self._task_id = 0
         self._sent_task: set[int] = set()
         self._queued = [0] * n_workers
@@ -206,22 +265,8 @@ class ProcessEvaluator(Evaluator):
         self._finalizer = weakref.finalize(self, _stop_workers, self.processes, self.connections)
 
     def _spawn(self, index: int) -> None:
-        """Start worker ``index`` (spawned, single-threaded BLAS), in place of any earlier one."""
-        context = mp.get_context("spawn")
-        parent_end, child_end = context.Pipe()
-        saved = {name: os.environ.get(name) for name in SINGLE_THREAD_ENV}
-        os.environ.update(SINGLE_THREAD_ENV)  # inherited by the spawned worker
-        try:
-            process = context.Process(target=_worker_main, args=(child_end, *self._arguments), daemon=True)
-            process.start()
-        finally:
-            for name, value in saved.items():
-                if value is None:
-                    os.environ.pop(name, None)
-                else:
-                    os.environ[name] = value
-        child_end.close()
-        self.processes[index], self.connections[index] = process, parent_end
+        """Start worker ``index``, in place of any earlier one."""
+        self.processes[index], self.connections[index] = start_worker(self._payload)
 
     def _replace(self, index: int, during: str) -> int:
         """Replace lost worker ``index`` by a fresh one while the restart budget lasts, else stop every worker and
@@ -283,7 +328,7 @@ class ProcessEvaluator(Evaluator):
             index = int(worker)  # type: ignore[call-overload]
             try:
                 self.connections[index].send((self._task_id, None if index in self._sent_task else task, chunk_id, jobs))
-            except OSError:  # its pipe broke: the process died, and _wait_any will see its sentinel
+            except OSError:  # its pipe broke: the process died, and _wait_any will see its pipe close
                 pass
             except BaseException:  # e.g. Ctrl-C in the middle of a message: that pipe can no longer be trusted
                 self._halt()
@@ -302,15 +347,12 @@ class ProcessEvaluator(Evaluator):
         """The next finished chunk of the current task (or a lost worker, results None)."""
         while True:
             watched = [index for index, count in enumerate(self._queued) if count]
-            ready = wait([self.connections[i] for i in watched] + [self.processes[i].sentinel for i in watched])
-            for index in watched:  # results first: a worker may have answered and then exited
+            ready = wait([self.connections[i] for i in watched])  # a dead worker's end closes: its pipe is ready too
+            for index in watched:
                 if self.connections[index] in ready:
-                    answer = self._receive(index)
+                    answer = self._receive(index)  # its results first, if it answered and then died
                     if answer is not None:
                         return answer
-            for index in watched:
-                if self.processes[index].sentinel in ready and not self.connections[index].poll():
-                    return index, -1, None
 
     def _receive(self, index: int) -> tuple[Hashable, int, JobResults | None] | None:
         """Read one message of worker ``index``: a chunk of the current task, None for a stale one; raise errors."""

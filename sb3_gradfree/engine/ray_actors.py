@@ -21,6 +21,7 @@ import numpy as np
 from sb3_gradfree.common.utils import check_positive_float
 from sb3_gradfree.engine import simulators
 from sb3_gradfree.engine.base import (
+    DEFAULT_ENVS_PER_WORKER,
     DEFAULT_MAX_WORKER_RESTARTS,
     Backend,
     EngineSetup,
@@ -30,7 +31,6 @@ from sb3_gradfree.engine.base import (
     chunks_of,
     schedule_jobs,
 )
-from sb3_gradfree.engine.batched import DEFAULT_ENVS_PER_WORKER
 from sb3_gradfree.engine.jobs import IterationTask, JobResults, JobRunner, ListSource, collected_obs_dim
 
 
