@@ -32,13 +32,15 @@ def common(trial: Any, episodes: tuple[int, ...] = (1, 2, 3)) -> dict[str, Any]:
     }
 
 
+#: sigma of ZerothOrder and PopulationES up to 2.0 (up to 0.5 for the CartPole-v1 and Acrobot-v1 searches): on
+#: MountainCarContinuous-v0 only large perturbations find the flag, smaller ones settle on standing still
 def zeroth_order(trial: Any) -> dict[str, Any]:
     n_directions = trial.suggest_categorical("n_directions", [4, 8, 16, 32, 64])
     top_fraction = trial.suggest_categorical("top_fraction", [0.25, 0.5, 1.0])
     return {
         "n_directions": n_directions,
         "top_directions": None if top_fraction == 1.0 else max(1, int(n_directions * top_fraction)),
-        "sigma": trial.suggest_float("sigma", 0.005, 0.5, log=True),
+        "sigma": trial.suggest_float("sigma", 0.005, 2.0, log=True),
         "learning_rate": trial.suggest_float("learning_rate", 0.005, 2.0, log=True),
         "normalize_step": True,
         **common(trial),
@@ -49,7 +51,7 @@ def population_es(trial: Any) -> dict[str, Any]:
     n_perturbations = trial.suggest_categorical("n_perturbations", [8, 16, 32, 64])
     return {
         "n_perturbations": n_perturbations,
-        "sigma": trial.suggest_float("sigma", 0.005, 0.5, log=True),
+        "sigma": trial.suggest_float("sigma", 0.005, 2.0, log=True),
         "top_k": min(n_perturbations, trial.suggest_categorical("top_k", [1, 2, 4, 8])),
         "elitism": trial.suggest_categorical("elitism", [True, False]),
         **common(trial),
