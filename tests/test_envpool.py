@@ -24,6 +24,8 @@ TIMESTEPS = 6_000
 BACKENDS = {
     "envpool": ("envpool", {}),
     "processes-2": ("processes", {"n_workers": 2, "simulator": "envpool"}),
+    "envpool-2-threads": ("envpool", {"pool_threads": 2}),  # EnvPool's threads step the pool's envs in parallel
+    "processes-1-2-threads": ("processes", {"n_workers": 1, "simulator": "envpool", "pool_threads": 2}),
 }
 
 
@@ -166,11 +168,19 @@ def test_envpool_needs_an_env_id():
         ({"simulator": "envpool", "env_factory": gym.make}, r"env_factory.*builds gymnasium envs"),
         ({"env_kwargs": {"max_episode_steps": 5}}, r"env_kwargs.*are EnvPool settings"),
         ({"max_worker_restarts": -1}, r"max_worker_restarts'\] must be an integer >= 0, got -1"),
+        ({"pool_threads": 2}, r"pool_threads'\] are EnvPool's threads \(with simulator=\"envpool\"\)"),
+        ({"simulator": "envpool", "pool_threads": 0}, r"pool_threads'\] must be an integer >= 1, got 0"),
     ],
 )
 def test_bad_simulator_settings(kwargs, match):
     with pytest.raises(ValueError, match=match):
         make_model(ZerothOrder, evaluator="processes", evaluator_kwargs=kwargs)
+
+
+@pytest.mark.parametrize("threads", [0, 1.5, True, "2"])
+def test_bad_pool_threads(threads):
+    with pytest.raises(ValueError, match=rf"evaluator_kwargs\['pool_threads'\] must be an integer >= 1, got {threads!r}"):
+        make_model(ZerothOrder, evaluator="envpool", evaluator_kwargs={"pool_threads": threads})
 
 
 def test_envpool_not_installed_names_the_extra(monkeypatch):

@@ -1,11 +1,13 @@
 # The shipped presets trained on EnvPool's LunarLanderContinuous-v3 (the engine's "envpool" simulator), evaluated on
 # gymnasium's env under the main comparison's protocol (configs/main.yml): the deterministic policy plays 10
 # fixed-seed gymnasium episodes every 10k env steps, the final policy 100 held-out gymnasium episodes. One process
-# (evaluator="envpool", two runs at a time on the 2-core machine), and two worker processes each with its own pool
-# (evaluator="processes", simulator "envpool"; one run at a time). Against the same presets on gymnasium's env in
+# (evaluator="envpool", two runs at a time on the 2-core machine), two worker processes each with its own pool
+# (evaluator="processes", simulator "envpool"; one run at a time), and one process whose pools step on EnvPool's two
+# C++ threads (pool_threads 2; one run at a time). Against the same presets on gymnasium's env in
 # benchmarks/results/main (population_es, zeroth_order).
 #   python benchmarks/compare.py --jobs 2 --config benchmarks/configs/envpool.yml --out benchmarks/results/envpool --only population_es zeroth_order
 #   python benchmarks/compare.py --jobs 1 --config benchmarks/configs/envpool.yml --out benchmarks/results/envpool --only population_es-2w zeroth_order-2w
+#   python benchmarks/compare.py --jobs 1 --config benchmarks/configs/envpool.yml --out benchmarks/results/envpool --only population_es-2t zeroth_order-2t
 # Training CPU seconds count worker processes only once they exit: read wall seconds for the -2w rows.
 env: LunarLanderContinuous-v3
 seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
@@ -38,7 +40,17 @@ runs:
     budget_steps: 2000000
     hyperparams: {evaluator: processes, evaluator_kwargs: {n_workers: 2, simulator: envpool}}
 
-# --quick: tiny budgets for every run, 1 seed, small evaluations
+# --quick: tiny budgets for every run, 1 seed, small evaluations  population_es-2t:         # one process, EnvPool's two C++ threads stepping each pool
+    algo: population_es
+    preset: LunarLanderContinuous-v3
+    budget_steps: 2000000
+    hyperparams: {evaluator: envpool, evaluator_kwargs: {pool_threads: 2}}
+  zeroth_order-2t:
+    algo: zeroth_order
+    preset: LunarLanderContinuous-v3
+    budget_steps: 2000000
+    hyperparams: {evaluator: envpool, evaluator_kwargs: {pool_threads: 2}}
+
 quick:
   seeds: [0]
   budget_steps: {zeroth_order: 3000, population_es: 3000}

@@ -15,7 +15,9 @@ the gymnasium backends' (it is the same on every EnvPool backend and worker coun
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 import gymnasium as gym
@@ -57,6 +59,14 @@ def import_envpool() -> Any:
     except ImportError as error:
         raise ImportError('the "envpool" simulator needs EnvPool: pip install "sb3_gradfree[envpool]"') from error
     return envpool
+
+
+def check_pool_options(options: dict[str, Any], env_id: str | None) -> None:
+    """Raise a ``ValueError`` naming the option if EnvPool cannot make this env with these settings."""
+    check_envpool_env(env_id, options.get("env_kwargs", {}))
+    threads = options.get("pool_threads", 1)
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+        raise ValueError(f"evaluator_kwargs['pool_threads'] must be an integer >= 1, got {threads!r}")
 
 
 def check_envpool_env(env_id: str | None, env_kwargs: Any) -> None:
@@ -126,12 +136,13 @@ class PoolRunner:
     :param env_id: an env id EnvPool provides
     :param env_kwargs: EnvPool env settings (its spec's, e.g. ``max_episode_steps``)
     :param forward: the batched forward pass of the policy
+    :param threads: EnvPool's C++ threads per pool, which step its envs in parallel (results do not depend on it)
     """
 
-    def __init__(self, env_id: str, env_kwargs: dict[str, Any], forward: BatchedMlp) -> None:
+    def __init__(self, env_id: str, env_kwargs: dict[str, Any], forward: BatchedMlp, threads: int = 1) -> None:
         check_envpool_env(env_id, env_kwargs)
         self.envpool = import_envpool()
-        self.env_id, self.kwargs, self.forward = env_id, pool_kwargs(env_id, env_kwargs), forward
+        self.env_id, self.kwargs, self.forward, self.threads = env_id, pool_kwargs(env_id, env_kwargs), forward, threads
 
     def run(self, task: IterationTask, source: JobSource) -> None:
         """Run every job ``source`` has now, in one pool; again while more arrive."""
@@ -148,7 +159,8 @@ class PoolRunner:
         seeds = (task.seeds_of(jobs).astype(np.int64) % INT32_SEEDS).tolist()
         n_jobs = len(jobs)
         pool = self.envpool.make(
-            self.env_id, env_type="gymnasium", num_envs=n_jobs, batch_size=n_jobs, num_threads=1, env_seed=seeds,
+            self.env_id, env_type="gymnasium", num_envs=n_jobs, batch_size=n_jobs, num_threads=min(self.threads, n_jobs),
+            env_seed=seeds,
             **self.kwargs,
         )  # fmt: skip
         try:
@@ -209,12 +221,16 @@ class EnvPoolEvaluator(Evaluator):
 
 
 def build(setup: EngineSetup) -> EnvPoolEvaluator:
+    return EnvPoolEvaluator(pool_runner_factory(setup)())
+
+
+def pool_runner_factory(setup: EngineSetup) -> Callable[[], PoolRunner]:
+    """A picklable callable that builds the setup's :class:`PoolRunner` (in this process or in a worker)."""
     assert setup.env_id is not None  # the checks made sure
-    return EnvPoolEvaluator(PoolRunner(setup.env_id, setup.options.get("env_kwargs", {}), setup.forward))
-
-
-def check(options: dict[str, Any], env_id: str | None) -> None:
-    check_envpool_env(env_id, options.get("env_kwargs", {}))
+    options = setup.options
+    return functools.partial(
+        PoolRunner, setup.env_id, options.get("env_kwargs", {}), setup.forward, options.get("pool_threads", 1)
+    )
 
 
 def fits(env_id: str | None, env: VecEnv) -> None:
@@ -228,4 +244,10 @@ def fits(env_id: str | None, env: VecEnv) -> None:
         )
 
 
-BACKEND = Backend("envpool", ("env_kwargs",), build, check=check, fits=lambda factory, env, env_id: fits(env_id, env))
+BACKEND = Backend(
+    "envpool",
+    ("env_kwargs", "pool_threads"),
+    build,
+    check=check_pool_options,
+    fits=lambda factory, env, env_id: fits(env_id, env),
+)

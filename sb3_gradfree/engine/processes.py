@@ -385,7 +385,7 @@ def build(setup: EngineSetup) -> ProcessEvaluator:
 
 BACKEND = Backend(
     "processes",
-    ("n_workers", "envs_per_worker", "env_factory", "max_worker_restarts", "simulator", "env_kwargs"),
+    ("n_workers", "envs_per_worker", "env_factory", "max_worker_restarts", "simulator", "env_kwargs", "pool_threads"),
     build,
     workers_build_envs=True,
     check=simulators.check_worker_backend,

@@ -243,6 +243,7 @@ BACKEND = Backend(
         "max_worker_restarts",
         "simulator",
         "env_kwargs",
+        "pool_threads",
     ),
     build,
     workers_build_envs=True,

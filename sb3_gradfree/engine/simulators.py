@@ -8,7 +8,7 @@ from collections.abc import Callable
 from typing import Any
 
 from sb3_gradfree.engine.base import DEFAULT_MAX_WORKER_RESTARTS, EngineSetup
-from sb3_gradfree.engine.envpool_batch import PoolRunner, check_envpool_env
+from sb3_gradfree.engine.envpool_batch import check_pool_options, pool_runner_factory
 from sb3_gradfree.engine.jobs import GymRunner, JobRunner
 
 SIMULATORS = ("gymnasium", "envpool")
@@ -25,12 +25,14 @@ def check_simulator(options: dict[str, Any], env_id: str | None) -> None:
                 "evaluator_kwargs['env_factory'] builds gymnasium envs; the \"envpool\" simulator makes its envs from "
                 "the env id (EnvPool settings go in evaluator_kwargs['env_kwargs'])"
             )
-        check_envpool_env(env_id, options.get("env_kwargs", {}))
+        check_pool_options(options, env_id)
     elif "env_kwargs" in options:
         raise ValueError(
             "evaluator_kwargs['env_kwargs'] are EnvPool settings (with simulator=\"envpool\"); for gymnasium envs pass "
             "evaluator_kwargs['env_factory'], e.g. functools.partial(gym.make, env_id, **kwargs)"
         )
+    elif "pool_threads" in options:
+        raise ValueError("evaluator_kwargs['pool_threads'] are EnvPool's threads (with simulator=\"envpool\")")
 
 
 def check_worker_backend(options: dict[str, Any], env_id: str | None) -> None:
@@ -48,8 +50,7 @@ def uses_envpool(options: dict[str, Any]) -> bool:
 def runner_factory(setup: EngineSetup, n_envs: int) -> Callable[[], JobRunner]:
     """A picklable callable that builds a worker's job runner: ``n_envs`` gymnasium envs, or an EnvPool runner."""
     if uses_envpool(setup.options):
-        assert setup.env_id is not None  # check_simulator made sure
-        return functools.partial(PoolRunner, setup.env_id, setup.options.get("env_kwargs", {}), setup.forward)
+        return pool_runner_factory(setup)
     assert setup.env_factory is not None  # the registry made sure
     return functools.partial(GymRunner.build, setup.env_factory, setup.forward, n_envs)
 
