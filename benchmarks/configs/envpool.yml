@@ -39,8 +39,7 @@ runs:
     preset: LunarLanderContinuous-v3
     budget_steps: 2000000
     hyperparams: {evaluator: processes, evaluator_kwargs: {n_workers: 2, simulator: envpool}}
-
-# --quick: tiny budgets for every run, 1 seed, small evaluations  population_es-2t:         # one process, EnvPool's two C++ threads stepping each pool
+  population_es-2t:         # one process, EnvPool's two C++ threads stepping each pool
     algo: population_es
     preset: LunarLanderContinuous-v3
     budget_steps: 2000000
@@ -51,6 +50,7 @@ runs:
     budget_steps: 2000000
     hyperparams: {evaluator: envpool, evaluator_kwargs: {pool_threads: 2}}
 
+# --quick: tiny budgets for every run, 1 seed, small evaluations
 quick:
   seeds: [0]
   budget_steps: {zeroth_order: 3000, population_es: 3000}
