@@ -310,6 +310,8 @@ class Protocol:
             self.on_evaluation(self.curve[-1])
 
     def out_of_time(self) -> bool:
+        if self.budget_wall is None and self.budget_cpu is None:
+            return False  # (the clock reads two getrusage calls: at every env step they cost ours a few per cent)
         wall, cpu = self.train_clock()
         over_wall = self.budget_wall is not None and wall >= self.budget_wall
         return over_wall or (self.budget_cpu is not None and cpu >= self.budget_cpu)

@@ -71,7 +71,7 @@ def replay_steps(model: PopulationBasedAlgorithm, results: JobResults, callback:
         return True
     no_dones, zero_rewards = np.zeros(n_envs, dtype=bool), np.zeros(n_envs)
     no_infos: list[dict[str, Any]] = [{} for _ in range(n_envs)]
-    position = 0
+    position, passed = 0, None
     for step, count in enumerate(n_active.tolist(), start=1):
         model.num_timesteps += count
         dones, infos = no_dones, no_infos
@@ -83,7 +83,9 @@ def replay_steps(model: PopulationBasedAlgorithm, results: JobResults, callback:
                 position += 1
             model._update_info_buffer(infos, dones)
             model._episode_num += int(dones.sum())
-        callback.update_locals({"dones": dones, "infos": infos, "rewards": zero_rewards})
+        if dones is not passed:  # the callbacks hold these very objects until they change (most steps end nothing)
+            callback.update_locals({"dones": dones, "infos": infos, "rewards": zero_rewards})
+            passed = dones
         if not callback.on_step():
             return False
     return True
