@@ -754,13 +754,14 @@ def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | 
 
 def suite_goal(records: list[dict], zoo: dict | None, cpu_share: str) -> str:
     """Whether a run of ours meets the suite's goal against the zoo's ARS: a mean final at or above the zoo's
-    published mean, within its env-step budget, with at most SUITE_CPU_SHARE of the CPU seconds of its ARS run here."""
+    published mean, with a budget (``n_timesteps``; the last iteration may pass it, as ARS's does) at most the zoo's,
+    with at most SUITE_CPU_SHARE of the CPU seconds of its ARS run here."""
     if zoo is None or records[0]["algo"] == "ars":
         return "-"
     final = float(np.mean([record["final_mean"] for record in records]))
-    steps = max(record["env_steps"] for record in records)
-    final_ok, steps_ok = final >= zoo["mean"], steps <= zoo["n_timesteps"]
-    parts = [f"final {'>=' if final_ok else '<'} zoo's", f"steps {'<=' if steps_ok else '>'} zoo's"]
+    budget = max(record["settings"]["budget_steps"] for record in records)  # n_timesteps, as the zoo's budget
+    final_ok, steps_ok = final >= zoo["mean"], budget <= zoo["n_timesteps"]
+    parts = [f"final {'>=' if final_ok else '<'} zoo's", f"budget {'<=' if steps_ok else '>'} zoo's"]
     if cpu_share == "-":
         return f"{'open' if final_ok and steps_ok else 'not met'}: {', '.join(parts)}, CPU not compared (no ARS run here)"
     cpu_ok = float(cpu_share) <= SUITE_CPU_SHARE
@@ -784,8 +785,8 @@ def suite_lines(suite: dict[str, list[dict]], config: dict, zoo: dict, planned: 
         "HalfCheetah 3430, Walker2d 4390), none for Pendulum; solved: final >= threshold; env steps and training "
         "CPU seconds to the first periodic evaluation >= threshold, medians over the seeds that got there. CPU share: "
         "median training CPU seconds over those of the ARS run here. The zoo's published numbers are single runs "
-        f"(source: {zoo['source']}, configs/zoo_ars.yml). Goal: final at or above the zoo's, within its env-step "
-        f"budget, with at most {SUITE_CPU_SHARE:.0%} of ARS's CPU seconds.",
+        f"(source: {zoo['source']}, configs/zoo_ars.yml). Goal: final at or above the zoo's, with a budget "
+        f"(`n_timesteps`) at most the zoo's, and at most {SUITE_CPU_SHARE:.0%} of ARS's CPU seconds.",
         "",
         *incomplete_lines(suite, planned, "suite.yml"),
         "| env | algorithm | seeds | env steps | final (mean ± std over seeds) | solved | env steps to threshold | "
