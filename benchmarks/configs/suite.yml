@@ -20,6 +20,7 @@ evaluation:
 recommended:
   CartPole-v1: zeroth_order
   Acrobot-v1: population_es
+  MountainCarContinuous-v0: cem
 
 x-recommended: &recommended [0, 1, 2, 3, 4]
 x-pendulum-ars: &pendulum-ars   # the zoo's Pendulum-v1 settings, which its Acrobot, MountainCarContinuous and LunarLander reuse
@@ -47,10 +48,14 @@ runs:
   Acrobot-v1.ars-zoo: {env: Acrobot-v1, algo: ars, budget_steps: 500000, normalize_obs: true, seeds: *recommended,
                        evaluation: {every_steps: 20000}, hyperparams: *pendulum-ars}
 
-  # the zoo's ARS where no preset of ours is shipped yet (its runs of ours are added with the presets)
+  MountainCarContinuous-v0.cem: {env: MountainCarContinuous-v0, algo: cem, preset: auto, seeds: *recommended,
+                                 evaluation: {every_steps: 20000}}
+  MountainCarContinuous-v0.pgpe: {env: MountainCarContinuous-v0, algo: pgpe, preset: auto, evaluation: {every_steps: 20000}}
+  MountainCarContinuous-v0.cmaes: {env: MountainCarContinuous-v0, algo: cmaes, preset: auto, evaluation: {every_steps: 20000}}
   MountainCarContinuous-v0.ars-zoo: {env: MountainCarContinuous-v0, algo: ars, budget_steps: 500000, normalize_obs: true,
                                      seeds: *recommended, evaluation: {every_steps: 20000},
                                      hyperparams: {<<: *pendulum-ars, delta_std: 0.2}}
+  # the zoo's ARS where the runs of ours wait for their presets
   Pendulum-v1.ars-zoo: {env: Pendulum-v1, algo: ars, budget_steps: 2000000, normalize_obs: true, seeds: *recommended,
                         evaluation: {every_steps: 50000}, hyperparams: *pendulum-ars}
   Swimmer-v5.ars-zoo: {env: Swimmer-v5, algo: ars, budget_steps: 2000000, evaluation: {every_steps: 50000},

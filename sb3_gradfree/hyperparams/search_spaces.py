@@ -32,8 +32,9 @@ def common(trial: Any, episodes: tuple[int, ...] = (1, 2, 3)) -> dict[str, Any]:
     }
 
 
-#: sigma of ZerothOrder and PopulationES up to 2.0 (up to 0.5 for the CartPole-v1 and Acrobot-v1 searches): on
-#: MountainCarContinuous-v0 only large perturbations find the flag, smaller ones settle on standing still
+#: sigma of ZerothOrder and PopulationES up to 2.0 (up to 0.5 for the CartPole-v1 and Acrobot-v1 searches and the
+#: first 20 trials on MountainCarContinuous-v0): there only large perturbations find the flag, smaller ones settle on
+#: standing still
 def zeroth_order(trial: Any) -> dict[str, Any]:
     n_directions = trial.suggest_categorical("n_directions", [4, 8, 16, 32, 64])
     top_fraction = trial.suggest_categorical("top_fraction", [0.25, 0.5, 1.0])

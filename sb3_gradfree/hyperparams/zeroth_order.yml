@@ -87,3 +87,25 @@ Acrobot-v1:
   weight_decay: 0.0
   reward_offset: 0.0
   policy_kwargs: {bias: true, normalize_obs: true}
+
+# Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 9, finals -700.4, -185.5, -230.6;
+# benchmarks/results/tune/Pendulum-v1/zeroth_order.md). n_timesteps: the zoo's ARS budget for the env.
+Pendulum-v1:
+  n_timesteps: 2000000
+  policy: MlpPolicy
+  learning_rate: 1.59
+  sigma: 0.546
+  n_eval_episodes: 1
+  n_directions: 4
+  top_directions: null
+  normalize_step: true
+  fitness_shaping: none
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: true
