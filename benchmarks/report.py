@@ -741,7 +741,7 @@ def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | 
         solved_cell = "-" if solved is None else f"{row['solved']}/{row['seeds']}"
         lines.append(
             f"| {env_id} | {algo} | {row['seeds']} | {row['env_steps']:,} | {row['final_mean']:.1f} ± {row['final_std']:.1f} "
-            f"| {solved_cell} | {fmt(row['solve_steps'])} | {fmt(row['solve_cpu_s'])} | {row['train_cpu_s']:,.0f} "
+            f"| {solved_cell} | {fmt(row['solve_steps'])} | {fmt(row['solve_cpu_s'], '{:,.1f}')} | {row['train_cpu_s']:,.1f} "
             f"| {cpu_share} | {suite_goal(records, zoo, cpu_share)} |"
         )
     if zoo is not None:
