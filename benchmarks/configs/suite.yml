@@ -21,6 +21,7 @@ recommended:
   CartPole-v1: zeroth_order
   Acrobot-v1: population_es
   MountainCarContinuous-v0: cem
+  Pendulum-v1: zeroth_order
 
 x-recommended: &recommended [0, 1, 2, 3, 4]
 x-pendulum-ars: &pendulum-ars   # the zoo's Pendulum-v1 settings, which its Acrobot, MountainCarContinuous and LunarLander reuse
@@ -55,9 +56,15 @@ runs:
   MountainCarContinuous-v0.ars-zoo: {env: MountainCarContinuous-v0, algo: ars, budget_steps: 500000, normalize_obs: true,
                                      seeds: *recommended, evaluation: {every_steps: 20000},
                                      hyperparams: {<<: *pendulum-ars, delta_std: 0.2}}
-  # the zoo's ARS where the runs of ours wait for their presets
+
+  Pendulum-v1.zeroth_order: {env: Pendulum-v1, algo: zeroth_order, preset: auto, seeds: *recommended, evaluation: {every_steps: 50000}}
+  Pendulum-v1.population_es: {env: Pendulum-v1, algo: population_es, preset: auto, evaluation: {every_steps: 50000}}
+  Pendulum-v1.cem: {env: Pendulum-v1, algo: cem, preset: auto, evaluation: {every_steps: 50000}}
+  Pendulum-v1.pgpe: {env: Pendulum-v1, algo: pgpe, preset: auto, evaluation: {every_steps: 50000}}
+  Pendulum-v1.cmaes: {env: Pendulum-v1, algo: cmaes, preset: auto, evaluation: {every_steps: 50000}}
   Pendulum-v1.ars-zoo: {env: Pendulum-v1, algo: ars, budget_steps: 2000000, normalize_obs: true, seeds: *recommended,
                         evaluation: {every_steps: 50000}, hyperparams: *pendulum-ars}
+  # the zoo's ARS where the runs of ours wait for their presets
   Swimmer-v5.ars-zoo: {env: Swimmer-v5, algo: ars, budget_steps: 2000000, evaluation: {every_steps: 50000},
                        hyperparams: {policy: LinearPolicy, learning_rate: 0.02, delta_std: 0.01, n_delta: 1, n_top: 1}}
   Hopper-v5.ars-zoo: {env: Hopper-v5, algo: ars, budget_steps: 7000000, normalize_obs: true, evaluation: {every_steps: 100000},

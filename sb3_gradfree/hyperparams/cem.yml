@@ -69,3 +69,23 @@ MountainCarContinuous-v0:
   policy_kwargs:
     net_arch: [32]
     normalize_obs: true
+
+# Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 14, finals -599.7, -260.1, -1374.5;
+# benchmarks/results/tune/Pendulum-v1/cem.md). n_timesteps: the zoo's ARS budget for the env.
+Pendulum-v1:
+  n_timesteps: 2000000
+  policy: MlpPolicy
+  n_perturbations: 16
+  sigma: 0.201
+  elite_fraction: 0.338
+  extra_noise: 0.00233
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [64]
+    normalize_obs: false

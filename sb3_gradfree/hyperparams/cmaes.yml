@@ -63,3 +63,20 @@ MountainCarContinuous-v0:
   policy_kwargs:
     net_arch: [64]
     normalize_obs: true
+
+# Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 1, finals -606.3, -804.3, -718.4;
+# benchmarks/results/tune/Pendulum-v1/cmaes.md). n_timesteps: the zoo's ARS budget for the env.
+Pendulum-v1:
+  n_timesteps: 2000000
+  policy: MlpPolicy
+  n_perturbations: 8
+  sigma: 0.53
+  separable: true
+  n_eval_episodes: 2
+  n_center_episodes: 0
+  common_random_numbers: true
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [64]
+    normalize_obs: false

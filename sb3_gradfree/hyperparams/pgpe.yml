@@ -86,3 +86,27 @@ MountainCarContinuous-v0:
   weight_decay: 0.0
   reward_offset: 0.0
   policy_kwargs: {bias: true, normalize_obs: true}
+
+# Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 11, finals -195.0, -920.3, -216.6;
+# benchmarks/results/tune/Pendulum-v1/pgpe.md). n_timesteps: the zoo's ARS budget for the env.
+Pendulum-v1:
+  n_timesteps: 2000000
+  policy: MlpPolicy
+  learning_rate: 0.353
+  sigma: 0.0862
+  n_directions: 16
+  max_speed: null
+  momentum: 0.9
+  stdev_learning_rate: 0.189
+  stdev_max_change: 0.2
+  fitness_shaping: centered_ranks
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [64]
+    normalize_obs: false

@@ -80,3 +80,23 @@ Acrobot-v1:
   policy_kwargs:
     net_arch: [32]
     normalize_obs: false
+
+# Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 12, finals -170.6, -871.8, -288.6;
+# benchmarks/results/tune/Pendulum-v1/population_es.md). n_timesteps: the zoo's ARS budget for the env.
+Pendulum-v1:
+  n_timesteps: 2000000
+  policy: MlpPolicy
+  n_perturbations: 16
+  sigma: 0.78
+  n_eval_episodes: 3
+  elitism: false
+  top_k: 2
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: true
