@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
-from collections import defaultdict
+from collections import Counter, defaultdict
 from pathlib import Path
 
 import matplotlib
@@ -379,11 +379,12 @@ def sigma_lines(runs: dict[str, list[dict]]) -> list[str]:
         if not any("sigma_annealing" in r["settings"] for r in records):
             continue
         sigma0 = records[0]["settings"]["hyperparams"]["sigma"]
-        smallest = [min(p["sigma"] for p in r["train_curve"]) for r in records if r.get("train_curve")]
+        ordered = sorted((r for r in records if r.get("train_curve")), key=seed_of)
+        smallest = [min(p["sigma"] for p in r["train_curve"]) for r in ordered]
         fired = sum(value < sigma0 for value in smallest)
         lines.append(
             f"- {name}: sigma went below sigma0 = {sigma0} in {fired} of {len(smallest)} seeds "
-            f"(smallest sigma per seed: {', '.join(f'{v:.3f}' for v in smallest)})"
+            f"(smallest sigma per seed, in seed order: {', '.join(f'{v:.3f}' for v in smallest)})"
         )
     return lines
 
@@ -431,10 +432,18 @@ def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path,
         "| figure | seed's claim | what we measured (mean over seeds, 95 % CI) | verdict |",
         "|---|---|---|---|",
     ]
+    tally: Counter[str] = Counter()
     for claim in claims:
         measured, result = verdict(claim, studies)
+        tally[result] += 1
         why = f" {claim['why']}" if claim.get("why") else ""
         lines.append(f"| {claim['figure']} | {claim['claim']} | {measured} | **{result}**{why} |")
+    counts = ", ".join(f"{count} {result}" for result, count in sorted(tally.items(), key=lambda item: -item[1]))
+    lines += [
+        "",
+        f'Verdicts over {len(claims)} claims: {counts}. A claim stays "not shown" where the 95 % CI of its difference '
+        'over the seeds spans 0 (each line says why); "not tested" where the two runs are equal by construction.',
+    ]
     return [*lines, ""]
 
 

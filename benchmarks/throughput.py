@@ -27,7 +27,7 @@ defaults), and writes ``benchmarks/results/throughput_presets.{json,md}``:
 
 - ``share-<algo>``: ``learn`` on the default engine (1 process), each env wrapped in a timer around its ``reset`` and
   ``step`` (gym.make's wrappers included): the share of training wall time spent inside the simulator;
-  ``share-<algo>-envs32``: the same with 32 env copies in lockstep instead of the default 8;
+  ``share-<algo>-envs8``: the same with 8 env copies in lockstep instead of the default 32;
   ``share-<algo>-envpool``: ``evaluator="envpool"`` (1 process) with a timer around each step of the pool: the share
   inside EnvPool's C++ step, which bounds what any cut of the engine's own work could gain there.
 - ``preset-<algo>-<backend>``: ``learn`` env steps/s on gymnasium's env (``batched``: the default engine;
@@ -439,7 +439,7 @@ def measurement_names() -> list[str]:
 
 
 def preset_measurement_names() -> list[str]:
-    shares = [f"share-{algo}{variant}" for algo in PRESET_ALGOS for variant in ("", "-envs32", "-envpool")]
+    shares = [f"share-{algo}{variant}" for algo in PRESET_ALGOS for variant in ("", "-envs8", "-envpool")]
     return [*shares, *(f"preset-{algo}-{backend}" for algo in PRESET_ALGOS for backend in PRESET_BACKENDS)]
 
 

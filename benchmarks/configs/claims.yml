@@ -39,7 +39,7 @@ claims:
     value: 0.5
   - figure: Fig. 2
     claim: "perturbations of the bigger network give a higher variance of the rewards"
-    why: "No difference we can show with 5 seeds."
+    why: "The reverse, narrowly: the 64-unit curves vary more (one 64-unit seed at 220.6); the CI ends at -0.2, and over about 30 claims one such verdict may be chance."
     better: zo-base
     worse: zo-hidden64
     metric: last100_std
@@ -58,7 +58,7 @@ claims:
     metric: last100_mean
   - figure: Fig. 3
     claim: "sigma 0.5 finds successful episodes earlier (around episode 200) than sigma 0.1"
-    why: "The reverse tendency: no sigma-0.5 run has an iteration reward of 200 within 500 iterations, some sigma-0.1 runs do."
+    why: "Neither is earlier: 3 of 20 sigma-0.5 runs and 5 of 20 sigma-0.1 runs have an iteration reward of 200 within 500 iterations; if anything sigma 0.1 is earlier."
     better: zo-sigma0.1     # a larger first_success is later: sigma 0.1 should have the larger value
     worse: zo-base
     metric: first_success
@@ -76,46 +76,46 @@ claims:
     metric: last100_std
   - figure: Fig. 5
     claim: "ZerothOrder with adaptive sigma has a higher last-100 average than constant sigma (272 vs 172)"
-    why: "The rolling mean of R+ and R- never reaches the target 100 in 500 iterations, so sigma never moves: the two runs are the same run."
+    why: "The rolling mean of R+ and R- reaches the target 100 on 3 of 20 seeds only, late; on the other 17 the two runs are the same run, and where sigma moved the last-100 average fell."
     better: zo-adaptive
     worse: zo-base
     metric: last100_mean
   - figure: Fig. 5
     claim: "ZerothOrder adaptive sigma: last-100 average 272"
-    why: "No seed comes near; see the line above for why annealing cannot help here."
+    why: "No seed comes near (the best of 20 is -6.5); see the line above for why annealing hardly acts here."
     run: zo-adaptive
     metric: last100_mean
     relation: in_range
     value: 272
   - figure: Fig. 5
     claim: "ZerothOrder constant sigma: last-100 average 172"
-    why: "No seed comes near: the seed's run is far better than any of our 5 runs of its settings (one run; we cannot tell why)."
+    why: "No seed comes near: the best of our 20 runs of the seed's settings is 23.9 (the seed's number is one run; we cannot tell why)."
     run: zo-base
     metric: last100_mean
     relation: in_range
     value: 172
   - figure: Fig. 5
     claim: "ZerothOrder with adaptive sigma has a higher last-100 average than constant sigma (272 vs 172): annealing on max(R+, R-)"
-    why: "The other reading of the seed's evaluation reward: the better of the pair reaches the target more often, so sigma moves."
+    why: "The other reading of the seed's evaluation reward: sigma moved on 4 of 20 seeds (3 with the mean of the pair); on those the last-100 average rose on 2 (to 159.6 and 126.4) and fell on 2."
     better: zo-adaptive-best
     worse: zo-base
     metric: last100_mean
   - figure: Fig. 5
     claim: "ZerothOrder adaptive sigma: last-100 average 272 (annealing on max(R+, R-))"
-    why: "The last-100 average is still the mean of R+ and R-, as for every ZerothOrder run."
+    why: "The last-100 average is still the mean of R+ and R-, as for every ZerothOrder run; the best of 20 is 159.6."
     run: zo-adaptive-best
     metric: last100_mean
     relation: in_range
     value: 272
   - figure: Fig. 6
     claim: "PopulationES with adaptive sigma has a higher last-100 average (225.32) than constant sigma"
-    why: "PopulationES's iteration reward is its best candidate's return, which reaches 100 early, so sigma does shrink (to the floor on most seeds)."
+    why: "PopulationES's iteration reward is its best candidate's return, which reaches 100 early, so sigma does shrink: below sigma0 on 15 of 20 seeds, to the floor on 12."
     better: pes-adaptive
     worse: pes-base
     metric: last100_mean
   - figure: Fig. 6
     claim: "PopulationES adaptive sigma: last-100 average 225.32"
-    why: "Above all 5 of our runs, though the best comes close: a lucky single run, not the typical outcome."
+    why: "Within the range of our 20 runs (-125.2 to 255.1), near its top: a plausible single run, though far above our mean."
     run: pes-adaptive
     metric: last100_mean
     relation: in_range
@@ -128,7 +128,7 @@ claims:
     metric: first_success
   - figure: Sec. 2.3
     claim: "population methods converge to successful policies in fewer iterations than zeroth-order"
-    why: "Tested on the policy itself (its first periodic evaluation >= 200), not on a best-of-10 noisy candidate: at 500 iterations the held-out success of both is about 1 %."
+    why: "Tested on the policy itself (its first periodic evaluation >= 200), not on a best-of-10 noisy candidate: at 500 iterations the held-out success is 1 % (ZerothOrder) and 3 % (PopulationES)."
     better: zo-base         # the later first success
     worse: pes-base
     metric: first_solve_iteration
@@ -140,13 +140,13 @@ claims:
     metric: first_solve_iteration
   - figure: Fig. 7
     claim: "ZerothOrder after 500 iterations is better than the random baseline (100 test episodes)"
-    why: "At 500 iterations one seed diverges far below random; at 1M steps ZerothOrder is better (below)."
+    why: "19 of 20 seeds end above every random seed; one diverges far below (-607)."
     better: zo-base
     worse: random
     metric: final_mean
   - figure: Fig. 7
     claim: "PopulationES after 500 iterations is better than the random baseline (100 test episodes)"
-    why: "The kept candidate is the best of 10 noisy single episodes; the centre policy it leaves is often worse than random."
+    why: "The kept candidate is the best of 10 noisy single episodes; the centre policy it leaves is worse than every random seed on 5 of 20 seeds."
     better: pes-base
     worse: random
     metric: final_mean
@@ -165,13 +165,13 @@ claims:
   # the same claims at the longer budget (1M env steps), where the annealing has the time to fire
   - figure: Fig. 5, 1M steps
     claim: "ZerothOrder with adaptive sigma has a higher last-100 average than constant sigma (1M steps)"
-    why: "Annealing fired on 2 of 5 seeds only, late in training; on those seeds it helped, the other seeds are identical runs, so the paired CI touches 0."
+    why: "Annealing fired on 14 of 20 seeds; the other seeds are identical runs, and the paired CI lies above 0."
     better: zo-adaptive-1M
     worse: zo-base-1M
     metric: last100_mean
   - figure: Fig. 5, 1M steps
     claim: "ZerothOrder with adaptive sigma ends with a better policy than constant sigma (1M steps, 100 test episodes)"
-    why: "As above: better where it fired, identical elsewhere; 5 seeds cannot show it."
+    why: "The policy itself is better on 11 of the 14 seeds where annealing fired (46.0 against 5.3 on average), but the spread is large and the CI still touches 0."
     better: zo-adaptive-1M
     worse: zo-base-1M
     metric: final_mean
@@ -183,7 +183,7 @@ claims:
     metric: last100_mean
   - figure: Fig. 6, 1M steps
     claim: "PopulationES with adaptive sigma ends with a better policy than constant sigma (1M steps, 100 test episodes)"
-    why: "The training curve (best of 10 noisy candidates) improves more than the policy itself: the held-out return of the centre policy is not significantly better."
+    why: "Agrees at 20 seeds: the centre policy's held-out return is higher too, though both stay far below 200."
     better: pes-adaptive-1M
     worse: pes-base-1M
     metric: final_mean
@@ -195,7 +195,7 @@ claims:
     metric: final_mean
   - figure: Fig. 7, 1M steps
     claim: "PopulationES is better than the random baseline (1M steps, 100 test episodes)"
-    why: "Agrees at the longer budget, narrowly."
+    why: "Agrees at the longer budget, though far below 200."
     better: pes-base-1M
     worse: random
     metric: final_mean

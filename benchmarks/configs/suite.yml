@@ -51,6 +51,10 @@ runs:
 
   MountainCarContinuous-v0.cem: {env: MountainCarContinuous-v0, algo: cem, preset: auto, seeds: *recommended,
                                  evaluation: {every_steps: 20000}}
+  MountainCarContinuous-v0.zeroth_order: {env: MountainCarContinuous-v0, algo: zeroth_order, preset: auto,
+                                          evaluation: {every_steps: 20000}}
+  MountainCarContinuous-v0.population_es: {env: MountainCarContinuous-v0, algo: population_es, preset: auto,
+                                           evaluation: {every_steps: 20000}}
   MountainCarContinuous-v0.pgpe: {env: MountainCarContinuous-v0, algo: pgpe, preset: auto, evaluation: {every_steps: 20000}}
   MountainCarContinuous-v0.cmaes: {env: MountainCarContinuous-v0, algo: cmaes, preset: auto, evaluation: {every_steps: 20000}}
   MountainCarContinuous-v0.ars-zoo: {env: MountainCarContinuous-v0, algo: ars, budget_steps: 500000, normalize_obs: true,

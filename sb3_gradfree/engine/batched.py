@@ -6,7 +6,7 @@ import gymnasium as gym
 import numpy as np
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecEnvWrapper, VecNormalize
 
-from sb3_gradfree.engine.base import DEFAULT_ENVS_PER_WORKER, Backend, EngineSetup, EnvFactory, Evaluator
+from sb3_gradfree.engine.base import DEFAULT_BATCHED_ENVS, Backend, EngineSetup, EnvFactory, Evaluator
 from sb3_gradfree.engine.forward import BatchedMlp
 from sb3_gradfree.engine.jobs import IterationTask, JobResults, run_jobs
 
@@ -33,7 +33,7 @@ class BatchedEvaluator(Evaluator):
 
 def build(setup: EngineSetup) -> BatchedEvaluator:
     if setup.env_factory is not None:
-        count = setup.options.get("envs_per_worker", DEFAULT_ENVS_PER_WORKER)
+        count = setup.options.get("envs_per_worker", DEFAULT_BATCHED_ENVS)
         return BatchedEvaluator([setup.env_factory() for _ in range(count)], setup.forward)
     envs = raw_envs(setup.vec_env)
     assert envs is not None  # fits() made sure

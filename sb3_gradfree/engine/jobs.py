@@ -69,6 +69,12 @@ class IterationTask:
     def job_episodes(self) -> np.ndarray:
         return np.concatenate([np.arange(count) for count in self.n_episodes])
 
+    @functools.cached_property
+    def candidate_params(self) -> np.ndarray:
+        """Every candidate's parameter vector, (n_candidates, n_params) float32: formed once per iteration (a worker
+        keeps its copy of the task for all its chunks)."""
+        return self.candidates.params(np.arange(self.n_candidates))
+
     @property
     def n_jobs(self) -> int:
         return int(self.n_episodes.sum())
@@ -76,6 +82,20 @@ class IterationTask:
     def seeds_of(self, jobs: np.ndarray) -> np.ndarray:
         candidates = np.zeros(len(jobs), dtype=np.int64) if self.common_random_numbers else self.job_candidates[jobs]
         return episode_seeds(self.noise_seed, self.iteration, candidates, self.job_episodes[jobs])
+
+    def seed_of(self, job: int) -> int:
+        """The env seed of one job (as :meth:`seeds_of`), each distinct seed computed once per iteration: with common
+        random numbers the candidates share theirs."""
+        key = (0 if self.common_random_numbers else int(self.job_candidates[job]), int(self.job_episodes[job]))
+        seed = self._seed_cache.get(key)
+        if seed is None:
+            candidates, episodes = np.array([key[0]]), np.array([key[1]])
+            seed = self._seed_cache[key] = int(episode_seeds(self.noise_seed, self.iteration, candidates, episodes)[0])
+        return seed
+
+    @functools.cached_property
+    def _seed_cache(self) -> dict[tuple[int, int], int]:
+        return {}
 
 
 @dataclass
@@ -198,22 +218,28 @@ def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask
     normalization = task.obs_normalization
     collect = collected_obs_dim(task) is not None
     obs_dim = gym.spaces.flatdim(envs[0].observation_space)
+    flat_space = len(envs[0].observation_space.shape or ()) == 1
     n_slots = len(envs)
     slot_params = np.zeros((n_slots, task.n_params), dtype=np.float32)
     layers = forward.bind(slot_params)
     obs = np.zeros((n_slots, obs_dim), dtype=np.float32)
     scratch, squares, normalized = np.zeros(obs.shape), np.zeros(obs.shape), np.zeros_like(obs)
     obs_sum, obs_sq_sum = np.zeros((n_slots, obs_dim)), np.zeros((n_slots, obs_dim))
+    # each slot's latest observation, zeros while it is idle: the per-step array work then runs on all slots at once
+    # (an idle slot adds zeros to moments it no longer reports), without fancy indexing
+    no_obs = np.zeros(obs_dim, dtype=np.float32)
+    slot_obs: list[Any] = [no_obs] * n_slots
     # plain Python per-slot state: numpy scalar indexing would cost more than the bookkeeping itself
     slot_job, slot_return, slot_length = [-1] * n_slots, [0.0] * n_slots, [0] * n_slots
 
     def start_next(slot: int) -> bool:
         job = source.next_job()
         if job is None:
+            slot_obs[slot] = no_obs
             return False
         slot_job[slot], slot_return[slot], slot_length[slot] = job, 0.0, 0
-        slot_params[slot] = task.candidates.params(task.job_candidates[[job]])[0]
-        obs[slot] = np.reshape(envs[slot].reset(seed=int(task.seeds_of(np.array([job]))[0]))[0], -1)
+        slot_params[slot] = task.candidate_params[task.job_candidates[job]]
+        slot_obs[slot] = np.reshape(envs[slot].reset(seed=task.seed_of(job))[0], -1)
         obs_sum[slot], obs_sq_sum[slot] = 0.0, 0.0
         return True
 
@@ -223,41 +249,30 @@ def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask
         moments = (obs_sum[slot].copy(), obs_sq_sum[slot].copy()) if collect else (None, None)
         source.finish(slot_job[slot], slot_return[slot], slot_length[slot], *moments)
 
-    def add_moments(active: list[int]) -> None:
-        if len(active) == n_slots:  # whole arrays: much cheaper than fancy indexing
-            np.add(obs_sum, obs, out=obs_sum)
-            np.square(obs, out=squares, dtype=np.float64)
-            np.add(obs_sq_sum, squares, out=obs_sq_sum)
-        else:
-            obs_sum[active] += obs[active]
-            obs_sq_sum[active] += np.square(obs[active], dtype=np.float64)
-
     active: list[int] = []
     idle: list[int] = []
     for slot in range(n_slots):
         (active if start_next(slot) else idle).append(slot)
     while active:
+        np.concatenate(slot_obs, out=obs.reshape(-1), casting="unsafe")
         if not np.isfinite(obs).all():
             raise NonFiniteError(NON_FINITE_MESSAGE)
         if collect:
-            add_moments(active)
+            np.add(obs_sum, obs, out=obs_sum)
+            np.square(obs, out=squares, dtype=np.float64)
+            np.add(obs_sq_sum, squares, out=obs_sq_sum)
         actions = forward(obs if normalization is None else normalization.into(obs, scratch, normalized), layers)
         still_active: list[int] = []
-        running: list[int] = []
-        running_obs: list[np.ndarray] = []
         for slot in active:
             new_obs, reward, terminated, truncated, _ = envs[slot].step(actions[slot])
             slot_return[slot] += float(reward)
             slot_length[slot] += 1
             if not (terminated or truncated):
-                running.append(slot)
-                running_obs.append(new_obs)
+                slot_obs[slot] = new_obs if flat_space else np.reshape(new_obs, -1)
+                still_active.append(slot)
                 continue
             finish(slot)
             (still_active if start_next(slot) else idle).append(slot)
-        if running:  # one assignment for all envs: cheaper than one per env
-            obs[running] = np.array(running_obs).reshape(len(running), -1)
-            still_active.extend(running)
         while idle and start_next(idle[-1]):  # jobs may have arrived since an env went idle (a worker's pipe)
             still_active.append(idle.pop())
         active = still_active

@@ -100,3 +100,21 @@ Pendulum-v1:
   policy_kwargs:
     net_arch: [32]
     normalize_obs: true
+
+# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 40 Optuna trials of 500,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 30, finals 99.1, -0.0, 89.1;
+# benchmarks/results/tune/MountainCarContinuous-v0/population_es.md). n_timesteps: the zoo's ARS budget for the env.
+MountainCarContinuous-v0:
+  n_timesteps: 500000
+  policy: LinearPolicy
+  n_perturbations: 16
+  sigma: 0.0406
+  n_eval_episodes: 1
+  elitism: true
+  top_k: 4
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: false, normalize_obs: true}
