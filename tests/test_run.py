@@ -55,6 +55,7 @@ def test_batched_forward_matches_predict(env_id, policy, policy_kwargs):
     theta = np.random.default_rng(0).standard_normal(model.policy.n_params).astype(np.float32)
     model.policy.load_parameters_vector(theta)  # nonzero biases (torch initialises them near zero)
     env = gym.make(env_id)
+    env.observation_space.seed(0)  # the same observations every run
     obs = np.stack([env.observation_space.sample() for _ in range(64)])
     forward = model.policy.batched_forward()
     params = np.repeat(theta[None], len(obs), axis=0)
