@@ -62,6 +62,7 @@ def load_settings(path: Path, env_id: str, algo: str) -> dict:
         "budget_steps": env["budget_steps"],
         "n_timesteps": env["n_timesteps"],
         "hyperparams": env.get("hyperparams", {}),  # fixed for every trial (e.g. the survival-bonus offset)
+        "first_trials": env.get("first_trials", {}).get(algo, []),  # known settings, tried before the sampler's
         "evaluation": {**config["evaluation"], **env.get("evaluation", {})},
         "warmup_evaluations": env.get("warmup_evaluations", config["warmup_evaluations"]),
         "startup_trials": config["startup_trials"],
@@ -132,6 +133,8 @@ def search(the_study: optuna.Study, settings: dict, n_trials: int) -> None:
     """Run trials until the study has ``n_trials`` finished or pruned ones."""
     for stale in the_study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
         the_study.tell(stale.number, state=optuna.trial.TrialState.FAIL)  # its process was killed
+    for params in settings["first_trials"]:  # once per study: a later run finds it among the trials
+        the_study.enqueue_trial(params, skip_if_exists=True)
     done = (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED)
     remaining = n_trials - len(the_study.get_trials(deepcopy=False, states=done))
     if remaining > 0:

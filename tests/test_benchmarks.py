@@ -175,7 +175,9 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     config = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())
     config["startup_trials"], config["warmup_evaluations"] = 1, 1
     config["evaluation"].update(every_steps=1000, episodes=2, final_episodes=3)
-    config["envs"] = {"CartPole-v1": {"n_timesteps": 3000, "budget_steps": 3000}}
+    first = {"n_directions": 4, "top_fraction": 0.5, "sigma": 0.3, "learning_rate": 0.2, "network": "linear-nobias"}
+    first |= {"normalize_obs": False, "n_eval_episodes": 1, "common_random_numbers": False}
+    config["envs"] = {"CartPole-v1": {"n_timesteps": 3000, "budget_steps": 3000, "first_trials": {"zeroth_order": [first]}}}
     (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
     tune = str(REPO_ROOT / "benchmarks" / "tune.py")
     common = ["--config", str(tmp_path / "tune.yml"), "--env", "CartPole-v1", "--algo", "zeroth_order"]
@@ -185,6 +187,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     summary = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())
     assert len(summary["trials"]) == 4 and {trial["state"] for trial in summary["trials"]} <= {"COMPLETE", "PRUNED"}
     assert [trial["seed"] for trial in summary["trials"]] == [100, 101, 102, 100]
+    assert summary["trials"][0]["params"] == first  # the given settings first, then the sampler's
     chosen = summary["chosen"]
     assert len(chosen["finals"]) == 3 and "policy" in chosen["kwargs"]  # its own seed and the two others
     assert chosen["preset"]["n_timesteps"] == 3000 and chosen["preset"]["policy"] == chosen["kwargs"]["policy"]

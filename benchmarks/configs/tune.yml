@@ -2,6 +2,9 @@
 # trained under the benchmark protocol for the env's budget_steps, shorter than the suite's budgets (CPU is the
 # constraint here), and pruned by Optuna's median pruner on its periodic evaluations after warmup_evaluations. An env's
 # hyperparams are fixed for every trial: the survival-bonus offsets of the zoo's ARS settings (alive_bonus_offset).
+# first_trials: per algorithm, settings tried before the sampler's own (Optuna's enqueue_trial), in the search space's
+# parameters: the zoo's ARS settings where ZerothOrder's space holds them (ARS's step alpha is learning_rate
+# 2 * alpha / sigma here, as ZerothOrder's delta carries sigma and halves the pair's difference; hidden 16 -> mlp32).
 # n_timesteps: the budget of the preset the search finds (the zoo's ARS budget for the env; BipedalWalker and Walker2d
 # capped at 20M, against the zoo's 100M and 75M), written into the preset and run by the suite benchmark.
 #   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30
@@ -20,10 +23,22 @@ envs:
   CartPole-v1: {n_timesteps: 50000, budget_steps: 50000, evaluation: {every_steps: 5000}}
   Acrobot-v1: {n_timesteps: 500000, budget_steps: 200000, evaluation: {every_steps: 20000}}
   MountainCarContinuous-v0: {n_timesteps: 500000, budget_steps: 500000}
-  Pendulum-v1: {n_timesteps: 2000000, budget_steps: 500000}
+  Pendulum-v1:
+    n_timesteps: 2000000
+    budget_steps: 500000
+    first_trials:
+      zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.1, learning_rate: 0.36, network: mlp32,
+                      normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
   LunarLander-v3: {n_timesteps: 2000000, budget_steps: 1000000, evaluation: {every_steps: 100000}}
   BipedalWalker-v3: {n_timesteps: 20000000, budget_steps: 2000000, evaluation: {every_steps: 200000}, hyperparams: {reward_offset: -0.1}}
   Swimmer-v5: {n_timesteps: 2000000, budget_steps: 1000000, evaluation: {every_steps: 100000}}
-  Hopper-v5: {n_timesteps: 7000000, budget_steps: 1500000, evaluation: {every_steps: 150000}, hyperparams: {reward_offset: -1.0}}
+  Hopper-v5:
+    n_timesteps: 7000000
+    budget_steps: 1500000
+    evaluation: {every_steps: 150000}
+    hyperparams: {reward_offset: -1.0}
+    first_trials:
+      zeroth_order: [{n_directions: 8, top_fraction: 0.5, sigma: 0.025, learning_rate: 0.8, network: linear,
+                      normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
   HalfCheetah-v5: {n_timesteps: 12500000, budget_steps: 2000000, evaluation: {every_steps: 200000}}
   Walker2d-v5: {n_timesteps: 20000000, budget_steps: 2000000, evaluation: {every_steps: 200000}, hyperparams: {reward_offset: -1.0}}
