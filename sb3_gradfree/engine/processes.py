@@ -205,7 +205,8 @@ def start_worker(payload: bytes) -> tuple[WorkerProcess, Connection]:
             env=environment,
         )
     connection = Connection(parent_end.detach())
-    connection.send_bytes(payload)
+    with contextlib.suppress(OSError):  # it died before reading it: seen, as any lost worker, when its end closes
+        connection.send_bytes(payload)
     return WorkerProcess(popen), connection
 
 
