@@ -80,18 +80,17 @@ class IterationTask:
         return int(self.n_episodes.sum())
 
     def seeds_of(self, jobs: np.ndarray) -> np.ndarray:
-        candidates = np.zeros(len(jobs), dtype=np.int64) if self.common_random_numbers else self.job_candidates[jobs]
-        return episode_seeds(self.noise_seed, self.iteration, candidates, self.job_episodes[jobs])
+        """The env seed (``env.reset(seed=...)``) of each of the given jobs, as uint32."""
+        return np.array([self.seed_of(int(job)) for job in jobs], dtype=np.uint32)
 
     def seed_of(self, job: int) -> int:
-        """The env seed of one job (as :meth:`seeds_of`), each distinct seed computed once per iteration: with common
-        random numbers the candidates share theirs."""
+        """The env seed of one job, from ``(noise_seed, iteration, candidate, episode)`` (with common random numbers
+        every candidate plays candidate 0's); each distinct one is computed once per iteration."""
         key = (0 if self.common_random_numbers else int(self.job_candidates[job]), int(self.job_episodes[job]))
-        seed = self._seed_cache.get(key)
-        if seed is None:
+        if key not in self._seed_cache:
             candidates, episodes = np.array([key[0]]), np.array([key[1]])
-            seed = self._seed_cache[key] = int(episode_seeds(self.noise_seed, self.iteration, candidates, episodes)[0])
-        return seed
+            self._seed_cache[key] = int(episode_seeds(self.noise_seed, self.iteration, candidates, episodes)[0])
+        return self._seed_cache[key]
 
     @functools.cached_property
     def _seed_cache(self) -> dict[tuple[int, int], int]:
