@@ -31,8 +31,8 @@ defaults), and writes ``benchmarks/results/throughput_presets.{json,md}``:
   ``share-<algo>-envpool``: ``evaluator="envpool"`` (1 process) with a timer around each step of the pool: the share
   inside EnvPool's C++ step, which bounds what any cut of the engine's own work could gain there.
 - ``preset-<algo>-<backend>``: ``learn`` env steps/s on gymnasium's env (``batched``: the default engine;
-  ``processes-1`` / ``-2``; ``processes-2-envs8``: 8 envs per worker instead of the default 16) and on EnvPool's
-  (``envpool``: this process; ``envpool-processes-1`` / ``-2``: a pool in each worker process).
+  ``processes-1`` / ``-2``) and on EnvPool's (``envpool``: this process; ``envpool-processes-1`` / ``-2``: a pool in
+  each worker process).
 - ``soak-iterations``: 10,000 iterations in one ``learn``; ``soak-cycles``: 100 ``learn`` / ``close`` cycles with two
   worker processes (both on Pendulum-v1, see ``SOAK_ENV``); ``soak-box2d-env``: gymnasium's LunarLander alone,
   10,000 resets. RSS, open file descriptors and live child processes, sampled along the way.
@@ -76,7 +76,6 @@ PRESET_BACKENDS = {
     "batched": ("auto", {}),
     "processes-1": ("processes", {"n_workers": 1}),
     "processes-2": ("processes", {"n_workers": 2}),
-    "processes-2-envs8": ("processes", {"n_workers": 2, "envs_per_worker": 8}),
     "envpool": ("envpool", {}),
     "envpool-processes-1": ("processes", {"n_workers": 1, "simulator": "envpool"}),
     "envpool-processes-2": ("processes", {"n_workers": 2, "simulator": "envpool"}),

@@ -103,7 +103,7 @@ class PopulationBasedAlgorithm(BaseAlgorithm):
         ``"vecenv"``. Theta is bit-identical on every backend but ``"vecenv"``, whatever the number of workers or envs
     :param evaluator_kwargs: options of the evaluator: ``env_factory`` (a picklable callable that builds one env;
         default ``gym.make(env)`` when env is an id), ``envs_per_worker`` (env copies per process built from
-        ``env_factory``: default 32 in this process, 16 per worker), ``n_workers`` (processes: default the CPUs this
+        ``env_factory``: default 32 in this process, 8 per worker), ``n_workers`` (processes: default the CPUs this
         process may use; ray: default one per cluster CPU), ``address`` (ray: cluster address; default
         ``RAY_ADDRESS`` or a new local cluster), ``start_timeout`` (ray: seconds to wait for the actors to start,
         default 60)

@@ -25,8 +25,8 @@ EnvFactory = Callable[[], gym.Env]
 #: lost workers (processes or Ray actors) replaced per ``learn`` call before a loss raises :class:`WorkerError`
 DEFAULT_MAX_WORKER_RESTARTS = 3
 #: env copies a worker process or actor steps in lockstep when it builds them itself (batching the forward pass
-#: over them); fewer than the in-process engine's, so that its chunks of jobs stay small and the workers evenly loaded
-DEFAULT_ENVS_PER_WORKER = 16
+#: over them); few, so that the small chunks of jobs it takes keep the workers evenly loaded
+DEFAULT_ENVS_PER_WORKER = 8
 #: env copies the in-process engine steps in lockstep: more than a worker's, as every step's array work (forward pass,
 #: observation normalisation and moments) is shared by all of them
 DEFAULT_BATCHED_ENVS = 32
