@@ -122,6 +122,24 @@ def test_engine_returns_and_moments_are_sb3s():
         np.testing.assert_allclose(results.obs_sq_sum[job], np.square(seen).sum(axis=0), rtol=1e-12)
 
 
+def test_engine_results_do_not_depend_on_the_number_of_envs():
+    """Rows swap envs as episodes end (the running ones stay a prefix); any env may run any job, so returns, lengths and
+    observation moments are the same bits on 1 env as on many."""
+    model = make_model(PopulationES, seed=3, n_eval_episodes=3, common_random_numbers=False)
+    normalization = ObsNormalization(np.zeros(8), np.ones(8), 1e-8, 10.0, update=True)
+    task = _task(model, obs_normalization=normalization)
+    forward = model.policy.batched_forward()
+    jobs = np.arange(task.n_jobs)
+    outcomes = []
+    for n_envs in (1, 3, 7, task.n_jobs + 2):
+        results = run_jobs([gym.make(ENV_ID) for _ in range(n_envs)], forward, task, jobs)
+        outcomes.append(
+            [results.returns.tobytes(), results.lengths.tobytes(), results.obs_sum.tobytes(), results.obs_sq_sum.tobytes()]
+        )
+    assert task.n_jobs > 7 and len(set(results.lengths.tolist())) > 3  # episodes end at different steps
+    assert all(outcome == outcomes[0] for outcome in outcomes)
+
+
 def test_episode_seeds_depend_only_on_the_job():
     model = make_model(PopulationES, seed=1, n_eval_episodes=3, common_random_numbers=False)
     task = _task(model)

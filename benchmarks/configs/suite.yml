@@ -22,8 +22,10 @@ recommended:
   Acrobot-v1: population_es
   MountainCarContinuous-v0: cem
   Pendulum-v1: zeroth_order
+  LunarLander-v3: zeroth_order
 
 x-recommended: &recommended [0, 1, 2, 3, 4]
+x-ten: &ten [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]   # LunarLander-v3's goal: solved on >= 9 of 10 seeds by each seed algorithm
 x-pendulum-ars: &pendulum-ars   # the zoo's Pendulum-v1 settings, which its Acrobot, MountainCarContinuous and LunarLander reuse
   learning_rate: 0.018
   n_delta: 4
@@ -68,6 +70,7 @@ runs:
   Pendulum-v1.cmaes: {env: Pendulum-v1, algo: cmaes, preset: auto, evaluation: {every_steps: 50000}}
   Pendulum-v1.ars-zoo: {env: Pendulum-v1, algo: ars, budget_steps: 2000000, normalize_obs: true, seeds: *recommended,
                         evaluation: {every_steps: 50000}, hyperparams: *pendulum-ars}
+  LunarLander-v3.zeroth_order: {env: LunarLander-v3, algo: zeroth_order, preset: auto, seeds: *ten, evaluation: {every_steps: 50000}}
   # the zoo's ARS where the runs of ours wait for their presets
   Swimmer-v5.ars-zoo: {env: Swimmer-v5, algo: ars, budget_steps: 2000000, evaluation: {every_steps: 50000},
                        hyperparams: {policy: LinearPolicy, learning_rate: 0.02, delta_std: 0.01, n_delta: 1, n_top: 1}}

@@ -40,15 +40,23 @@ def update_obs_statistics(model: PopulationBasedAlgorithm, task: IterationTask, 
     if task.obs_normalization is None or not task.obs_normalization.update:
         return
     assert results.obs_sum is not None and results.obs_sq_sum is not None
-    normalizer = None if model.policy.normalize_obs else model.get_vec_normalize_env()
-    for count, obs_sum, obs_sq_sum in zip(results.lengths, results.obs_sum, results.obs_sq_sum):
-        mean, var = obs_sum / count, np.maximum(obs_sq_sum / count - (obs_sum / count) ** 2, 0.0)
-        if normalizer is None:
-            model.policy.update_obs_statistics(int(count), mean, var)
-            continue
-        assert isinstance(normalizer.obs_rms, RunningMeanStd)
-        shape = normalizer.obs_rms.mean.shape
-        normalizer.obs_rms.update_from_moments(mean.reshape(shape), var.reshape(shape), int(count))
+    with running_statistics(model) as statistics:
+        shape = statistics.mean.shape
+        for count, obs_sum, obs_sq_sum in zip(results.lengths, results.obs_sum, results.obs_sq_sum):
+            mean, var = obs_sum / count, np.maximum(obs_sq_sum / count - (obs_sum / count) ** 2, 0.0)
+            statistics.update_from_moments(mean.reshape(shape), var.reshape(shape), int(count))
+
+
+@contextlib.contextmanager
+def running_statistics(model: PopulationBasedAlgorithm) -> Iterator[RunningMeanStd]:
+    """The running observation statistics that the engine's observations update: the policy's own, else VecNormalize's."""
+    if model.policy.normalize_obs:
+        with model.policy.obs_statistics() as statistics:
+            yield statistics
+        return
+    normalizer = model.get_vec_normalize_env()
+    assert normalizer is not None and isinstance(normalizer.obs_rms, RunningMeanStd)
+    yield normalizer.obs_rms
 
 
 def check_single_obs_normalization(policy_normalizes: bool, env: VecEnv | None) -> None:

@@ -7,6 +7,8 @@ the actions of K environments at once, each with its own parameter vector.
 
 from __future__ import annotations
 
+import contextlib
+from collections.abc import Iterator
 from itertools import pairwise
 from typing import Any
 
@@ -134,12 +136,13 @@ class MlpPolicy(BasePolicy):
         mean, var = self.obs_mean.cpu().numpy().copy(), self.obs_var.cpu().numpy().copy()
         return ObsNormalization(mean, var, self.obs_epsilon, self.clip_obs, update)
 
-    def update_obs_statistics(self, count: int, mean: np.ndarray, var: np.ndarray) -> None:
-        """Merge the moments of ``count`` observations into the running statistics (as SB3's RunningMeanStd)."""
-        statistics = RunningMeanStd(shape=mean.shape)
+    @contextlib.contextmanager
+    def obs_statistics(self) -> Iterator[RunningMeanStd]:
+        """The running observation statistics as SB3's RunningMeanStd, written back into the policy on exit."""
+        statistics = RunningMeanStd(shape=self.obs_mean.shape)
         statistics.mean, statistics.var = self.obs_mean.cpu().numpy().copy(), self.obs_var.cpu().numpy().copy()
         statistics.count = float(self.obs_count)
-        statistics.update_from_moments(mean, var, count)
+        yield statistics
         with th.no_grad():
             self.obs_mean.copy_(th.as_tensor(statistics.mean))
             self.obs_var.copy_(th.as_tensor(statistics.var))

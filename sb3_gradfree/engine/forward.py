@@ -36,8 +36,8 @@ class ObsNormalization:
         np.subtract(obs, self.mean, out=scratch)
         np.divide(scratch, self.std, out=scratch)
         np.maximum(scratch, -self.clip_obs, out=scratch)  # = np.clip for finite numbers, without its Python wrapper
-        np.minimum(scratch, self.clip_obs, out=scratch)
-        out[...] = scratch
+        # float64 minimum, then the cast to float32 (exactly the float32 of the clipped value)
+        np.minimum(scratch, self.clip_obs, out=out, casting="unsafe")
         return out
 
 

@@ -207,6 +207,29 @@ def collected_obs_dim(task: IterationTask) -> int | None:
     return int(normalization.mean.size) if normalization is not None and normalization.update else None
 
 
+@dataclass(frozen=True)
+class _Rows:
+    """The engine's per-step arrays, or views of their first rows (those that run an episode)."""
+
+    obs: np.ndarray
+    flat_obs: np.ndarray
+    scratch: np.ndarray
+    squares: np.ndarray
+    normalized: np.ndarray
+    obs_sum: np.ndarray
+    obs_sq_sum: np.ndarray
+
+    def observe(self, normalization: ObsNormalization | None, collect: bool) -> np.ndarray:
+        """Check this step's observations (in ``obs``), add them to the moments, and return the policy's input."""
+        if not np.isfinite(self.obs).all():
+            raise NonFiniteError(NON_FINITE_MESSAGE)
+        if collect:
+            np.add(self.obs_sum, self.obs, out=self.obs_sum)
+            np.square(self.obs, out=self.squares, dtype=np.float64)
+            np.add(self.obs_sq_sum, self.squares, out=self.obs_sq_sum)
+        return self.obs if normalization is None else normalization.into(self.obs, self.scratch, self.normalized)
+
+
 def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask, source: JobSource) -> None:
     """The engine loop: run jobs of ``task`` from ``source`` on the raw envs ``envs``, stepped in lockstep, until no
     env has an episode left; an env whose episode ends takes the source's next job.
@@ -219,59 +242,68 @@ def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask
     obs_dim = gym.spaces.flatdim(envs[0].observation_space)
     flat_space = len(envs[0].observation_space.shape or ()) == 1
     n_slots = len(envs)
-    slot_params = np.zeros((n_slots, task.n_params), dtype=np.float32)
-    layers = forward.bind(slot_params)
+    # Rows [0, n_active) run an episode: a row whose env has no next job swaps places with the last running row, so
+    # that the per-step array work (finiteness check, moments, normalisation, forward pass) runs on that prefix only.
+    # Any env can run any job (each reset takes the job's seed), so the rows' order does not change any result.
+    envs = list(envs)
+    row_params = np.zeros((n_slots, task.n_params), dtype=np.float32)
     obs = np.zeros((n_slots, obs_dim), dtype=np.float32)
     scratch, squares, normalized = np.zeros(obs.shape), np.zeros(obs.shape), np.zeros_like(obs)
     obs_sum, obs_sq_sum = np.zeros((n_slots, obs_dim)), np.zeros((n_slots, obs_dim))
-    # each slot's latest observation, zeros while it is idle: the per-step array work then runs on all slots at once
-    # (an idle slot adds zeros to moments it no longer reports), without fancy indexing
-    no_obs = np.zeros(obs_dim, dtype=np.float32)
-    slot_obs: list[Any] = [no_obs] * n_slots
-    # plain Python per-slot state: numpy scalar indexing would cost more than the bookkeeping itself
-    slot_job, slot_return, slot_length = [-1] * n_slots, [0.0] * n_slots, [0] * n_slots
+    # the views of each prefix length, made once (slicing on every step would cost more than some of the steps)
+    prefixes = [
+        _Rows(obs[:n], obs[:n].reshape(-1), scratch[:n], squares[:n], normalized[:n], obs_sum[:n], obs_sq_sum[:n])
+        for n in range(n_slots + 1)
+    ]
+    prefix_layers = [forward.bind(row_params[:n]) for n in range(n_slots + 1)]
+    # plain Python per-row state: numpy scalar indexing would cost more than the bookkeeping itself
+    row_obs: list[Any] = [None] * n_slots
+    row_job, row_return, row_length = [-1] * n_slots, [0.0] * n_slots, [0] * n_slots
 
-    def start_next(slot: int) -> bool:
+    def start_next(row: int) -> bool:
         job = source.next_job()
         if job is None:
-            slot_obs[slot] = no_obs
             return False
-        slot_job[slot], slot_return[slot], slot_length[slot] = job, 0.0, 0
-        slot_params[slot] = task.candidate_params[task.job_candidates[job]]
-        slot_obs[slot] = np.reshape(envs[slot].reset(seed=task.seed_of(job))[0], -1)
-        obs_sum[slot], obs_sq_sum[slot] = 0.0, 0.0
+        row_job[row], row_return[row], row_length[row] = job, 0.0, 0
+        row_params[row] = task.candidate_params[task.job_candidates[job]]
+        row_obs[row] = np.reshape(envs[row].reset(seed=task.seed_of(job))[0], -1)
+        obs_sum[row], obs_sq_sum[row] = 0.0, 0.0
         return True
 
-    def finish(slot: int) -> None:
-        if not math.isfinite(slot_return[slot]):
+    def finish(row: int) -> None:
+        if not math.isfinite(row_return[row]):
             raise NonFiniteError(NON_FINITE_MESSAGE)
-        moments = (obs_sum[slot].copy(), obs_sq_sum[slot].copy()) if collect else (None, None)
-        source.finish(slot_job[slot], slot_return[slot], slot_length[slot], *moments)
+        moments = (obs_sum[row].copy(), obs_sq_sum[row].copy()) if collect else (None, None)
+        source.finish(row_job[row], row_return[row], row_length[row], *moments)
 
-    active: list[int] = []
-    idle: list[int] = []
-    for slot in range(n_slots):
-        (active if start_next(slot) else idle).append(slot)
-    while active:
-        np.concatenate(slot_obs, out=obs.reshape(-1), casting="unsafe")
-        if not np.isfinite(obs).all():
-            raise NonFiniteError(NON_FINITE_MESSAGE)
-        if collect:
-            np.add(obs_sum, obs, out=obs_sum)
-            np.square(obs, out=squares, dtype=np.float64)
-            np.add(obs_sq_sum, squares, out=obs_sq_sum)
-        actions = forward(obs if normalization is None else normalization.into(obs, scratch, normalized), layers)
-        still_active: list[int] = []
-        for slot in active:
-            new_obs, reward, terminated, truncated, _ = envs[slot].step(actions[slot])
-            slot_return[slot] += float(reward)
-            slot_length[slot] += 1
+    def move(source_row: int, row: int) -> None:
+        """Row ``source_row``'s running episode continues in row ``row`` (whose env takes the other's place)."""
+        envs[row], envs[source_row] = envs[source_row], envs[row]
+        row_params[row], obs_sum[row], obs_sq_sum[row] = row_params[source_row], obs_sum[source_row], obs_sq_sum[source_row]
+        row_obs[row], row_job[row] = row_obs[source_row], row_job[source_row]
+        row_return[row], row_length[row] = row_return[source_row], row_length[source_row]
+
+    n_active = 0
+    while n_active < n_slots and start_next(n_active):
+        n_active += 1
+    while n_active:
+        batch = prefixes[n_active]
+        np.concatenate(row_obs[:n_active], out=batch.flat_obs, casting="unsafe")
+        actions = forward(batch.observe(normalization, collect), prefix_layers[n_active])
+        ended: list[int] = []
+        for row in range(n_active):
+            new_obs, reward, terminated, truncated, _ = envs[row].step(actions[row])
+            row_return[row] += float(reward)
+            row_length[row] += 1
             if not (terminated or truncated):
-                slot_obs[slot] = new_obs if flat_space else np.reshape(new_obs, -1)
-                still_active.append(slot)
+                row_obs[row] = new_obs if flat_space else np.reshape(new_obs, -1)
                 continue
-            finish(slot)
-            (still_active if start_next(slot) else idle).append(slot)
-        while idle and start_next(idle[-1]):  # jobs may have arrived since an env went idle (a worker's pipe)
-            still_active.append(idle.pop())
-        active = still_active
+            finish(row)
+            if not start_next(row):
+                ended.append(row)
+        for row in reversed(ended):  # descending: the last running row is never one that ended
+            n_active -= 1
+            if row != n_active:
+                move(n_active, row)
+        while n_active < n_slots and start_next(n_active):  # jobs may have arrived since (a worker's pipe)
+            n_active += 1

@@ -31,23 +31,6 @@ LunarLanderContinuous-v3:
   weight_decay: 0.0
   policy_kwargs: {net_arch: [128], normalize_obs: true}
 
-# LunarLander-v3 (discrete actions: the argmax of the outputs): the continuous preset, not tuned for the discrete env.
-# Checked by benchmarks/configs/search-discrete.yml (benchmarks/results/search/discrete/SEARCH.md)
-# on 3 search seeds, 120 s each: 0 of 3 solved (finals 188, 171, 187; 2 of 3 had an
-# evaluation >= 200).
-LunarLander-v3:
-  learning_rate: 1.0
-  sigma: 0.05
-  n_eval_episodes: 2
-  n_directions: 8
-  top_directions: 4
-  normalize_step: true
-  fitness_shaping: none
-  common_random_numbers: true
-  noise_correlation: 0.0
-  weight_decay: 0.0
-  policy_kwargs: {net_arch: [128], normalize_obs: true}
-
 # CartPole-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 50,000 env steps
 # on search seeds [100, 101, 102], the best rerun on every search seed; trial 12, finals 500.0, 500.0, 500.0;
 # benchmarks/results/tune/CartPole-v1/zeroth_order.md). n_timesteps: the zoo's ARS budget for the env.
@@ -131,3 +114,23 @@ MountainCarContinuous-v0:
   policy_kwargs:
     net_arch: [64]
     normalize_obs: true
+
+# LunarLander-v3: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 1,000,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 18, finals 266.1, 266.5, 265.8;
+# benchmarks/results/tune/LunarLander-v3/zeroth_order.md). n_timesteps: the zoo's ARS budget for the env.
+LunarLander-v3:
+  n_timesteps: 2000000
+  policy: LinearPolicy
+  learning_rate: 1.61
+  sigma: 0.974
+  n_eval_episodes: 1
+  n_directions: 16
+  top_directions: null
+  normalize_step: true
+  fitness_shaping: none
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: false, normalize_obs: true}
