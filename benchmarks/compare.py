@@ -9,7 +9,10 @@ again after a kill, it resumes from its last intact checkpoint (model, replay bu
 statistics, every RNG state, the training env's episode stream, the curve so far and its clocks), and its record
 counts the resumes. A resumed run is bit-identical to an uninterrupted one, for ours and for SB3's / sb3-contrib's
 algorithms alike (tests/test_benchmarks.py checks it); only its clocks differ, by the work lost since the checkpoint,
-which is not counted. To pause a long benchmark, kill it; to go on, start the same command again.
+which is not counted. To pause a long benchmark, send it SIGTERM (``kill`` or ``pkill -f``, to the driver or to its
+runs): each run writes a checkpoint at its next safe point and exits (a run without checkpoints just exits), and the
+driver starts no more runs. SIGKILL works too, losing the work since the last checkpoint. To go on, start the same
+command again.
 
 The protocol is the same for every algorithm: every ``every_steps`` env steps (and at the start and the end) the
 current deterministic policy (for ours: the unperturbed theta) runs ``episodes`` episodes with fixed env seeds; the
@@ -36,6 +39,7 @@ import pickle
 import random
 import resource
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -65,6 +69,25 @@ PEERS = ("evotorch_pgpe",)
 DEFAULT_CHECKPOINT_EVERY_SECONDS = 600
 #: a finished run's record, kept beside its checkpoints
 KEPT_RECORD = f"record{SUFFIX}"
+#: the exit status of a run that paused on SIGTERM (EX_TEMPFAIL: start it again to go on)
+PAUSED_EXIT = 75
+
+
+class RunPaused(Exception):
+    """Raised at a run's safe point once it has written the checkpoint that a pause (SIGTERM) asked for."""
+
+
+class PauseRequest:
+    """Whether this process was asked to pause (SIGTERM), and whether its run can checkpoint (else it just exits)."""
+
+    requested = False
+    can_checkpoint = False
+
+    @classmethod
+    def handle(cls, signum: int, frame: Any) -> None:
+        cls.requested = True
+        if not cls.can_checkpoint:
+            raise SystemExit(PAUSED_EXIT)
 
 
 # ------------------------------------------------------------------------------------------------ settings
@@ -318,8 +341,10 @@ class Protocol:
 
     # -------------------------------------------------------------------------------------------- checkpoints
     def maybe_checkpoint(self, model: Any, rng: dict, force: bool = False) -> None:
-        """Write a checkpoint at this safe point if ``checkpoint_every`` training seconds have passed since the last."""
-        if self.store is None or not (force or self.train_clock()[0] - self.last_checkpoint_wall >= self.checkpoint_every):
+        """Write a checkpoint at this safe point if ``checkpoint_every`` training seconds have passed since the last, or
+        if a pause was asked for (then raise :class:`RunPaused`)."""
+        due = force or PauseRequest.requested or self.train_clock()[0] - self.last_checkpoint_wall >= self.checkpoint_every
+        if self.store is None or not due:
             return
         start_wall, start_cpu = time.perf_counter(), cpu_seconds()
         self.last_checkpoint_wall = self.train_clock()[0]
@@ -329,6 +354,8 @@ class Protocol:
         self.store.save(lambda folder: write_checkpoint(folder, model, state))
         self.checkpoint_wall += time.perf_counter() - start_wall
         self.checkpoint_cpu += cpu_seconds() - start_cpu
+        if PauseRequest.requested:
+            raise RunPaused(f"paused at {model.num_timesteps} env steps (checkpoint {self.checkpoints_written})")
 
     def state(self) -> dict:
         """What a resumed run needs to go on with this curve and these clocks."""
@@ -569,6 +596,9 @@ def run_one(
         store = CheckpointStore(checkpoint_folder(checkpoints, name, seed), run_key(config, name, seed), report=note)
     every = config.get("checkpoint_every_seconds", DEFAULT_CHECKPOINT_EVERY_SECONDS)
     protocol = Protocol(env_id, evaluation, seed, spec, store, every)
+    PauseRequest.can_checkpoint = store is not None
+    if PauseRequest.requested and store is None:
+        raise SystemExit(PAUSED_EXIT)
     protocol.on_evaluation = on_evaluation
     protocol.callbacks = extra_callbacks(spec)
     resumed = resume(store, spec, env_id) if store is not None else None
@@ -664,8 +694,21 @@ def finish(out: Path, checkpoints: Path, name: str, seed: int, record: dict) -> 
     write_record(record_path(out, name, seed), record)
 
 
+#: the runs' child processes that are running now (a pause passes SIGTERM on to them)
+RUNNING: set[subprocess.Popen] = set()
+
+
+def pause_driver(signum: int, frame: Any) -> None:
+    """SIGTERM to the driver: start no more runs, and pause the running ones."""
+    PauseRequest.requested = True
+    for child in list(RUNNING):
+        child.send_signal(signal.SIGTERM)
+
+
 def launch(args: argparse.Namespace, name: str, seed: int) -> str:
     """Run one (name, seed) in a child process (its own CPU and memory accounting)."""
+    if PauseRequest.requested:
+        return f"not started {name} seed {seed}: paused"
     descriptor = claim(args.out, name, seed)
     if descriptor is None:
         return f"skipped {name} seed {seed}: running in another driver"
@@ -698,11 +741,18 @@ def run_child(args: argparse.Namespace, name: str, seed: int, claim_descriptor: 
     ]
     if args.quick:
         command.append("--quick")
-    completed = subprocess.run(command, capture_output=True, text=True, check=False, pass_fds=(claim_descriptor,))
-    if completed.returncode != 0:
-        return f"FAILED {name} seed {seed}:\n{completed.stderr[-3000:]}"
+    child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, pass_fds=(claim_descriptor,))
+    RUNNING.add(child)
+    try:
+        _, stderr = child.communicate()
+    finally:
+        RUNNING.discard(child)
+    notes = "".join(f"\n  {line.removeprefix(NOTE)}" for line in stderr.splitlines() if line.startswith(NOTE))
+    if child.returncode == PAUSED_EXIT or (PauseRequest.requested and child.returncode == -signal.SIGTERM):
+        return f"paused {name} seed {seed}{notes}"  # (-SIGTERM: paused before it could catch the signal)
+    if child.returncode != 0:
+        return f"FAILED {name} seed {seed}:\n{stderr[-3000:]}"
     record = read_record(record_path(args.out, name, seed))
-    notes = "".join(f"\n  {line.removeprefix(NOTE)}" for line in completed.stderr.splitlines() if line.startswith(NOTE))
     return (
         f"done {name} seed {seed}: final {record['final_mean']:.1f} +/- {record['final_std']:.1f}, "
         f"{record['env_steps']} steps, {record['train_wall_s']:.0f} s{notes}"
@@ -728,8 +778,15 @@ def main() -> None:
     config = load_config(args.config, args.quick)
     if args.single:
         name, seed = args.single[0], int(args.single[1])
-        finish(args.out, args.checkpoints, name, seed, run_one(config, name, seed, args.checkpoints))
+        signal.signal(signal.SIGTERM, PauseRequest.handle)
+        try:
+            record = run_one(config, name, seed, args.checkpoints)
+        except RunPaused as paused:
+            note(f"{name} seed {seed}: {paused}")
+            raise SystemExit(PAUSED_EXIT) from None
+        finish(args.out, args.checkpoints, name, seed, record)
         return
+    signal.signal(signal.SIGTERM, pause_driver)
     todo = [
         (name, seed)
         for name, seed in planned_runs(config, args.only, args.seeds)
@@ -743,6 +800,8 @@ def main() -> None:
             failed |= message.startswith("FAILED")
     if failed:
         raise SystemExit(1)
+    if PauseRequest.requested:
+        raise SystemExit(PAUSED_EXIT)
 
 
 if __name__ == "__main__":

@@ -5,7 +5,7 @@
 # package from a worktree of the commit they were started at (STATE/tree), so editing the checkout meanwhile cannot
 # change or break them.
 #   benchmarks/long_runs.sh start     # start, or resume from the last checkpoints
-#   benchmarks/long_runs.sh stop      # pause (kill; `start` resumes them), e.g. before timing anything
+#   benchmarks/long_runs.sh stop      # pause (SIGTERM: a checkpoint, then exit; `start` resumes them), e.g. before timing
 #   benchmarks/long_runs.sh status    # what runs, and where each checkpointed run stands
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +27,12 @@ case "${1:-status}" in
       --checkpoints "$STATE/studies-checkpoints" >> "$STATE/studies.log" 2>&1 &
     ;;
   stop)
-    pkill -KILL -f "benchmarks/compare.py --config benchmarks/configs/(main|studies).yml" || true
+    # SIGTERM: each run checkpoints at its next safe point (SAC and DDPG: the end of an episode) and exits; whatever
+    # is still running after WAIT seconds is killed, and resumes from its last periodic checkpoint
+    runs="benchmarks/compare.py --config benchmarks/configs/(main|studies).yml"
+    pkill -TERM -f "$runs" || true
+    for _ in $(seq "${WAIT:-300}"); do pgrep -f "$runs" >/dev/null || break; sleep 1; done
+    pkill -KILL -f "$runs" || true
     ;;
   status)
     pgrep -fa "benchmarks/compare.py --config" || echo "nothing runs"

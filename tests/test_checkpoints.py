@@ -1,5 +1,6 @@
 """Mid-run checkpoints of benchmarks/compare.py: a run killed with SIGKILL and started again resumes from its last
-intact checkpoint and ends bit-identical to an uninterrupted run; corrupt or half-written checkpoints are never used."""
+intact checkpoint and ends bit-identical to an uninterrupted run; corrupt or half-written checkpoints are never used;
+a run paused with SIGTERM checkpoints at its next safe point, exits, and resumes from there."""
 
 from __future__ import annotations
 
@@ -93,13 +94,17 @@ def finish(process: subprocess.Popen) -> str:
     return stdout + stderr
 
 
-def kill_after_checkpoint(process: subprocess.Popen, folder: Path, number: int) -> None:
-    """SIGKILL the driver and its run as soon as checkpoint ``number`` exists."""
+def wait_for_checkpoint(process: subprocess.Popen, folder: Path, number: int) -> None:
     deadline = time.monotonic() + 240
     while not (folder / f"ckpt-{number}").is_dir():
-        assert process.poll() is None, "the run ended before it could be killed"
+        assert process.poll() is None, f"the run ended before checkpoint {number}"
         assert time.monotonic() < deadline, "no checkpoint appeared"
         time.sleep(0.02)
+
+
+def kill_after_checkpoint(process: subprocess.Popen, folder: Path, number: int) -> None:
+    """SIGKILL the driver and its run as soon as checkpoint ``number`` exists."""
+    wait_for_checkpoint(process, folder, number)
     os.killpg(process.pid, signal.SIGKILL)
     process.wait()
 
@@ -136,6 +141,28 @@ def test_killed_run_resumes_bit_identical(tmp_path, name):
     assert steps == sorted(set(steps)) and steps[0] == 0  # one continuous curve
     assert learned(resumed) == learned(reference)
     assert not list((killed / "checkpoints" / f"{name}__seed0").glob("ckpt-*"))  # the finished run's checkpoints go
+
+
+@pytest.mark.parametrize("name", ["sac", "population_es"])
+def test_paused_run_checkpoints_exits_and_resumes_bit_identical(tmp_path, name):
+    """SIGTERM to the driver: it passes the pause on to its run, which writes a checkpoint at its next safe point and
+    exits; the driver exits with status 75 and no record. Started again, the run resumes from that checkpoint."""
+    config = write_config(tmp_path, name)
+    plain, paused = tmp_path / "plain", tmp_path / "paused"
+    undisturbed = driver(config, plain)
+    victim = driver(config, paused)
+    wait_for_checkpoint(victim, paused / "checkpoints" / f"{name}__seed0", 2)
+    victim.send_signal(signal.SIGTERM)
+    stdout, stderr = victim.communicate(timeout=120)
+    assert victim.returncode == 75, stdout + stderr
+    assert f"paused {name} seed 0" in stdout and not (paused / f"{name}__seed0.json.gz").exists()
+    paused_at = int(stdout.split("paused at ")[1].split()[0])
+    output = finish(driver(config, paused))
+    assert f"resumed at {paused_at} env steps" in output
+    finish(undisturbed)
+    resumed = record(paused, name)
+    assert resumed["resumes"] == 1 and resumed["resumed_at_steps"] == [paused_at]
+    assert learned(resumed) == learned(record(plain, name))
 
 
 def test_corrupt_and_half_written_checkpoints_are_skipped(tmp_path):
