@@ -51,6 +51,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from time import perf_counter
 
 import gymnasium as gym
 import numpy as np
@@ -259,20 +260,22 @@ def measure_memory(backend: str, n_iterations: int) -> dict:
 
 
 class TimedEnv(gym.Wrapper):
-    """Adds the wall time of every ``reset`` and ``step`` to ``TimedEnv.seconds`` (one process: a class counter)."""
+    """Adds the wall time of every ``reset`` and ``step`` to ``TimedEnv.seconds`` (one process: a class counter). The
+    clock is bound at import (no attribute lookup per call), so that the timer itself costs as little as it can outside
+    the interval it measures."""
 
     seconds = 0.0
 
     def reset(self, **kwargs):
-        start = time.perf_counter()
+        start = perf_counter()
         result = self.env.reset(**kwargs)
-        TimedEnv.seconds += time.perf_counter() - start
+        TimedEnv.seconds += perf_counter() - start
         return result
 
     def step(self, action):
-        start = time.perf_counter()
+        start = perf_counter()
         result = self.env.step(action)
-        TimedEnv.seconds += time.perf_counter() - start
+        TimedEnv.seconds += perf_counter() - start
         return result
 
 
@@ -293,9 +296,9 @@ def time_pool_steps() -> None:
     untimed = PoolStep.__call__
 
     def timed_call(self, actions, env_ids):
-        start = time.perf_counter()
+        start = perf_counter()
         result = untimed(self, actions, env_ids)
-        TimedEnv.seconds += time.perf_counter() - start
+        TimedEnv.seconds += perf_counter() - start
         return result
 
     PoolStep.__call__ = timed_call

@@ -60,8 +60,9 @@ class BatchedMlp:
         if isinstance(action_space, spaces.Discrete):
             self.start = int(action_space.start)
         if isinstance(action_space, spaces.Box):
-            self.low = action_space.low.reshape(1, -1).astype(np.float32)
-            self.scale = (0.5 * (action_space.high - action_space.low)).reshape(1, -1).astype(np.float32)
+            self.low = action_space.low.reshape(1, -1, 1).astype(np.float32)
+            self.scale = (0.5 * (action_space.high - action_space.low)).reshape(1, -1, 1).astype(np.float32)
+            self.unit_scale = bool((self.scale == 1.0).all())  # x * 1.0 == x: the multiplication can be skipped
             self.action_shape: tuple[int, ...] = action_space.shape
         self.n_params = sum((n_in + bias) * n_out for n_in, n_out in pairwise(layer_sizes))
 
@@ -82,7 +83,9 @@ class BatchedMlp:
 
     def __call__(self, obs: np.ndarray, layers: list[tuple[np.ndarray, np.ndarray | None]]) -> np.ndarray:
         """Actions (in the env's action space) for a batch of K flat observations, one parameter set per row."""
-        hidden = obs.reshape(len(obs), -1, 1).astype(np.float32, copy=False)
+        hidden = obs.reshape(len(obs), -1, 1)
+        if hidden.dtype != np.float32:
+            hidden = hidden.astype(np.float32)
         for weight, bias in layers[:-1]:
             hidden = np.matmul(weight, hidden)
             if bias is not None:
@@ -95,11 +98,11 @@ class BatchedMlp:
         out = np.matmul(weight, hidden)
         if bias is not None:
             out += bias
-        out = out[:, :, 0]
         if self.discrete:
-            return out.argmax(axis=1) + self.start
+            return out[:, :, 0].argmax(axis=1) + self.start
         np.tanh(out, out=out)
         out += 1.0
-        out *= self.scale
+        if not self.unit_scale:
+            out *= self.scale
         out += self.low
         return out.reshape(len(obs), *self.action_shape)
