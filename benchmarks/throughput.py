@@ -580,7 +580,9 @@ def run_rounds(names: list[str], args: argparse.Namespace) -> dict[str, list[dic
     for round_index in range(args.repeats):
         for name in names:
             runs[name].append(run_child(name, args))
-            print(f"round {round_index + 1}/{args.repeats} {name}: {runs[name][-1]['steps_per_s']:,.0f} steps/s", flush=True)
+            latest = runs[name][-1]
+            share = f", simulator share {latest['simulator_share']:.3f}" if "simulator_share" in latest else ""
+            print(f"round {round_index + 1}/{args.repeats} {name}: {latest['steps_per_s']:,.0f} steps/s{share}", flush=True)
     return runs
 
 
