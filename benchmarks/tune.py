@@ -48,18 +48,24 @@ PRESETS = ROOT.parent / "sb3_gradfree" / "hyperparams"
 
 
 # ------------------------------------------------------------------------------------------------ settings
-def load_settings(path: Path, env_id: str, algo: str) -> dict:
+def load_settings(path: Path, env_id: str, algo: str, budget_steps: int | None = None) -> dict:
+    """The search's settings; ``budget_steps`` overrides the env's trial budget (a search of its own: its study and
+    summary files are named after the budget)."""
     config = yaml.safe_load(path.read_text())
     if env_id not in config["envs"]:
         raise SystemExit(f"--env: {env_id} is not in {path}; its envs: {', '.join(config['envs'])}")
     if algo not in SEARCH_SPACES:
         raise SystemExit(f"--algo: {algo!r} has no search space; accepted: {', '.join(SEARCH_SPACES)}")
     env = config["envs"][env_id]
+    if budget_steps is not None and budget_steps < 1:
+        raise SystemExit(f"--budget-steps must be a positive number of env steps, got {budget_steps}")
+    name = algo if budget_steps is None else f"{algo}-{budget_steps}steps"
     return {
         "env": env_id,
         "algo": algo,
+        "name": name,  # of the study (with the env) and of the summary files
         "seeds": config["seeds"],
-        "budget_steps": env["budget_steps"],
+        "budget_steps": env["budget_steps"] if budget_steps is None else budget_steps,
         "n_timesteps": env["n_timesteps"],
         "hyperparams": env.get("hyperparams", {}),  # fixed for every trial (e.g. the survival-bonus offset)
         "first_trials": env.get("first_trials", {}).get(algo, []),  # known settings, tried before the sampler's
@@ -114,13 +120,13 @@ def objective(settings: dict):
 # ------------------------------------------------------------------------------------------------ the search
 def study(settings: dict, storage: Path) -> optuna.Study:
     storage.mkdir(parents=True, exist_ok=True)
-    database = storage / f"{settings['env']}__{settings['algo']}.db"
+    database = storage / f"{settings['env']}__{settings['name']}.db"
     pruner = optuna.pruners.MedianPruner(
         n_startup_trials=settings["startup_trials"],
         n_warmup_steps=settings["warmup_evaluations"] * settings["evaluation"]["every_steps"],
     )
     return optuna.create_study(
-        study_name=f"{settings['env']}__{settings['algo']}",
+        study_name=f"{settings['env']}__{settings['name']}",
         storage=f"sqlite:///{database}",
         load_if_exists=True,
         direction="maximize",
@@ -225,7 +231,8 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
     confirmed = [trial for trial in the_study.get_trials(deepcopy=False) if confirmation(the_study, trial)]
     chosen = max(confirmed, key=lambda trial: preference(the_study, trial), default=None)
     return {
-        "command": f"python benchmarks/tune.py --env {settings['env']} --algo {settings['algo']}",
+        "command": f"python benchmarks/tune.py --env {settings['env']} --algo {settings['algo']}"
+        + ("" if settings["name"] == settings["algo"] else f" --budget-steps {settings['budget_steps']}"),
         "settings": settings,
         "trials": trials,
         "chosen": None
@@ -243,8 +250,8 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
 
 def write_summary(record: dict, folder: Path) -> None:
     folder.mkdir(parents=True, exist_ok=True)
-    algo = record["settings"]["algo"]
-    (folder / f"{algo}.json").write_text(json.dumps(record, indent=1, default=str) + "\n")
+    algo, name = record["settings"]["algo"], record["settings"]["name"]
+    (folder / f"{name}.json").write_text(json.dumps(record, indent=1, default=str) + "\n")
     lines = [
         f"# Preset search: {algo} on {record['settings']['env']}",
         "",
@@ -270,7 +277,7 @@ def write_summary(record: dict, folder: Path) -> None:
         finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])
         lines += ["", f"Chosen: trial {chosen['number']} (finals on the search seeds: {finals}); as a preset:", "", "```yaml"]
         lines += [yaml.safe_dump({record["settings"]["env"]: chosen["preset"]}, sort_keys=False).strip(), "```"]
-    (folder / f"{algo}.md").write_text("\n".join(lines) + "\n")
+    (folder / f"{name}.md").write_text("\n".join(lines) + "\n")
 
 
 def write_preset(record: dict, presets: Path) -> None:
@@ -285,8 +292,8 @@ def write_preset(record: dict, presets: Path) -> None:
     comment = (
         f"# {env}: the preset search's choice (benchmarks/tune.py, configs/tune.yml: {n_trials} Optuna trials of "
         f"{settings['budget_steps']:,} env steps\n# on search seeds {settings['seeds']}, the best rerun on every search seed; "
-        f"trial {chosen['number']}, finals {finals};\n# benchmarks/results/tune/{env}/{algo}.md). n_timesteps: the zoo's "
-        "ARS budget for the env.\n"
+        f"trial {chosen['number']}, finals {finals};\n# benchmarks/results/tune/{env}/{settings['name']}.md). "
+        "n_timesteps: the zoo's ARS budget for the env.\n"
     )
     entry = comment + yaml.safe_dump({env: chosen["preset"]}, sort_keys=False, default_flow_style=None)
     path = presets / f"{algo}.yml"
@@ -299,6 +306,7 @@ def main() -> None:
     parser.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
     parser.add_argument("--env", required=True)
     parser.add_argument("--algo", required=True)
+    parser.add_argument("--budget-steps", type=int, help="env steps per trial, in place of the env's (a search of its own)")
     parser.add_argument("--trials", type=int, default=0, help="finished or pruned trials the study should have")
     parser.add_argument("--confirm", type=int, default=0, help="the best K trials on every search seed")
     parser.add_argument("--summary", action="store_true", help="only rewrite the summary")
@@ -308,7 +316,7 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args()
     optuna.logging.set_verbosity(optuna.logging.INFO)
-    settings = load_settings(args.config, args.env, args.algo)
+    settings = load_settings(args.config, args.env, args.algo, args.budget_steps)
     the_study = study(settings, args.storage)
     if not args.summary:
         search(the_study, settings, args.trials)

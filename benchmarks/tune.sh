@@ -3,21 +3,25 @@
 # its SQLite file in STATE/tune). It imports the package from a worktree of the commit it was started at (STATE/tune-tree),
 # and writes the summaries into this checkout's benchmarks/results/tune/.
 #   TRIALS=20 CONFIRM=3 bash benchmarks/tune.sh CartPole-v1 Acrobot-v1
+#   BUDGET=2000000 TREE=/work/bench-state/tune-tree-2 bash benchmarks/tune.sh Pendulum-v1   # 2M-step trials, beside another search
 set -euo pipefail
 cd "$(dirname "$0")/.."
 STATE=${STATE:-/work/bench-state}
 TRIALS=${TRIALS:-20}
 CONFIRM=${CONFIRM:-3}
 ALGOS=${ALGOS:-"zeroth_order population_es cem pgpe cmaes"}
+TREE=${TREE:-$STATE/tune-tree}   # a second search running beside another needs its own
+budget=()
+[[ -n "${BUDGET:-}" ]] && budget=(--budget-steps "$BUDGET")
 results=$(pwd)/benchmarks/results/tune
 python=$(pwd)/.venv/bin/python
-git worktree remove --force "$STATE/tune-tree" 2>/dev/null || true
-git worktree add --detach "$STATE/tune-tree" HEAD >/dev/null
-cd "$STATE/tune-tree"
-export PYTHONPATH="$STATE/tune-tree"
+git worktree remove --force "$TREE" 2>/dev/null || true
+git worktree add --detach "$TREE" HEAD >/dev/null
+cd "$TREE"
+export PYTHONPATH="$TREE"
 for env in "$@"; do
   for algo in $ALGOS; do
     "$python" benchmarks/tune.py --env "$env" --algo "$algo" --trials "$TRIALS" --confirm "$CONFIRM" \
-      --storage "$STATE/tune" --out "$results"
+      --storage "$STATE/tune" --out "$results" "${budget[@]}"
   done
 done

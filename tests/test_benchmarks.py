@@ -199,6 +199,15 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     presets = yaml.safe_load((tmp_path / "presets" / "zeroth_order.yml").read_text())
     assert presets["CartPole-v1"] == chosen["preset"]  # the shipped entry replaced by this search's choice
     assert presets["LunarLanderContinuous-v3"] == load_preset("zeroth_order", "LunarLanderContinuous-v3")  # the others kept
+    other = run(tune, *common, "--trials", "1", "--budget-steps", "2000")  # another trial budget: a search of its own
+    assert other.returncode == 0, other.stdout + other.stderr
+    longer = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order-2000steps.json").read_text())
+    assert (
+        len(longer["trials"]) == 1
+        and longer["settings"]["budget_steps"] == 2000
+        and "--budget-steps 2000" in longer["command"]
+    )
+    assert len(json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())["trials"]) == 4
 
 
 def test_thresholds_per_env():

@@ -9,6 +9,7 @@
 # capped at 20M, against the zoo's 100M and 75M), written into the preset and run by the suite benchmark.
 #   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30
 #   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --confirm 3
+#   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 20 --budget-steps 2000000   # a search of its own
 seeds: [100, 101, 102]
 startup_trials: 5             # random trials before TPE, and trials before the pruner prunes
 warmup_evaluations: 3         # no pruning before this many periodic evaluations
