@@ -743,12 +743,15 @@ def run_child(args: argparse.Namespace, name: str, seed: int, claim_descriptor: 
         command.append("--quick")
     child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, pass_fds=(claim_descriptor,))
     RUNNING.add(child)
+    if PauseRequest.requested:  # a pause that came after launch() looked, and before the child was in RUNNING
+        child.send_signal(signal.SIGTERM)
     try:
         _, stderr = child.communicate()
     finally:
         RUNNING.discard(child)
     notes = "".join(f"\n  {line.removeprefix(NOTE)}" for line in stderr.splitlines() if line.startswith(NOTE))
     if child.returncode == PAUSED_EXIT or (PauseRequest.requested and child.returncode == -signal.SIGTERM):
+        pause_driver(signal.SIGTERM, None)  # a run paused by itself pauses its driver too
         return f"paused {name} seed {seed}{notes}"  # (-SIGTERM: paused before it could catch the signal)
     if child.returncode != 0:
         return f"FAILED {name} seed {seed}:\n{stderr[-3000:]}"
@@ -793,14 +796,15 @@ def main() -> None:
         if existing_record(args.out, name, seed) is None
     ]
     print(f"{len(todo)} runs to do (finished ones in {args.out} are skipped)", flush=True)
-    failed = False
+    failed = paused = False
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
         for message in pool.map(lambda run: launch(args, *run), todo):
             print(message, flush=True)
             failed |= message.startswith("FAILED")
+            paused |= message.startswith(("paused", "not started"))
     if failed:
         raise SystemExit(1)
-    if PauseRequest.requested:
+    if paused:
         raise SystemExit(PAUSED_EXIT)
 
 

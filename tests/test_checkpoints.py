@@ -68,11 +68,11 @@ RUNS = {
 }
 
 
-def write_config(folder: Path, name: str) -> Path:
+def write_config(folder: Path, name: str, checkpoint_every_seconds: float = 0) -> Path:
     config = {
         "env": "LunarLanderContinuous-v3",
         "seeds": [0],
-        "checkpoint_every_seconds": 0,
+        "checkpoint_every_seconds": checkpoint_every_seconds,
         "evaluation": EVALUATION,
         "runs": {name: RUNS[name]},
     }
@@ -143,20 +143,36 @@ def test_killed_run_resumes_bit_identical(tmp_path, name):
     assert not list((killed / "checkpoints" / f"{name}__seed0").glob("ckpt-*"))  # the finished run's checkpoints go
 
 
+def child_cpu_seconds(process: subprocess.Popen) -> float:
+    """CPU seconds so far of the driver's run (its child process), 0 before it has one."""
+    children = subprocess.run(["pgrep", "-P", str(process.pid)], capture_output=True, text=True).stdout.split()
+    try:
+        fields = Path(f"/proc/{children[0]}/stat").read_text().rsplit(")", 1)[1].split()
+    except (IndexError, OSError):
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 @pytest.mark.parametrize("name", ["sac", "population_es"])
 def test_paused_run_checkpoints_exits_and_resumes_bit_identical(tmp_path, name):
     """SIGTERM to the driver: it passes the pause on to its run, which writes a checkpoint at its next safe point and
-    exits; the driver exits with status 75 and no record. Started again, the run resumes from that checkpoint."""
-    config = write_config(tmp_path, name)
+    exits; the driver exits with status 75 and no record. Started again, the run resumes from that checkpoint. The
+    periodic checkpoints are an hour apart, so the only checkpoint is the pause's."""
+    config = write_config(tmp_path, name, checkpoint_every_seconds=3600)
     plain, paused = tmp_path / "plain", tmp_path / "paused"
     undisturbed = driver(config, plain)
     victim = driver(config, paused)
-    wait_for_checkpoint(victim, paused / "checkpoints" / f"{name}__seed0", 2)
+    deadline = time.monotonic() + 240
+    while child_cpu_seconds(victim) < 4.0:  # the run is training (imports take about 2 CPU s; the runs 8-11)
+        assert victim.poll() is None and time.monotonic() < deadline, "the run ended before it could be paused"
+        time.sleep(0.05)
     victim.send_signal(signal.SIGTERM)
     stdout, stderr = victim.communicate(timeout=120)
     assert victim.returncode == 75, stdout + stderr
     assert f"paused {name} seed 0" in stdout and not (paused / f"{name}__seed0.json.gz").exists()
+    assert [path.name for path in (paused / "checkpoints" / f"{name}__seed0").glob("ckpt-*")] == ["ckpt-1"]
     paused_at = int(stdout.split("paused at ")[1].split()[0])
+    assert paused_at < RUNS[name]["budget_steps"]  # at a safe point mid-run, not at the end of training
     output = finish(driver(config, paused))
     assert f"resumed at {paused_at} env steps" in output
     finish(undisturbed)
