@@ -27,20 +27,6 @@ LunarLanderContinuous-v3:
   weight_decay: 0.0
   policy_kwargs: {net_arch: [128], normalize_obs: true}
 
-# LunarLander-v3 (discrete actions: the argmax of the outputs): the continuous preset, not tuned for the discrete env.
-# Checked by benchmarks/configs/search-discrete.yml (benchmarks/results/search/discrete/SEARCH.md)
-# on 3 search seeds, 120 s each: 2 of 3 solved (finals 261, 274, 131).
-LunarLander-v3:
-  n_perturbations: 16
-  sigma: 0.05
-  n_eval_episodes: 3
-  elitism: true
-  top_k: 4
-  common_random_numbers: true
-  noise_correlation: 0.0
-  weight_decay: 0.0
-  policy_kwargs: {net_arch: [128], normalize_obs: true}
-
 # CartPole-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 50,000 env steps
 # on search seeds [100, 101, 102], the best rerun on every search seed; trial 7, finals 500.0, 493.4, 500.0;
 # benchmarks/results/tune/CartPole-v1/population_es.md). n_timesteps: the zoo's ARS budget for the env.
@@ -114,6 +100,24 @@ MountainCarContinuous-v0:
   top_k: 4
   n_center_episodes: 0
   common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: false, normalize_obs: true}
+
+# LunarLander-v3: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 1,000,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 20, finals 261.4, 261.4, 276.6;
+# benchmarks/results/tune/LunarLander-v3/population_es.md). n_timesteps: the zoo's ARS budget for the env.
+LunarLander-v3:
+  n_timesteps: 2000000
+  policy: LinearPolicy
+  n_perturbations: 16
+  sigma: 0.196
+  n_eval_episodes: 3
+  elitism: false
+  top_k: 4
+  n_center_episodes: 0
+  common_random_numbers: true
   noise_correlation: 0.0
   weight_decay: 0.0
   reward_offset: 0.0
