@@ -144,13 +144,15 @@ def test_killed_run_resumes_bit_identical(tmp_path, name):
 
 
 def child_cpu_seconds(process: subprocess.Popen) -> float:
-    """CPU seconds so far of the driver's run (its child process), 0 before it has one."""
-    children = subprocess.run(["pgrep", "-P", str(process.pid)], capture_output=True, text=True).stdout.split()
-    try:
-        fields = Path(f"/proc/{children[0]}/stat").read_text().rsplit(")", 1)[1].split()
-    except (IndexError, OSError):
-        return 0.0
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    """CPU seconds so far of the driver's run (its child process, read from /proc), 0 before it has one."""
+    for entry in Path("/proc").iterdir():
+        try:
+            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split() if entry.name.isdigit() else []
+        except OSError:
+            continue
+        if fields and int(fields[1]) == process.pid:  # after the name: state, parent pid, ..., utime, stime
+            return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    return 0.0
 
 
 @pytest.mark.parametrize("name", ["sac", "population_es"])
