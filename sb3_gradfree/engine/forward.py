@@ -36,8 +36,8 @@ class ObsNormalization:
         np.subtract(obs, self.mean, out=scratch)
         np.divide(scratch, self.std, out=scratch)
         np.maximum(scratch, -self.clip_obs, out=scratch)  # = np.clip for finite numbers, without its Python wrapper
-        # float64 minimum, then the cast to float32 (exactly the float32 of the clipped value)
-        np.minimum(scratch, self.clip_obs, out=out, casting="unsafe")
+        np.minimum(scratch, self.clip_obs, out=scratch)
+        out[...] = scratch
         return out
 
 
@@ -60,9 +60,8 @@ class BatchedMlp:
         if isinstance(action_space, spaces.Discrete):
             self.start = int(action_space.start)
         if isinstance(action_space, spaces.Box):
-            self.low = action_space.low.reshape(1, -1, 1).astype(np.float32)
-            self.scale = (0.5 * (action_space.high - action_space.low)).reshape(1, -1, 1).astype(np.float32)
-            self.unit_scale = bool((self.scale == 1.0).all())  # x * 1.0 == x: the multiplication can be skipped
+            self.low = action_space.low.reshape(1, -1).astype(np.float32)
+            self.scale = (0.5 * (action_space.high - action_space.low)).reshape(1, -1).astype(np.float32)
             self.action_shape: tuple[int, ...] = action_space.shape
         self.n_params = sum((n_in + bias) * n_out for n_in, n_out in pairwise(layer_sizes))
 
@@ -83,9 +82,7 @@ class BatchedMlp:
 
     def __call__(self, obs: np.ndarray, layers: list[tuple[np.ndarray, np.ndarray | None]]) -> np.ndarray:
         """Actions (in the env's action space) for a batch of K flat observations, one parameter set per row."""
-        hidden = obs.reshape(len(obs), -1, 1)
-        if hidden.dtype != np.float32:
-            hidden = hidden.astype(np.float32)
+        hidden = obs.reshape(len(obs), -1, 1).astype(np.float32, copy=False)
         for weight, bias in layers[:-1]:
             hidden = np.matmul(weight, hidden)
             if bias is not None:
@@ -98,11 +95,11 @@ class BatchedMlp:
         out = np.matmul(weight, hidden)
         if bias is not None:
             out += bias
+        out = out[:, :, 0]
         if self.discrete:
-            return out[:, :, 0].argmax(axis=1) + self.start
+            return out.argmax(axis=1) + self.start
         np.tanh(out, out=out)
         out += 1.0
-        if not self.unit_scale:
-            out *= self.scale
+        out *= self.scale
         out += self.low
         return out.reshape(len(obs), *self.action_shape)
