@@ -71,28 +71,6 @@ Acrobot-v1:
   reward_offset: 0.0
   policy_kwargs: {bias: true, normalize_obs: true}
 
-# Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
-# on search seeds [100, 101, 102], the best rerun on every search seed; trial 9, finals -700.4, -185.5, -230.6;
-# benchmarks/results/tune/Pendulum-v1/zeroth_order.md). n_timesteps: the zoo's ARS budget for the env.
-Pendulum-v1:
-  n_timesteps: 2000000
-  policy: MlpPolicy
-  learning_rate: 1.59
-  sigma: 0.546
-  n_eval_episodes: 1
-  n_directions: 4
-  top_directions: null
-  normalize_step: true
-  fitness_shaping: none
-  n_center_episodes: 0
-  common_random_numbers: false
-  noise_correlation: 0.0
-  weight_decay: 0.0
-  reward_offset: 0.0
-  policy_kwargs:
-    net_arch: [32]
-    normalize_obs: true
-
 # MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 40 Optuna trials of 500,000 env steps
 # on search seeds [100, 101, 102], the best rerun on every search seed; trial 32, finals 94.3, 93.9, 94.9;
 # benchmarks/results/tune/MountainCarContinuous-v0/zeroth_order.md). n_timesteps: the zoo's ARS budget for the env.
@@ -134,3 +112,25 @@ LunarLander-v3:
   weight_decay: 0.0
   reward_offset: 0.0
   policy_kwargs: {bias: false, normalize_obs: true}
+
+# Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 2,000,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 10, finals -166.4, -208.1, -169.7;
+# benchmarks/results/tune/Pendulum-v1/zeroth_order-2000000steps.md). n_timesteps: the zoo's ARS budget for the env.
+Pendulum-v1:
+  n_timesteps: 2000000
+  policy: MlpPolicy
+  learning_rate: 0.242
+  sigma: 0.711
+  n_eval_episodes: 1
+  n_directions: 16
+  top_directions: 4
+  normalize_step: true
+  fitness_shaping: none
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [64]
+    normalize_obs: true
