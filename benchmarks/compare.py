@@ -638,6 +638,7 @@ def run_one(
         "final_returns": final_returns,
         "final_mean": float(np.mean(final_returns)),
         "final_std": float(np.std(final_returns)),
+        "run_key": run_key(config, name, seed),
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         **environment(),
     }
@@ -705,7 +706,7 @@ def pause_driver(signum: int, frame: Any) -> None:
         child.send_signal(signal.SIGTERM)
 
 
-def launch(args: argparse.Namespace, name: str, seed: int) -> str:
+def launch(args: argparse.Namespace, config: dict, name: str, seed: int) -> str:
     """Run one (name, seed) in a child process (its own CPU and memory accounting)."""
     if PauseRequest.requested:
         return f"not started {name} seed {seed}: paused"
@@ -717,9 +718,14 @@ def launch(args: argparse.Namespace, name: str, seed: int) -> str:
             return f"skipped {name} seed {seed}: finished by another driver"
         folder = checkpoint_folder(args.checkpoints, name, seed)
         for kept in (folder / KEPT_RECORD, folder / "record.json"):  # (.json: kept by an earlier version)
-            if kept.exists():
-                write_record(record_path(args.out, name, seed), read_record(kept))
-                return f"restored {name} seed {seed}: its record from {kept}"
+            if not kept.exists():
+                continue
+            record = read_record(kept)
+            if record.get("run_key", run_key(config, name, seed)) != run_key(config, name, seed):
+                print(f"{name} seed {seed}: its kept record {kept} was made by other settings: running it again", flush=True)
+                break  # (records from before run keys were stored are taken as they are)
+            write_record(record_path(args.out, name, seed), record)
+            return f"restored {name} seed {seed}: its record from {kept}"
         return run_child(args, name, seed, descriptor)
     finally:
         os.close(descriptor)
@@ -798,7 +804,7 @@ def main() -> None:
     print(f"{len(todo)} runs to do (finished ones in {args.out} are skipped)", flush=True)
     failed = paused = False
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for message in pool.map(lambda run: launch(args, *run), todo):
+        for message in pool.map(lambda run: launch(args, config, *run), todo):
             print(message, flush=True)
             failed |= message.startswith("FAILED")
             paused |= message.startswith(("paused", "not started"))

@@ -226,3 +226,10 @@ def test_finished_record_comes_back_from_the_checkpoint_folder(tmp_path):
     (out / "population_es__seed0.json.gz").unlink()  # e.g. a fresh checkout without the record
     assert "restored population_es seed 0" in finish(driver(config, out))
     assert record(out, "population_es") == first
+    (out / "population_es__seed0.json.gz").unlink()
+    changed = yaml.safe_load(config.read_text())
+    changed["runs"]["population_es"]["hyperparams"]["sigma"] = 0.2  # e.g. a changed preset: the kept record is stale
+    config.write_text(yaml.safe_dump(changed))
+    output = finish(driver(config, out))
+    assert "was made by other settings: running it again" in output and "restored" not in output
+    assert record(out, "population_es")["settings"]["hyperparams"]["sigma"] == 0.2
