@@ -67,26 +67,6 @@ Acrobot-v1:
     net_arch: [32]
     normalize_obs: false
 
-# Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
-# on search seeds [100, 101, 102], the best rerun on every search seed; trial 12, finals -170.6, -871.8, -288.6;
-# benchmarks/results/tune/Pendulum-v1/population_es.md). n_timesteps: the zoo's ARS budget for the env.
-Pendulum-v1:
-  n_timesteps: 2000000
-  policy: MlpPolicy
-  n_perturbations: 16
-  sigma: 0.78
-  n_eval_episodes: 3
-  elitism: false
-  top_k: 2
-  n_center_episodes: 0
-  common_random_numbers: true
-  noise_correlation: 0.0
-  weight_decay: 0.0
-  reward_offset: 0.0
-  policy_kwargs:
-    net_arch: [32]
-    normalize_obs: true
-
 # MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 40 Optuna trials of 500,000 env steps
 # on search seeds [100, 101, 102], the best rerun on every search seed; trial 30, finals 99.1, -0.0, 89.1;
 # benchmarks/results/tune/MountainCarContinuous-v0/population_es.md). n_timesteps: the zoo's ARS budget for the env.
@@ -122,3 +102,23 @@ LunarLander-v3:
   weight_decay: 0.0
   reward_offset: 0.0
   policy_kwargs: {bias: false, normalize_obs: true}
+
+# Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 2,000,000 env steps
+# on search seeds [100, 101, 102], the best rerun on every search seed; trial 9, finals -227.9, -256.4, -310.0;
+# benchmarks/results/tune/Pendulum-v1/population_es-2000000steps.md). n_timesteps: the zoo's ARS budget for the env.
+Pendulum-v1:
+  n_timesteps: 2000000
+  policy: MlpPolicy
+  n_perturbations: 8
+  sigma: 0.456
+  n_eval_episodes: 1
+  elitism: false
+  top_k: 4
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [64]
+    normalize_obs: true
