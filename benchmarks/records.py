@@ -34,8 +34,13 @@ def read_record(path: Path) -> dict:
 
 def write_record(path: Path, record: dict) -> None:
     """Write atomically (a killed run leaves no half-written record); the same record gives the same bytes."""
+    payload = json.dumps(record, separators=(",", ":")).encode()
+    write_atomically(path, gzip.compress(payload, mtime=0) if path.name.endswith(".gz") else payload)
+
+
+def write_atomically(path: Path, data: bytes) -> None:
+    """A kill mid-write leaves the previous file (or none), never half of one."""
     path.parent.mkdir(parents=True, exist_ok=True)
     temporary = path.with_name(f"{path.name}.tmp{os.getpid()}")
-    payload = json.dumps(record, separators=(",", ":")).encode()
-    temporary.write_bytes(gzip.compress(payload, mtime=0) if path.name.endswith(".gz") else payload)
+    temporary.write_bytes(data)
     os.replace(temporary, path)

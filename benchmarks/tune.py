@@ -9,7 +9,10 @@ Read top to bottom: settings (benchmarks/configs/tune.yml), one trial, the searc
   after the env's warm-up evaluations); its value is the mean return of the final policy over ``final_episodes``
   held-out episodes.
 - The study lives in an SQLite file under ``--storage`` (outside the checkout): a killed search resumes with the
-  next trial when started again (the trial that was running is marked failed and not counted).
+  next trial when started again (the trial that was running is marked failed and not counted). The summary is
+  rewritten after every trial and every confirmation run, and holds what the study needs (each trial's parameter
+  distributions and pruner reports): where the SQLite file is lost (a new machine), the study is rebuilt from the
+  summary in the checkout and goes on from there.
 - ``--confirm K`` runs the K best finished trials on the search seeds they have not played; the preset is the trial
   with the best mean over all search seeds (the cheaper in CPU seconds among equal ones). The summary (every
   trial's parameters, value, steps, CPU seconds, and the confirmation) goes to
@@ -37,6 +40,7 @@ import optuna
 import yaml
 from compare import run_one
 from provenance import provenance
+from records import write_atomically
 
 from sb3_gradfree import ALGORITHMS
 from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES, trial_kwargs
@@ -118,14 +122,16 @@ def objective(settings: dict):
 
 
 # ------------------------------------------------------------------------------------------------ the search
-def study(settings: dict, storage: Path) -> optuna.Study:
+def study(settings: dict, storage: Path, summary_file: Path | None = None) -> optuna.Study:
+    """The study from its SQLite file; where the file is new and ``summary_file`` exists, rebuilt from that."""
     storage.mkdir(parents=True, exist_ok=True)
     database = storage / f"{settings['env']}__{settings['name']}.db"
+    new = not database.exists()
     pruner = optuna.pruners.MedianPruner(
         n_startup_trials=settings["startup_trials"],
         n_warmup_steps=settings["warmup_evaluations"] * settings["evaluation"]["every_steps"],
     )
-    return optuna.create_study(
+    the_study = optuna.create_study(
         study_name=f"{settings['env']}__{settings['name']}",
         storage=f"sqlite:///{database}",
         load_if_exists=True,
@@ -133,10 +139,42 @@ def study(settings: dict, storage: Path) -> optuna.Study:
         sampler=optuna.samplers.TPESampler(n_startup_trials=settings["startup_trials"], seed=0, multivariate=True),
         pruner=pruner,
     )
+    if new and summary_file is not None and summary_file.exists():
+        rebuild(the_study, json.loads(summary_file.read_text()))
+    return the_study
 
 
-def search(the_study: optuna.Study, settings: dict, n_trials: int) -> None:
-    """Run trials until the study has ``n_trials`` finished or pruned ones."""
+#: the per-trial fields of a summary that go back into a rebuilt trial's user attributes
+TRIAL_ATTRS = ("seed", "final_std", "env_steps", "train_cpu_s", "curve")
+
+
+def rebuild(the_study: optuna.Study, record: dict) -> None:
+    """Every trial of a summary back into an empty study, in order (so trial numbers, and with them search seeds,
+    stay), with its confirmation runs; a trial that was running or waiting comes back failed."""
+    if any("distributions" not in trial for trial in record["trials"]):
+        raise SystemExit("the summary predates rebuildable studies (no parameter distributions): cannot rebuild")
+    for trial in sorted(record["trials"], key=lambda trial: trial["number"]):
+        state = optuna.trial.TrialState[trial["state"]]
+        if state not in (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED):
+            state = optuna.trial.TrialState.FAIL
+        frozen = optuna.trial.create_trial(
+            state=state,
+            value=None if state == optuna.trial.TrialState.FAIL else trial["value"],  # a pruned one: its last report
+            params=trial["params"],
+            distributions={
+                name: optuna.distributions.json_to_distribution(text) for name, text in trial["distributions"].items()
+            },
+            user_attrs={key: trial[key] for key in TRIAL_ATTRS if trial.get(key) is not None},
+            intermediate_values={int(step): value for step, value in trial["intermediate_values"].items()},
+        )
+        the_study.add_trial(frozen)
+        if trial["confirmation"]:
+            the_study.set_user_attr(f"confirmation-{trial['number']}", trial["confirmation"])
+    print(f"study rebuilt from its summary: {len(record['trials'])} trials", flush=True)
+
+
+def search(the_study: optuna.Study, settings: dict, n_trials: int, after_each=lambda: None) -> None:
+    """Run trials until the study has ``n_trials`` finished or pruned ones; ``after_each`` after every trial."""
     for stale in the_study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
         the_study.tell(stale.number, state=optuna.trial.TrialState.FAIL)  # its process was killed
     for params in settings["first_trials"]:  # once per study: a later run finds it among the trials
@@ -144,7 +182,7 @@ def search(the_study: optuna.Study, settings: dict, n_trials: int) -> None:
     done = (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED)
     remaining = n_trials - len(the_study.get_trials(deepcopy=False, states=done))
     if remaining > 0:
-        the_study.optimize(objective(settings), n_trials=remaining, gc_after_trial=True)
+        the_study.optimize(objective(settings), n_trials=remaining, gc_after_trial=True, callbacks=[lambda *_: after_each()])
 
 
 # ------------------------------------------------------------------------------------------------ confirmation
@@ -153,8 +191,8 @@ def confirmation(the_study: optuna.Study, trial: optuna.trial.FrozenTrial) -> li
     return the_study.user_attrs.get(f"confirmation-{trial.number}", [])
 
 
-def confirm(the_study: optuna.Study, settings: dict, k: int) -> None:
-    """The ``k`` best finished trials on every search seed they have not played."""
+def confirm(the_study: optuna.Study, settings: dict, k: int, after_each=lambda: None) -> None:
+    """The ``k`` best finished trials on every search seed they have not played; ``after_each`` after every run."""
     for trial in best_trials(the_study, k):
         runs = confirmation(the_study, trial)
         played = {trial.user_attrs["seed"], *(run["seed"] for run in runs)}
@@ -166,6 +204,7 @@ def confirm(the_study: optuna.Study, settings: dict, k: int) -> None:
             runs.append(result)
             the_study.set_user_attr(f"confirmation-{trial.number}", runs)
             print(f"trial {trial.number} seed {seed}: {result['final_mean']:.1f}", flush=True)
+            after_each()
 
 
 def best_trials(the_study: optuna.Study, k: int) -> list[optuna.trial.FrozenTrial]:
@@ -226,6 +265,12 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
                 "train_cpu_s": attrs.get("train_cpu_s"),
                 "pruned_at": max(trial.intermediate_values, default=None) if trial.state.name == "PRUNED" else None,
                 "confirmation": confirmation(the_study, trial),
+                "curve": attrs.get("curve"),
+                "distributions": {
+                    name: optuna.distributions.distribution_to_json(distribution)
+                    for name, distribution in trial.distributions.items()
+                },
+                "intermediate_values": {str(step): value for step, value in trial.intermediate_values.items()},
             }
         )
     confirmed = [trial for trial in the_study.get_trials(deepcopy=False) if confirmation(the_study, trial)]
@@ -251,7 +296,7 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
 def write_summary(record: dict, folder: Path) -> None:
     folder.mkdir(parents=True, exist_ok=True)
     algo, name = record["settings"]["algo"], record["settings"]["name"]
-    (folder / f"{name}.json").write_text(json.dumps(record, indent=1, default=str) + "\n")
+    write_atomically(folder / f"{name}.json", (json.dumps(record, indent=1, default=str) + "\n").encode())
     lines = [
         f"# Preset search: {algo} on {record['settings']['env']}",
         "",
@@ -277,7 +322,7 @@ def write_summary(record: dict, folder: Path) -> None:
         finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])
         lines += ["", f"Chosen: trial {chosen['number']} (finals on the search seeds: {finals}); as a preset:", "", "```yaml"]
         lines += [yaml.safe_dump({record["settings"]["env"]: chosen["preset"]}, sort_keys=False).strip(), "```"]
-    (folder / f"{name}.md").write_text("\n".join(lines) + "\n")
+    write_atomically(folder / f"{name}.md", ("\n".join(lines) + "\n").encode())
 
 
 def write_preset(record: dict, presets: Path) -> None:
@@ -317,12 +362,17 @@ def main() -> None:
     args = parser.parse_args()
     optuna.logging.set_verbosity(optuna.logging.INFO)
     settings = load_settings(args.config, args.env, args.algo, args.budget_steps)
-    the_study = study(settings, args.storage)
+    folder = args.out / args.env
+    the_study = study(settings, args.storage, folder / f"{settings['name']}.json")
+
+    def write() -> None:
+        write_summary(summary(the_study, settings), folder)
+
     if not args.summary:
-        search(the_study, settings, args.trials)
-        confirm(the_study, settings, args.confirm)
+        search(the_study, settings, args.trials, after_each=write)
+        confirm(the_study, settings, args.confirm, after_each=write)
     record = summary(the_study, settings)
-    write_summary(record, args.out / args.env)
+    write_summary(record, folder)
     if args.write_preset:
         write_preset(record, args.presets)
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The preset search of benchmarks/tune.py for several envs, every algorithm in turn, resumable (a study continues from
-# its SQLite file in STATE/tune). It imports the package from a worktree of the commit it was started at (STATE/tune-tree),
-# and writes the summaries into this checkout's benchmarks/results/tune/.
+# The preset search of benchmarks/tune.py for several envs, every algorithm in turn, resumable: a study continues from
+# its SQLite file in STATE/tune, or, on a new machine, from its summary in the checkout (rewritten after every trial:
+# commit it). It imports the package from a worktree of the commit it was started at (STATE/tune-tree), and writes
+# the summaries into this checkout's benchmarks/results/tune/.
 #   TRIALS=20 CONFIRM=3 bash benchmarks/tune.sh CartPole-v1 Acrobot-v1
 #   BUDGET=2000000 TREE=/work/bench-state/tune-tree-2 bash benchmarks/tune.sh Pendulum-v1   # 2M-step trials, beside another search
 set -euo pipefail

@@ -171,7 +171,8 @@ def test_claim_verdicts_refuse_what_the_runs_cannot_tell():
 
 def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     """benchmarks/tune.py on CartPole with tiny budgets: trials, Optuna's pruner, the confirmation on every search seed,
-    the summary; started again it adds no trial (the study is resumed from its SQLite file)."""
+    the summary; started again it adds no trial (the study is resumed from its SQLite file); with the SQLite file gone,
+    the study is rebuilt from the summary, the same trials in the same order, and goes on."""
     config = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())
     config["startup_trials"], config["warmup_evaluations"] = 1, 1
     config["evaluation"].update(every_steps=1000, episodes=2, final_episodes=3)
@@ -199,6 +200,15 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     presets = yaml.safe_load((tmp_path / "presets" / "zeroth_order.yml").read_text())
     assert presets["CartPole-v1"] == chosen["preset"]  # the shipped entry replaced by this search's choice
     assert presets["LunarLanderContinuous-v3"] == load_preset("zeroth_order", "LunarLanderContinuous-v3")  # the others kept
+    shutil.rmtree(tmp_path / "studies")  # a new machine: the study is rebuilt from the summary and goes on
+    rebuilt = run(tune, *common, "--trials", "5")
+    assert rebuilt.returncode == 0 and "study rebuilt from its summary: 4 trials" in rebuilt.stdout, rebuilt.stderr
+    after = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())
+    kept = ("number", "state", "params", "seed", "value", "pruned_at", "confirmation", "intermediate_values")
+    assert [{key: trial[key] for key in kept} for trial in after["trials"][:4]] == [
+        {key: trial[key] for key in kept} for trial in summary["trials"]
+    ]
+    assert len(after["trials"]) == 5 and after["trials"][4]["seed"] == 101 and after["chosen"]["number"] == chosen["number"]
     other = run(tune, *common, "--trials", "1", "--budget-steps", "2000")  # another trial budget: a search of its own
     assert other.returncode == 0, other.stdout + other.stderr
     longer = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order-2000steps.json").read_text())
@@ -207,7 +217,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
         and longer["settings"]["budget_steps"] == 2000
         and "--budget-steps 2000" in longer["command"]
     )
-    assert len(json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())["trials"]) == 4
+    assert len(json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())["trials"]) == 5
 
 
 def test_thresholds_per_env():
