@@ -32,7 +32,15 @@ envs:
                       normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
   LunarLander-v3: {n_timesteps: 2000000, budget_steps: 1000000, evaluation: {every_steps: 100000}}
   BipedalWalker-v3: {n_timesteps: 20000000, budget_steps: 2000000, evaluation: {every_steps: 200000}, hyperparams: {reward_offset: -0.1}}
-  Swimmer-v5: {n_timesteps: 2000000, budget_steps: 1000000, evaluation: {every_steps: 100000}}
+  Swimmer-v5:
+    n_timesteps: 2000000
+    budget_steps: 1000000
+    evaluation: {every_steps: 100000}
+    # the zoo's ARS: linear, no normalisation, delta_std 0.01; its n_delta 1 and step 0.02 (learning_rate 4.0 here) lie
+    # outside the space: its smallest n_directions and its largest learning_rate
+    first_trials:
+      zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.01, learning_rate: 2.0, network: linear,
+                      normalize_obs: false, n_eval_episodes: 1, common_random_numbers: false}]
   Hopper-v5:
     n_timesteps: 7000000
     budget_steps: 1500000
