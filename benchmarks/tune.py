@@ -126,7 +126,14 @@ def study(settings: dict, storage: Path, summary_file: Path | None = None) -> op
     """The study from its SQLite file; where the file is new and ``summary_file`` exists, rebuilt from that."""
     storage.mkdir(parents=True, exist_ok=True)
     database = storage / f"{settings['env']}__{settings['name']}.db"
-    new = not database.exists()
+    rebuild_from = None
+    if not database.exists() and summary_file is not None and summary_file.exists():
+        rebuild_from = json.loads(summary_file.read_text())
+        if not rebuildable(rebuild_from):
+            raise SystemExit(
+                f"{database} is missing and {summary_file} predates rebuildable studies (no parameter distributions): "
+                "restore the SQLite file, or move the summary away to start the study afresh"
+            )
     pruner = optuna.pruners.MedianPruner(
         n_startup_trials=settings["startup_trials"],
         n_warmup_steps=settings["warmup_evaluations"] * settings["evaluation"]["every_steps"],
@@ -139,9 +146,13 @@ def study(settings: dict, storage: Path, summary_file: Path | None = None) -> op
         sampler=optuna.samplers.TPESampler(n_startup_trials=settings["startup_trials"], seed=0, multivariate=True),
         pruner=pruner,
     )
-    if new and summary_file is not None and summary_file.exists():
-        rebuild(the_study, json.loads(summary_file.read_text()))
+    if rebuild_from is not None:
+        rebuild(the_study, rebuild_from)
     return the_study
+
+
+def rebuildable(record: dict) -> bool:
+    return all("distributions" in trial for trial in record["trials"])
 
 
 #: the per-trial fields of a summary that go back into a rebuilt trial's user attributes
@@ -151,8 +162,6 @@ TRIAL_ATTRS = ("seed", "final_std", "env_steps", "train_cpu_s", "curve")
 def rebuild(the_study: optuna.Study, record: dict) -> None:
     """Every trial of a summary back into an empty study, in order (so trial numbers, and with them search seeds,
     stay), with its confirmation runs; a trial that was running or waiting comes back failed."""
-    if any("distributions" not in trial for trial in record["trials"]):
-        raise SystemExit("the summary predates rebuildable studies (no parameter distributions): cannot rebuild")
     for trial in sorted(record["trials"], key=lambda trial: trial["number"]):
         state = optuna.trial.TrialState[trial["state"]]
         if state not in (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED):
