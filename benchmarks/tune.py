@@ -10,9 +10,9 @@ Read top to bottom: settings (benchmarks/configs/tune.yml), one trial, the searc
   held-out episodes.
 - The study lives in an SQLite file under ``--storage`` (outside the checkout): a killed search resumes with the
   next trial when started again (the trial that was running is marked failed and not counted). The summary is
-  rewritten after every trial and every confirmation run, and holds what the study needs (each trial's parameter
-  distributions and pruner reports): where the SQLite file is lost (a new machine), the study is rebuilt from the
-  summary in the checkout and goes on from there.
+  rewritten after every trial and every confirmation run, with what the study needs (each trial's parameters,
+  value, pruner reports and confirmation runs): where the SQLite file is lost (a new machine), the study is rebuilt
+  from the summary in the checkout and goes on from there.
 - ``--confirm K`` runs the K best finished trials on the search seeds they have not played; the preset is the trial
   with the best mean over all search seeds (the cheaper in CPU seconds among equal ones). The summary (every
   trial's parameters, value, steps, CPU seconds, and the confirmation) goes to
@@ -126,14 +126,7 @@ def study(settings: dict, storage: Path, summary_file: Path | None = None) -> op
     """The study from its SQLite file; where the file is new and ``summary_file`` exists, rebuilt from that."""
     storage.mkdir(parents=True, exist_ok=True)
     database = storage / f"{settings['env']}__{settings['name']}.db"
-    rebuild_from = None
-    if not database.exists() and summary_file is not None and summary_file.exists():
-        rebuild_from = json.loads(summary_file.read_text())
-        if not rebuildable(rebuild_from):
-            raise SystemExit(
-                f"{database} is missing and {summary_file} predates rebuildable studies (no parameter distributions): "
-                "restore the SQLite file, or move the summary away to start the study afresh"
-            )
+    lost = not database.exists() and summary_file is not None and summary_file.exists()
     pruner = optuna.pruners.MedianPruner(
         n_startup_trials=settings["startup_trials"],
         n_warmup_steps=settings["warmup_evaluations"] * settings["evaluation"]["every_steps"],
@@ -146,22 +139,32 @@ def study(settings: dict, storage: Path, summary_file: Path | None = None) -> op
         sampler=optuna.samplers.TPESampler(n_startup_trials=settings["startup_trials"], seed=0, multivariate=True),
         pruner=pruner,
     )
-    if rebuild_from is not None:
-        rebuild(the_study, rebuild_from)
+    if lost:
+        rebuild(the_study, settings["algo"], json.loads(summary_file.read_text()))
     return the_study
 
 
-def rebuildable(record: dict) -> bool:
-    return all("distributions" in trial for trial in record["trials"])
+def search_space_distributions(algo: str, params: dict) -> dict[str, optuna.distributions.BaseDistribution]:
+    replay = optuna.trial.FixedTrial(params)
+    SEARCH_SPACES[algo](replay)
+    return replay.distributions
+
+
+def reports(trial: dict) -> dict[int, float]:
+    if "intermediate_values" in trial:
+        return {int(step): value for step, value in trial["intermediate_values"].items()}
+    return {trial["pruned_at"]: trial["value"]} if trial["state"] == "PRUNED" else {}
 
 
 #: the per-trial fields of a summary that go back into a rebuilt trial's user attributes
 TRIAL_ATTRS = ("seed", "final_std", "env_steps", "train_cpu_s", "curve")
 
 
-def rebuild(the_study: optuna.Study, record: dict) -> None:
+def rebuild(the_study: optuna.Study, algo: str, record: dict) -> None:
     """Every trial of a summary back into an empty study, in order (so trial numbers, and with them search seeds,
-    stay), with its confirmation runs; a trial that was running or waiting comes back failed."""
+    stay), with its confirmation runs; a trial that was running or waiting comes back failed. The parameters'
+    distributions are the search space's now (replayed on the trial's parameters); the pruner's reports are the
+    summary's (a summary written before it kept them has only a pruned trial's last one)."""
     for trial in sorted(record["trials"], key=lambda trial: trial["number"]):
         state = optuna.trial.TrialState[trial["state"]]
         if state not in (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED):
@@ -170,11 +173,9 @@ def rebuild(the_study: optuna.Study, record: dict) -> None:
             state=state,
             value=None if state == optuna.trial.TrialState.FAIL else trial["value"],  # a pruned one: its last report
             params=trial["params"],
-            distributions={
-                name: optuna.distributions.json_to_distribution(text) for name, text in trial["distributions"].items()
-            },
+            distributions=search_space_distributions(algo, trial["params"]),
             user_attrs={key: trial[key] for key in TRIAL_ATTRS if trial.get(key) is not None},
-            intermediate_values={int(step): value for step, value in trial["intermediate_values"].items()},
+            intermediate_values=reports(trial),
         )
         the_study.add_trial(frozen)
         if trial["confirmation"]:
@@ -275,10 +276,6 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
                 "pruned_at": max(trial.intermediate_values, default=None) if trial.state.name == "PRUNED" else None,
                 "confirmation": confirmation(the_study, trial),
                 "curve": attrs.get("curve"),
-                "distributions": {
-                    name: optuna.distributions.distribution_to_json(distribution)
-                    for name, distribution in trial.distributions.items()
-                },
                 "intermediate_values": {str(step): value for step, value in trial.intermediate_values.items()},
             }
         )

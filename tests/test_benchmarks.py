@@ -209,14 +209,16 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
         {key: trial[key] for key in kept} for trial in summary["trials"]
     ]
     assert len(after["trials"]) == 5 and after["trials"][4]["seed"] == 101 and after["chosen"]["number"] == chosen["number"]
-    for trial in after["trials"]:  # a summary of before rebuildable studies: an error, and no new study behind it
-        del trial["distributions"]
+    for trial in after["trials"]:  # a summary written before it kept the pruner's reports: rebuilt all the same
+        del trial["intermediate_values"], trial["curve"]
     (tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").write_text(json.dumps(after))
     shutil.rmtree(tmp_path / "studies")
-    old = run(tune, *common, "--trials", "6")
-    assert (
-        old.returncode != 0 and "predates rebuildable studies" in old.stderr and not list((tmp_path / "studies").glob("*.db"))
-    )
+    old = run(tune, *common, "--trials", "5", "--summary")
+    assert old.returncode == 0 and "study rebuilt from its summary: 5 trials" in old.stdout, old.stderr
+    again = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())
+    assert [trial["params"] for trial in again["trials"]] == [trial["params"] for trial in after["trials"]]
+    pruned = [trial for trial in again["trials"] if trial["state"] == "PRUNED"]
+    assert pruned and all(trial["intermediate_values"] == {str(trial["pruned_at"]): trial["value"]} for trial in pruned)
     other = run(tune, *common, "--trials", "1", "--budget-steps", "2000")  # another trial budget: a search of its own
     assert other.returncode == 0, other.stdout + other.stderr
     longer = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order-2000steps.json").read_text())
