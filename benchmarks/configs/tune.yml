@@ -23,7 +23,12 @@ evaluation:
 envs:
   CartPole-v1: {n_timesteps: 50000, budget_steps: 50000, evaluation: {every_steps: 5000}}
   Acrobot-v1: {n_timesteps: 500000, budget_steps: 200000, evaluation: {every_steps: 20000}}
-  MountainCarContinuous-v0: {n_timesteps: 500000, budget_steps: 500000}
+  MountainCarContinuous-v0:
+    n_timesteps: 500000
+    budget_steps: 500000
+    first_trials:   # the zoo's ARS settings (its Pendulum-v1 ones), added after trial 40
+      zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.1, learning_rate: 0.36, network: mlp32,
+                      normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
   Pendulum-v1:
     n_timesteps: 2000000
     budget_steps: 500000
