@@ -41,10 +41,12 @@ envs:
     n_timesteps: 2000000
     budget_steps: 1000000
     evaluation: {every_steps: 100000}
-    # the zoo's ARS: linear, no normalisation, delta_std 0.01; its n_delta 1 and step 0.02 (learning_rate 4.0 here) lie
-    # outside the space: its smallest n_directions and its largest learning_rate
+    # the zoo's ARS: linear, no normalisation, n_delta 1, delta_std 0.01, step 0.02 (learning_rate 4.0 here); trial 0
+    # ran before the space held them: 4 directions, the best 1, learning_rate 2.0
     first_trials:
       zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.01, learning_rate: 2.0, network: linear,
+                      normalize_obs: false, n_eval_episodes: 1, common_random_numbers: false},
+                     {n_directions: 1, top_fraction: 1.0, sigma: 0.01, learning_rate: 4.0, network: linear,
                       normalize_obs: false, n_eval_episodes: 1, common_random_numbers: false}]
   Hopper-v5:
     n_timesteps: 7000000

@@ -34,15 +34,16 @@ def common(trial: Any, episodes: tuple[int, ...] = (1, 2, 3)) -> dict[str, Any]:
 
 #: sigma of ZerothOrder and PopulationES up to 2.0 (up to 0.5 for the CartPole-v1 and Acrobot-v1 searches and the
 #: first 20 trials on MountainCarContinuous-v0): there only large perturbations find the flag, smaller ones settle on
-#: standing still
+#: standing still. ZerothOrder's n_directions from 1 and learning_rate up to 5.0 (from 4 and up to 2.0 before the
+#: Swimmer-v5 search), so that the zoo's ARS on Swimmer (one direction, step 0.02 over delta_std 0.01) lies inside
 def zeroth_order(trial: Any) -> dict[str, Any]:
-    n_directions = trial.suggest_categorical("n_directions", [4, 8, 16, 32, 64])
+    n_directions = trial.suggest_categorical("n_directions", [1, 2, 4, 8, 16, 32, 64])
     top_fraction = trial.suggest_categorical("top_fraction", [0.25, 0.5, 1.0])
     return {
         "n_directions": n_directions,
         "top_directions": None if top_fraction == 1.0 else max(1, int(n_directions * top_fraction)),
         "sigma": trial.suggest_float("sigma", 0.005, 2.0, log=True),
-        "learning_rate": trial.suggest_float("learning_rate", 0.005, 2.0, log=True),
+        "learning_rate": trial.suggest_float("learning_rate", 0.005, 5.0, log=True),
         "normalize_step": True,
         **common(trial),
     }
