@@ -326,6 +326,8 @@ class Protocol:
                 "mean": float(np.mean(returns)),
                 "std": float(np.std(returns)),
                 "returns": returns,
+                # more runnable processes than cores inflate CPU seconds too (caches), not only wall seconds
+                "load_1min": os.getloadavg()[0],
             }
         )
         self.next_eval = (steps // self.every + 1) * self.every
@@ -633,6 +635,7 @@ def run_one(
         "resumed_at_steps": protocol.resumed_at_steps,
         "checkpoints_written": protocol.checkpoints_written,
         "checkpoint_wall_s": protocol.checkpoint_wall,
+        "load_1min_median": median_load(protocol.curve),
         "curve": protocol.curve,
         "train_curve": protocol.train_curve,
         "final_returns": final_returns,
@@ -642,6 +645,13 @@ def run_one(
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         **environment(),
     }
+
+
+def median_load(curve: list[dict]) -> float | None:
+    """The machine's median 1-minute load average at the run's evaluations (None for a run resumed from a checkpoint
+    written before evaluations recorded it)."""
+    loads = [entry["load_1min"] for entry in curve if "load_1min" in entry]
+    return float(np.median(loads)) if loads else None
 
 
 NOTE = "note: "

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import statistics
 import subprocess
 import sys
 
@@ -35,6 +36,7 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
         assert len(record["final_returns"]) == 3 and record["curve"][0]["steps"] == 0
         assert record["env_steps"] >= record["settings"]["budget_steps"]
         assert record["train_wall_s"] <= record["total_wall_s"] and record["versions"]["stable_baselines3"]
+        assert record["load_1min_median"] == statistics.median(entry["load_1min"] for entry in record["curve"]) >= 0
     (records / "sac-zoo__seed0.json.gz").unlink()  # as if that run had been killed before it finished: only it runs again
     shutil.rmtree(records / "checkpoints" / "sac-zoo__seed0")
     again = run(str(COMPARE), "--quick", "--out", str(records))
