@@ -1,4 +1,5 @@
-"""Where a benchmark number comes from: machine, git commit, package versions (shared by the benchmark scripts)."""
+"""Where a benchmark number comes from: machine, its speed, git commit, package versions (shared by the benchmark
+scripts)."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ import importlib
 import os
 import platform
 import subprocess
+import timeit
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
@@ -35,6 +37,20 @@ def provenance() -> dict:
             continue
     return {
         "machine": f"{os.cpu_count()} cores, {cpu}, {platform.system()} {platform.release()}",
+        "machine_speed": machine_speed(),
         "git_commit": commit,
         "versions": versions,
     }
+
+
+def machine_speed() -> dict:
+    """Two yardsticks, measured when the record is written: the machines lent here differ (one ran Python about 7x
+    slower than another with the same CPU name), so CPU seconds compare only between records of similar speed.
+    ``python_ms``: the best of 3 times ``sum(range(1_000_000))`` (the interpreter, which runs the simulators' and the
+    engine's Python); ``matmul_gflops``: a 256 x 256 float32 matrix product (torch's and numpy's BLAS)."""
+    import numpy as np
+
+    python_ms = 1000 * min(timeit.repeat("sum(range(1_000_000))", number=1, repeat=3))
+    matrix = np.ones((256, 256), dtype=np.float32)
+    seconds = min(timeit.repeat(lambda: matrix @ matrix, number=10, repeat=3)) / 10
+    return {"python_ms": round(python_ms, 2), "matmul_gflops": round(2 * 256**3 / seconds / 1e9, 1)}

@@ -37,6 +37,7 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
         assert record["env_steps"] >= record["settings"]["budget_steps"]
         assert record["train_wall_s"] <= record["total_wall_s"] and record["versions"]["stable_baselines3"]
         assert record["load_1min_median"] == statistics.median(entry["load_1min"] for entry in record["curve"]) >= 0
+        assert record["machine_speed"]["python_ms"] > 0 and record["machine_speed"]["matmul_gflops"] > 0
     (records / "sac-zoo__seed0.json.gz").unlink()  # as if that run had been killed before it finished: only it runs again
     shutil.rmtree(records / "checkpoints" / "sac-zoo__seed0")
     again = run(str(COMPARE), "--quick", "--out", str(records))
