@@ -1,43 +1,53 @@
 #!/usr/bin/env bash
-# The long benchmark runs in the background, resumable: SB3 DDPG and SAC of configs/main.yml (one driver each, so
-# that the two cores run one of each) and the seed report's studies at 20 seeds. Records go into the checkout
-# (commit them); checkpoints go to STATE, outside it, so that they survive a fresh checkout. The runs import the
-# package from a worktree of the commit they were started at (STATE/tree), so editing the checkout meanwhile cannot
-# change or break them.
+# The long benchmark work in the background, resumable, in two lanes (one per core: a third process inflates the
+# CPU seconds of the others, not only their wall seconds):
+#   lane A: SB3 DDPG, then SB3 SAC, of configs/main.yml;
+#   lane B: the seed report's presets of configs/main.yml, the suite runs still to do (configs/suite.yml), then the
+#           Swimmer-v5 preset searches (benchmarks/tune.py).
+# Records and search summaries go into the checkout (commit them); checkpoints and Optuna's SQLite files go to STATE,
+# outside it (a search whose SQLite file is lost is rebuilt from its committed summary). Each lane imports the package
+# from a worktree of the commit it was started at (STATE/tree-a, STATE/tree-b), so editing the checkout meanwhile
+# cannot change or break it.
 #   benchmarks/long_runs.sh start     # start, or resume from the last checkpoints
-#   benchmarks/long_runs.sh stop      # pause (SIGTERM: a checkpoint, then exit; `start` resumes them), e.g. before timing
+#   benchmarks/long_runs.sh stop      # pause (SIGTERM: a checkpoint, then exit; `start` resumes), e.g. before timing
 #   benchmarks/long_runs.sh status    # what runs, and where each checkpointed run stands
 set -euo pipefail
 cd "$(dirname "$0")/.."
 STATE=${STATE:-/work/bench-state}
+SUITE_RUNS=${SUITE_RUNS:-"LunarLander-v3.zeroth_order LunarLander-v3.population_es Pendulum-v1.population_es"}
 mkdir -p "$STATE"
+lane() {  # lane NAME COMMAND...: the commands one after the other, in the lane's worktree, stopping at the first failure
+  local name=$1
+  shift
+  git worktree remove --force "$STATE/tree-$name" 2>/dev/null || true
+  git worktree add --detach "$STATE/tree-$name" HEAD >/dev/null
+  (cd "$STATE/tree-$name" && PYTHONPATH="$STATE/tree-$name" setsid nohup bash -c "$(printf '%s && ' "$@") true" \
+    "long-runs-lane-$name" >> "$STATE/lane-$name.log" 2>&1 &)
+}
 case "${1:-status}" in
   start)
-    . .venv/bin/activate
     results=$(pwd)/benchmarks/results
-    git worktree remove --force "$STATE/tree" 2>/dev/null || true
-    git worktree add --detach "$STATE/tree" HEAD >/dev/null
-    cd "$STATE/tree"
-    export PYTHONPATH="$STATE/tree"
-    for run in sac-zoo ddpg-zoo; do
-      setsid nohup python benchmarks/compare.py --config benchmarks/configs/main.yml --out "$results/main" \
-        --checkpoints "$STATE/main-checkpoints" --only "$run" >> "$STATE/$run.log" 2>&1 &
-    done
-    setsid nohup python benchmarks/compare.py --config benchmarks/configs/studies.yml --out "$results/studies" \
-      --checkpoints "$STATE/studies-checkpoints" >> "$STATE/studies.log" 2>&1 &
+    python=$(pwd)/.venv/bin/python
+    main=(benchmarks/compare.py --config benchmarks/configs/main.yml --out "$results/main" --checkpoints "$STATE/main-checkpoints")
+    suite=(benchmarks/compare.py --config benchmarks/configs/suite.yml --out "$results/suite" --checkpoints "$STATE/suite-checkpoints")
+    tune=(benchmarks/tune.py --env Swimmer-v5 --trials 20 --confirm 3 --storage "$STATE/tune" --out "$results/tune")
+    lane a "$python ${main[*]} --only ddpg-zoo" "$python ${main[*]} --only sac-zoo"
+    lane b "$python ${main[*]} --only population_es-seed-report zeroth_order-seed-report" \
+      "$python ${suite[*]} --only $SUITE_RUNS" \
+      "$python ${tune[*]} --algo zeroth_order" "$python ${tune[*]} --algo population_es"
     ;;
   stop)
-    # SIGTERM: each run checkpoints at its next safe point (SAC and DDPG: the end of an episode) and exits; whatever
-    # is still running after WAIT seconds is killed, and resumes from its last periodic checkpoint
-    runs="benchmarks/compare.py --config benchmarks/configs/(main|studies).yml"
+    # SIGTERM: each benchmark run checkpoints at its next safe point (SAC and DDPG: the end of an episode) and exits, a
+    # search loses its running trial; whatever still runs after WAIT seconds is killed
+    runs="benchmarks/(compare|tune).py"
+    pkill -TERM -f "long-runs-lane-" || true   # the lanes' shells, so that they start nothing more
     pkill -TERM -f "$runs" || true
     for _ in $(seq "${WAIT:-300}"); do pgrep -f "$runs" >/dev/null || break; sleep 1; done
     pkill -KILL -f "$runs" || true
     ;;
   status)
-    pgrep -fa "benchmarks/compare.py --config" || echo "nothing runs"
-    . .venv/bin/activate
-    python - "$STATE" <<'PY'
+    pgrep -fa "benchmarks/(compare|tune).py --" || echo "nothing runs"
+    .venv/bin/python - "$STATE" <<'PY'
 import pickle, sys
 from pathlib import Path
 for state in sorted(Path(sys.argv[1]).glob("*/*/ckpt-*/state.pkl")):
