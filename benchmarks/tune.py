@@ -162,18 +162,18 @@ TRIAL_ATTRS = ("seed", "final_std", "env_steps", "train_cpu_s", "curve")
 
 def rebuild(the_study: optuna.Study, algo: str, record: dict) -> None:
     """Every trial of a summary back into an empty study, in order (so trial numbers, and with them search seeds,
-    stay), with its confirmation runs; a trial that was running or waiting comes back failed. The parameters'
-    distributions are the search space's now (replayed on the trial's parameters); the pruner's reports are the
-    summary's (a summary written before it kept them has only a pruned trial's last one)."""
+    stay), with its confirmation runs; a trial that failed, ran or waited comes back failed, without parameters. The
+    parameters' distributions are the search space's now (replayed on the trial's parameters); the pruner's reports
+    are the summary's (a summary written before it kept them has only a pruned trial's last one)."""
     for trial in sorted(record["trials"], key=lambda trial: trial["number"]):
         state = optuna.trial.TrialState[trial["state"]]
-        if state not in (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED):
-            state = optuna.trial.TrialState.FAIL
+        finished = state in (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED)
+        params = trial["params"] if finished else {}  # a failed one only keeps the numbering (they may be partial)
         frozen = optuna.trial.create_trial(
-            state=state,
-            value=None if state == optuna.trial.TrialState.FAIL else trial["value"],  # a pruned one: its last report
-            params=trial["params"],
-            distributions=search_space_distributions(algo, trial["params"]),
+            state=state if finished else optuna.trial.TrialState.FAIL,
+            value=trial["value"] if finished else None,  # a pruned one: its last report
+            params=params,
+            distributions=search_space_distributions(algo, params) if finished else {},
             user_attrs={key: trial[key] for key in TRIAL_ATTRS if trial.get(key) is not None},
             intermediate_values=reports(trial),
         )
