@@ -3,16 +3,17 @@ scripts)."""
 
 from __future__ import annotations
 
-import importlib
+import importlib.metadata
 import os
 import platform
 import subprocess
 import timeit
 from pathlib import Path
 
+import sb3_gradfree
+
 ROOT = Path(__file__).resolve().parent
 PACKAGES = (
-    "sb3_gradfree",
     "numpy",
     "torch",
     "gymnasium",
@@ -29,11 +30,11 @@ def provenance() -> dict:
     cpuinfo = Path("/proc/cpuinfo").read_text().splitlines()
     cpu = next((line.split(":", 1)[1].strip() for line in cpuinfo if line.startswith("model name")), "?")
     commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=ROOT).stdout.strip()
-    versions = {"python": platform.python_version()}
+    versions = {"python": platform.python_version(), "sb3_gradfree": sb3_gradfree.__version__}
     for name in PACKAGES:
-        try:
-            versions[name] = importlib.import_module(name).__version__
-        except ImportError:
+        try:  # from the installed metadata: importing ray, cma and evotorch costs seconds of CPU in every run
+            versions[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
             continue
     return {
         "machine": f"{os.cpu_count()} cores, {cpu}, {platform.system()} {platform.release()}",

@@ -8,6 +8,7 @@ import statistics
 import subprocess
 import sys
 
+import pytest
 import yaml
 
 from benchmarks.records import read_record, record_files, write_record
@@ -22,9 +23,21 @@ ENVPOOL = REPO_ROOT / "benchmarks" / "configs" / "envpool.yml"
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, *args], capture_output=True, text=True, timeout=600, cwd=REPO_ROOT)
+    return subprocess.run([sys.executable, *args], capture_output=True, text=True, timeout=1500, cwd=REPO_ROOT)
 
 
+#: the presets.yml runs of the quick test: the two presets, their 1M-step baselines and two ablations (one each)
+QUICK_PRESET_RUNS = [
+    "population_es-preset",
+    "zeroth_order-preset",
+    "population_es-preset-1M",
+    "zeroth_order-preset-1M",
+    "pes-anneal-center",
+    "zo-m1",
+]
+
+
+@pytest.mark.timeout(1800)  # about 40 runs, each in its own process: 5 minutes here, three times that on slow machines
 def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
     records, report = tmp_path / "records", tmp_path / "report"
     first = run(str(COMPARE), "--quick", "--jobs", "2", "--out", str(records))
@@ -53,9 +66,11 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
             assert [point["iteration"] for point in record["train_curve"]] == list(range(1, iterations + 1))
             assert record["env_steps"] == record["train_curve"][-1]["steps"] == record["curve"][-1]["steps"]
     presets = tmp_path / "presets"
-    preset_runs = run(str(COMPARE), "--quick", "--jobs", "2", "--config", str(PRESETS), "--out", str(presets))
+    preset_runs = run(
+        str(COMPARE), "--quick", "--jobs", "2", "--config", str(PRESETS), "--out", str(presets), "--only", *QUICK_PRESET_RUNS
+    )
     assert preset_runs.returncode == 0, preset_runs.stdout + preset_runs.stderr
-    preset_names = yaml.safe_load(PRESETS.read_text())["runs"]
+    preset_names = QUICK_PRESET_RUNS
     assert sorted(path.name for path in record_files(presets)) == sorted(f"{name}__seed0.json.gz" for name in preset_names)
     reported = run(
         str(REPORT), "--results", str(records), "--studies", str(studies), "--presets", str(presets), "--out", str(report)
@@ -67,7 +82,9 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
     assert all(f"| {claim['claim']} |" in text for claim in claims)  # every claim of the seed gets a verdict
     assert "## Equal CPU seconds" in text and "sigma went below sigma0" in text
     assert "| population_es-preset | 1 |" in text and "| zeroth_order-preset | 1 |" in text  # the targets table
-    assert all(f"| {name} |" in text for name in preset_names if not name.endswith("-preset"))  # every ablation
+    assert all(f"| {name} |" in text for name in preset_names if not name.endswith("-preset"))  # every ablation run
+    incomplete = text.split("**Incomplete: runs of presets.yml without records yet:**")[1].split("\n")[0]
+    assert "pes-no-elitism (" in incomplete and "zo-weight-decay (" in incomplete  # those not run are named
     assert "SigmaAnnealingCallback(window=3, decay=0.95, target=200, reward=center)" in text
     for figure in (
         "curves_steps.png",

@@ -143,37 +143,26 @@ def test_killed_run_resumes_bit_identical(tmp_path, name):
     assert not list((killed / "checkpoints" / f"{name}__seed0").glob("ckpt-*"))  # the finished run's checkpoints go
 
 
-def child_cpu_seconds(process: subprocess.Popen) -> float:
-    """CPU seconds so far of the driver's run (its child process, read from /proc), 0 before it has one."""
-    for entry in Path("/proc").iterdir():
-        try:
-            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split() if entry.name.isdigit() else []
-        except OSError:
-            continue
-        if fields and int(fields[1]) == process.pid:  # after the name: state, parent pid, ..., utime, stime
-            return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-    return 0.0
-
-
 @pytest.mark.parametrize("name", ["sac", "population_es"])
 def test_paused_run_checkpoints_exits_and_resumes_bit_identical(tmp_path, name):
     """SIGTERM to the driver: it passes the pause on to its run, which writes a checkpoint at its next safe point and
-    exits; the driver exits with status 75 and no record. Started again, the run resumes from that checkpoint. The
-    periodic checkpoints are an hour apart, so the only checkpoint is the pause's."""
-    config = write_config(tmp_path, name, checkpoint_every_seconds=3600)
+    exits; the driver exits with status 75 and no record. Started again, the run resumes from that checkpoint. The pause
+    comes once the first periodic checkpoint shows that the run trains (on any machine speed); the pause's checkpoint
+    is the newest, at the step count where the run paused."""
+    config = write_config(tmp_path, name, checkpoint_every_seconds=1)
     plain, paused = tmp_path / "plain", tmp_path / "paused"
+    folder = paused / "checkpoints" / f"{name}__seed0"
     undisturbed = driver(config, plain)
     victim = driver(config, paused)
-    deadline = time.monotonic() + 240
-    while child_cpu_seconds(victim) < 4.0:  # the run is training (imports take about 2 CPU s; the runs 8-11)
-        assert victim.poll() is None and time.monotonic() < deadline, "the run ended before it could be paused"
-        time.sleep(0.05)
+    wait_for_checkpoint(victim, folder, 1)
     victim.send_signal(signal.SIGTERM)
     stdout, stderr = victim.communicate(timeout=120)
     assert victim.returncode == 75, stdout + stderr
     assert f"paused {name} seed 0" in stdout and not (paused / f"{name}__seed0.json.gz").exists()
-    assert [path.name for path in (paused / "checkpoints" / f"{name}__seed0").glob("ckpt-*")] == ["ckpt-1"]
     paused_at = int(stdout.split("paused at ")[1].split()[0])
+    number = int(stdout.split(f"{paused_at} env steps (checkpoint ")[1].split(")")[0])
+    newest = max(int(path.name[5:]) for path in folder.glob("ckpt-*") if path.name[5:].isdigit())
+    assert number == newest > 1  # written at the pause, after the periodic one the test waited for
     assert paused_at < RUNS[name]["budget_steps"]  # at a safe point mid-run, not at the end of training
     output = finish(driver(config, paused))
     assert f"resumed at {paused_at} env steps" in output

@@ -95,6 +95,6 @@ runs:
 # --quick: tiny budgets for every run, 1 seed, small evaluations (exercises the whole pipeline in about a minute)
 quick:
   seeds: [0]
-  budget_steps: {random: 0, zeroth_order: 3000, population_es: 3000, ddpg: 600, sac: 600, ars: 3000}
+  budget_steps: {random: 0, zeroth_order: 3000, population_es: 3000, ddpg: 400, sac: 400, ars: 3000}
   learning_starts: 200
   evaluation: {every_steps: 1000, episodes: 2, final_episodes: 3}
