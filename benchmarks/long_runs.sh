@@ -8,17 +8,21 @@
 # outside it (a search whose SQLite file is lost is rebuilt from its committed summary). Each lane imports the package
 # from a worktree of the commit it was started at (STATE/tree-a, STATE/tree-b), so editing the checkout meanwhile
 # cannot change or break it.
-#   benchmarks/long_runs.sh start     # start, or resume from the last checkpoints
-#   benchmarks/long_runs.sh stop      # pause (SIGTERM: a checkpoint, then exit; `start` resumes), e.g. before timing
-#   benchmarks/long_runs.sh status    # what runs, and where each checkpointed run stands
+#   benchmarks/long_runs.sh start [a|b]   # start both lanes (or one), or resume them from the last checkpoints
+#   benchmarks/long_runs.sh stop [a|b]    # pause (SIGTERM: a checkpoint, then exit; `start` resumes), e.g. before timing
+#   benchmarks/long_runs.sh status        # what runs, and where each checkpointed run stands
 set -euo pipefail
 cd "$(dirname "$0")/.."
 STATE=${STATE:-/work/bench-state}
 SUITE_RUNS=${SUITE_RUNS:-"LunarLander-v3.zeroth_order LunarLander-v3.population_es Pendulum-v1.population_es"}
+LANES=${2:-a b}
+case "$LANES" in a | b | "a b") ;; *) echo "long_runs.sh: the lane is a or b (both when left out), not '$LANES'" >&2; exit 2 ;; esac
 mkdir -p "$STATE"
 lane() {  # lane NAME COMMAND...: the commands one after the other, in the lane's worktree, stopping at the first failure
   local name=$1
   shift
+  [[ " $LANES " == *" $name "* ]] || return 0
+  if pgrep -f "long-runs-lane-$name" >/dev/null; then echo "lane $name runs already"; return 0; fi
   git worktree remove --force "$STATE/tree-$name" 2>/dev/null || true
   git worktree add --detach "$STATE/tree-$name" HEAD >/dev/null
   (cd "$STATE/tree-$name" && PYTHONPATH="$STATE/tree-$name" setsid nohup bash -c "$(printf '%s && ' "$@") true" \
@@ -39,11 +43,18 @@ case "${1:-status}" in
   stop)
     # SIGTERM: each benchmark run checkpoints at its next safe point (SAC and DDPG: the end of an episode) and exits, a
     # search loses its running trial; whatever still runs after WAIT seconds is killed
-    runs="benchmarks/(compare|tune).py"
-    pkill -TERM -f "long-runs-lane-" || true   # the lanes' shells, so that they start nothing more
-    pkill -TERM -f "$runs" || true
-    for _ in $(seq "${WAIT:-300}"); do pgrep -f "$runs" >/dev/null || break; sleep 1; done
-    pkill -KILL -f "$runs" || true
+    # (a lane's runs are the processes whose working directory is its worktree)
+    runs=()
+    for name in $LANES; do
+      pkill -TERM -f "long-runs-lane-$name" || true   # the lane's shell, so that it starts nothing more
+      for pid in $(pgrep -f "benchmarks/(compare|tune).py"); do
+        [[ $(readlink "/proc/$pid/cwd" 2>/dev/null) == "$STATE/tree-$name" ]] && runs+=("$pid")
+      done
+    done
+    [[ ${#runs[@]} -gt 0 ]] || exit 0
+    kill -TERM "${runs[@]}" 2>/dev/null || true
+    for _ in $(seq "${WAIT:-300}"); do kill -0 "${runs[@]}" 2>/dev/null || break; sleep 1; done
+    kill -KILL "${runs[@]}" 2>/dev/null || true
     ;;
   status)
     pgrep -fa "benchmarks/(compare|tune).py --" || echo "nothing runs"

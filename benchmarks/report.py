@@ -57,10 +57,12 @@ def iqm(values: np.ndarray) -> float:
 
 
 def bootstrap_ci(values: np.ndarray, statistic, seed: int = 0) -> tuple[float, float]:
+    """95 % percentile-bootstrap CI of ``statistic`` (``np.mean`` is applied to all resamples at once: the figures'
+    bands call this at every point of every curve; the resamples are the same either way)."""
     if len(values) < 2:
         return float("nan"), float("nan")
-    rng = np.random.default_rng(seed)
-    samples = [statistic(rng.choice(values, size=len(values), replace=True)) for _ in range(BOOTSTRAP)]
+    resamples = np.random.default_rng(seed).choice(values, size=(BOOTSTRAP, len(values)), replace=True)
+    samples = resamples.mean(axis=1) if statistic is np.mean else [statistic(sample) for sample in resamples]
     low, high = np.percentile(samples, [2.5, 97.5])
     return float(low), float(high)
 
@@ -102,7 +104,25 @@ def summary_row(name: str, records: list[dict], solved: float | None = SOLVED) -
         "train_wall_s": float(np.median([record["train_wall_s"] for record in records])),
         "train_cpu_s": float(np.median(cpu)),
         "energy_wh": float(np.median(cpu)) * WATTS_PER_CORE / 3600,
+        **machine_conditions(records),
     }
+
+
+def machine_conditions(records: list[dict]) -> dict:
+    """The median over the records (those that store them) of the machine's speed yardstick and its load during the
+    run: a row's seconds compare only with rows measured on a machine of similar speed and load."""
+    speeds = [record["machine_speed"]["python_ms"] for record in records if "machine_speed" in record]
+    loads = [record["load_1min_median"] for record in records if record.get("load_1min_median") is not None]
+    return {
+        "python_ms": float(np.median(speeds)) if speeds else None,
+        "load_1min": float(np.median(loads)) if loads else None,
+    }
+
+
+def machine_cell(row: dict) -> str:
+    """``python ms / load`` of :func:`machine_conditions` ("-" where the records predate them)."""
+    speed, load = row["python_ms"], row["load_1min"]
+    return f"{fmt(speed)} / {'-' if load is None else f'{load:.1f}'}"
 
 
 def curve_band(records: list[dict], x_key: str, grid: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -173,8 +193,8 @@ def incomplete_lines(runs: dict[str, list[dict]], planned: dict[str, int], confi
 def table_lines(rows: list[dict]) -> list[str]:
     lines = [
         "| run | seeds | env steps | final mean ± std | IQM [95% CI] | success rate | solved | steps / wall s / CPU s "
-        "to first solve | train wall s | train CPU s | energy Wh |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "to first solve | train wall s | train CPU s | energy Wh | machine: Python ms / load¹ |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for row in rows:
         low, high = row["iqm_ci"]
@@ -182,9 +202,18 @@ def table_lines(rows: list[dict]) -> list[str]:
             f"| {row['name']} | {row['seeds']} | {row['env_steps']:,} | {row['final_mean']:.1f} ± {row['final_std']:.1f} "
             f"| {row['iqm']:.1f} [{low:.1f}, {high:.1f}] | {row['success_rate']:.0%} | {row['solved']}/{row['seeds']} "
             f"| {fmt(row['solve_steps'])} / {fmt(row['solve_wall_s'])} / {fmt(row['solve_cpu_s'])} "
-            f"| {row['train_wall_s']:,.0f} | {row['train_cpu_s']:,.0f} | {row['energy_wh']:.2f} |"
+            f"| {row['train_wall_s']:,.0f} | {row['train_cpu_s']:,.0f} | {row['energy_wh']:.2f} | {machine_cell(row)} |"
         )
-    return lines
+    return [*lines, "", MACHINE_NOTE]
+
+
+#: the footnote of every table with a machine column
+MACHINE_NOTE = (
+    "¹ Medians over the row's records: `sum(range(10**6))` in ms on the machine that ran them (`machine_speed`; "
+    "lower is faster, 25-30 on a fast machine here, up to 80 on a slow one) and the 1-minute load average during "
+    "the run (2 cores); '-' where the records predate these fields. Compare seconds only between rows of similar "
+    "speed and a load of at most 2."
+)
 
 
 # ------------------------------------------------------------------------------------------------ equal CPU seconds

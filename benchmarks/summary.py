@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from report import load, summary_row, threshold
+from report import MACHINE_NOTE, load, machine_cell, summary_row, threshold
 
 
 def number(value: float | None, digits: int = 1) -> str:
@@ -20,8 +20,8 @@ def number(value: float | None, digits: int = 1) -> str:
 def table(folder: Path) -> list[str]:
     lines = [
         "| run | env | threshold | seeds | solved | final (mean ± std over seeds) | held-out ≥ threshold | "
-        "first ≥ threshold: env steps | wall s | CPU s |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "first ≥ threshold: env steps | wall s | CPU s | machine: Python ms / load¹ |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for name, records in sorted(load(folder).items()):
         env_id = records[0]["env"]
@@ -31,9 +31,9 @@ def table(folder: Path) -> list[str]:
         lines.append(
             f"| {name} | {env_id} | {number(solved, 0)} | {row['seeds']} | {row['solved'] if solved is not None else '-'} | "
             f"{row['final_mean']:.1f} ± {row['final_std']:.1f} | {share} | {number(row['solve_steps'], 0)} | "
-            f"{number(row['solve_wall_s'])} | {number(row['solve_cpu_s'])} |"
+            f"{number(row['solve_wall_s'])} | {number(row['solve_cpu_s'])} | {machine_cell(row)} |"
         )
-    return lines
+    return [*lines, "", MACHINE_NOTE]
 
 
 def main() -> None:

@@ -269,6 +269,19 @@ def test_thresholds_per_env():
     assert summary_row("pendulum", [record], -200.0)["solved"] == 1
 
 
+def test_rows_carry_the_machine_speed_and_load_of_their_records():
+    """A row's machine cell: medians over the records that store the yardstick and the load; '-' for older ones."""
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    from report import machine_cell, machine_conditions
+
+    old = {"final_mean": 1.0}
+    slow = {"machine_speed": {"python_ms": 80.0, "matmul_gflops": 20.0}, "load_1min_median": 2.5}
+    fast = {"machine_speed": {"python_ms": 26.0, "matmul_gflops": 40.0}, "load_1min_median": 1.5}
+    assert machine_conditions([old, slow, fast]) == {"python_ms": 53.0, "load_1min": 2.0}
+    assert machine_cell(machine_conditions([old, fast])) == "26 / 1.5"
+    assert machine_cell(machine_conditions([old])) == "- / -"
+
+
 SUITE = REPO_ROOT / "benchmarks" / "configs" / "suite.yml"
 
 
