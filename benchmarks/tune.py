@@ -299,10 +299,18 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
     }
 
 
-def write_summary(record: dict, folder: Path) -> None:
+def write_summary(record: dict, folder: Path, presets: Path = PRESETS) -> None:
+    """The search's record as ``<name>.json`` and :func:`summary_markdown` as ``<name>.md``."""
     folder.mkdir(parents=True, exist_ok=True)
-    algo, name = record["settings"]["algo"], record["settings"]["name"]
+    name = record["settings"].get("name", record["settings"]["algo"])  # (summaries of before budget variants: none)
     write_atomically(folder / f"{name}.json", (json.dumps(record, indent=1, default=str) + "\n").encode())
+    write_atomically(folder / f"{name}.md", summary_markdown(record, presets).encode())
+
+
+def summary_markdown(record: dict, presets: Path) -> str:
+    """A table of the search's trials, its choice as a preset entry, and whether that choice is the env's preset in
+    ``presets`` now (a choice can be overruled, e.g. by the benchmark seeds)."""
+    algo = record["settings"]["algo"]
     lines = [
         f"# Preset search: {algo} on {record['settings']['env']}",
         "",
@@ -327,8 +335,21 @@ def write_summary(record: dict, folder: Path) -> None:
         chosen = record["chosen"]
         finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])
         lines += ["", f"Chosen: trial {chosen['number']} (finals on the search seeds: {finals}); as a preset:", "", "```yaml"]
-        lines += [yaml.safe_dump({record["settings"]["env"]: chosen["preset"]}, sort_keys=False).strip(), "```"]
-    write_atomically(folder / f"{name}.md", ("\n".join(lines) + "\n").encode())
+        lines += [yaml.safe_dump({record["settings"]["env"]: chosen["preset"]}, sort_keys=False).strip(), "```", ""]
+        lines.append(shipped_line(record, presets))
+    return "\n".join(lines) + "\n"
+
+
+def shipped_line(record: dict, presets: Path) -> str:
+    env, algo = record["settings"]["env"], record["settings"]["algo"]
+    path = presets / f"{algo}.yml"
+    shipped = (yaml.safe_load(path.read_text()) or {}).get(env) if path.exists() else None
+    where = f"`sb3_gradfree/hyperparams/{algo}.yml`"
+    if shipped == record["chosen"]["preset"]:
+        return f"This is the `{env}` preset that {where} ships."
+    if shipped is None:
+        return f"{where} ships no `{env}` preset."
+    return f"{where} ships another `{env}` preset, not this choice (docs/modules/presets.md says why)."
 
 
 def write_preset(record: dict, presets: Path) -> None:
@@ -372,15 +393,15 @@ def main() -> None:
     the_study = study(settings, args.storage, folder / f"{settings['name']}.json")
 
     def write() -> None:
-        write_summary(summary(the_study, settings), folder)
+        write_summary(summary(the_study, settings), folder, args.presets)
 
     if not args.summary:
         search(the_study, settings, args.trials, after_each=write)
         confirm(the_study, settings, args.confirm, after_each=write)
     record = summary(the_study, settings)
-    write_summary(record, folder)
     if args.write_preset:
         write_preset(record, args.presets)
+    write_summary(record, folder, args.presets)
 
 
 if __name__ == "__main__":

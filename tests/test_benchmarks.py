@@ -212,7 +212,9 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     chosen = summary["chosen"]
     assert len(chosen["finals"]) == 3 and "policy" in chosen["kwargs"]  # its own seed and the two others
     assert chosen["preset"]["n_timesteps"] == 3000 and chosen["preset"]["policy"] == chosen["kwargs"]["policy"]
-    assert "Chosen: trial" in (tmp_path / "out" / "CartPole-v1" / "zeroth_order.md").read_text()
+    markdown = tmp_path / "out" / "CartPole-v1" / "zeroth_order.md"
+    assert "Chosen: trial" in markdown.read_text()
+    assert "ships another `CartPole-v1` preset, not this choice" in markdown.read_text()  # (the shipped one: 50k steps)
     shutil.copytree(REPO_ROOT / "sb3_gradfree" / "hyperparams", tmp_path / "presets")
     again = run(tune, *common, "--trials", "4", "--write-preset", "--presets", str(tmp_path / "presets"))
     assert again.returncode == 0, again.stdout + again.stderr
@@ -220,6 +222,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     presets = yaml.safe_load((tmp_path / "presets" / "zeroth_order.yml").read_text())
     assert presets["CartPole-v1"] == chosen["preset"]  # the shipped entry replaced by this search's choice
     assert presets["LunarLanderContinuous-v3"] == load_preset("zeroth_order", "LunarLanderContinuous-v3")  # the others kept
+    assert "This is the `CartPole-v1` preset that `sb3_gradfree/hyperparams/zeroth_order.yml` ships." in markdown.read_text()
     shutil.rmtree(tmp_path / "studies")  # a new machine: the study is rebuilt from the summary and goes on
     rebuilt = run(tune, *common, "--trials", "5")
     assert rebuilt.returncode == 0 and "study rebuilt from its summary: 4 trials" in rebuilt.stdout, rebuilt.stderr

@@ -9,6 +9,7 @@ import pytest
 from sb3_gradfree import ALGORITHMS, PopulationES, ZerothOrder
 from sb3_gradfree.hyperparams import NoPresetWarning, load_preset, preset_names, schedule_value, shipped_presets
 from tests.conftest import ENV_ID
+from tests.netns import REPO_ROOT
 
 #: the algorithms of the seed report, which have its presets and a discrete LunarLander one
 SEED_ALGOS = [ZerothOrder, PopulationES]
@@ -97,3 +98,32 @@ def test_a_zoo_style_linear_schedule_in_a_preset_decays_to_zero():
     assert schedule_value("linear") == "linear" and schedule_value(0.3) == 0.3  # other values are themselves
     with pytest.raises(ValueError, match="lin_X with X a number"):
         schedule_value("lin_fast")
+
+
+#: presets set by hand, not by a search: the defaults' env (tuned before the search existed) and the seed report's
+HAND_SET = {ENV_ID, "seed-report"}
+
+
+@pytest.mark.parametrize("algo", sorted(ALGORITHMS))
+def test_every_env_preset_is_a_trial_of_a_committed_search(algo):
+    """Each searched env preset equals a completed trial of a search summary in benchmarks/results/tune (the search's
+    choice or one the benchmark seeds preferred), so a preset cannot drift from the search that justifies it."""
+    import json
+    import sys
+
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    from tune import preset_entry
+
+    from sb3_gradfree.hyperparams.search_spaces import trial_kwargs
+
+    for name in preset_names(algo):
+        if name in HAND_SET:
+            continue
+        summaries = sorted((REPO_ROOT / "benchmarks" / "results" / "tune" / name).glob(f"{algo}*.json"))
+        trials = [
+            preset_entry(record["settings"], trial_kwargs(algo, trial["params"]))
+            for record in (json.loads(path.read_text()) for path in summaries)
+            for trial in record["trials"]
+            if trial["state"] == "COMPLETE" and trial["params"]
+        ]
+        assert load_preset(algo, name) in trials, f"{algo} preset {name!r} is no trial of {[p.name for p in summaries]}"
