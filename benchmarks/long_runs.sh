@@ -14,16 +14,25 @@
 #   benchmarks/long_runs.sh status        # what runs, and where each checkpointed run stands
 set -euo pipefail
 cd "$(dirname "$0")/.."
-STATE=${STATE:-/work/bench-state}
 SUITE_RUNS=${SUITE_RUNS:-"LunarLander-v3.zeroth_order LunarLander-v3.population_es Pendulum-v1.population_es"}
 LANES=${2:-a b}
 case "$LANES" in a | b | "a b") ;; *) echo "long_runs.sh: the lane is a or b (both when left out), not '$LANES'" >&2; exit 2 ;; esac
-mkdir -p "$STATE"
+[[ $# -le 2 ]] || { echo "long_runs.sh: one lane or none, not '${*:2}'" >&2; exit 2; }
+mkdir -p "${STATE:=/work/bench-state}"
+STATE=$(cd "$STATE" && pwd -P)  # as /proc/PID/cwd reads it
+lane_processes() {  # lane_processes NAME: the pids of the lane's shell and runs (working directory: its worktree)
+  local pid cwd
+  for pid in $(pgrep -f "long-runs-lane-$1|benchmarks/(compare|tune).py"); do
+    cwd=$(readlink "/proc/$pid/cwd" 2>/dev/null) || continue
+    [[ $cwd == "$STATE/tree-$1" || $cwd == "$STATE/tree-$1 (deleted)" ]] && echo "$pid"
+  done
+  return 0
+}
 lane() {  # lane NAME COMMAND...: the commands one after the other, in the lane's worktree, stopping at the first failure
   local name=$1
   shift
   [[ " $LANES " == *" $name "* ]] || return 0
-  if pgrep -f "long-runs-lane-$name" >/dev/null; then echo "lane $name runs already"; return 0; fi
+  if [[ -n $(lane_processes "$name") ]]; then echo "lane $name runs already"; return 0; fi
   git worktree remove --force "$STATE/tree-$name" 2>/dev/null || true
   git worktree add --detach "$STATE/tree-$name" HEAD >/dev/null
   (cd "$STATE/tree-$name" && PYTHONPATH="$STATE/tree-$name" setsid nohup bash -c "$(printf '%s && ' "$@") true" \
@@ -45,15 +54,12 @@ case "${1:-status}" in
   stop)
     # SIGTERM: each benchmark run checkpoints at its next safe point (SAC and DDPG: the end of an episode) and exits, a
     # search loses its running trial; whatever still runs after WAIT seconds is killed
-    # (a lane's runs are the processes whose working directory is its worktree)
+    pkill -TERM -f "long-runs-lane-($(echo "$LANES" | tr ' ' '|'))" || true  # the lanes' shells: they start nothing more
     runs=()
     for name in $LANES; do
-      pkill -TERM -f "long-runs-lane-$name" || true   # the lane's shell, so that it starts nothing more
-      for pid in $(pgrep -f "benchmarks/(compare|tune).py"); do
-        [[ $(readlink "/proc/$pid/cwd" 2>/dev/null) == "$STATE/tree-$name" ]] && runs+=("$pid")
-      done
+      mapfile -t -O "${#runs[@]}" runs < <(lane_processes "$name")
     done
-    [[ ${#runs[@]} -gt 0 ]] || exit 0
+    [[ ${#runs[@]} -gt 0 ]] || { echo "lanes $LANES: nothing runs"; exit 0; }
     kill -TERM "${runs[@]}" 2>/dev/null || true
     for _ in $(seq "${WAIT:-300}"); do kill -0 "${runs[@]}" 2>/dev/null || break; sleep 1; done
     kill -KILL "${runs[@]}" 2>/dev/null || true

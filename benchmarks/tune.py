@@ -344,12 +344,12 @@ def shipped_line(record: dict, presets: Path) -> str:
     env, algo = record["settings"]["env"], record["settings"]["algo"]
     path = presets / f"{algo}.yml"
     shipped = (yaml.safe_load(path.read_text()) or {}).get(env) if path.exists() else None
-    where = f"`sb3_gradfree/hyperparams/{algo}.yml`"
+    where = f"`{path.relative_to(ROOT.parent) if path.is_relative_to(ROOT.parent) else path}`"
     if shipped == record["chosen"]["preset"]:
         return f"This is the `{env}` preset that {where} ships."
     if shipped is None:
         return f"{where} ships no `{env}` preset."
-    return f"{where} ships another `{env}` preset, not this choice (docs/modules/presets.md says why)."
+    return f"{where} ships another `{env}` preset, not this choice (see docs/modules/presets.md)."
 
 
 def write_preset(record: dict, presets: Path) -> None:

@@ -222,7 +222,8 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     presets = yaml.safe_load((tmp_path / "presets" / "zeroth_order.yml").read_text())
     assert presets["CartPole-v1"] == chosen["preset"]  # the shipped entry replaced by this search's choice
     assert presets["LunarLanderContinuous-v3"] == load_preset("zeroth_order", "LunarLanderContinuous-v3")  # the others kept
-    assert "This is the `CartPole-v1` preset that `sb3_gradfree/hyperparams/zeroth_order.yml` ships." in markdown.read_text()
+    written = tmp_path / "presets" / "zeroth_order.yml"
+    assert f"This is the `CartPole-v1` preset that `{written}` ships." in markdown.read_text()
     shutil.rmtree(tmp_path / "studies")  # a new machine: the study is rebuilt from the summary and goes on
     rebuilt = run(tune, *common, "--trials", "5")
     assert rebuilt.returncode == 0 and "study rebuilt from its summary: 4 trials" in rebuilt.stdout, rebuilt.stderr
