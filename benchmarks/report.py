@@ -51,9 +51,10 @@ def load(results: Path) -> dict[str, list[dict]]:
 
 
 def iqm(values: np.ndarray) -> float:
+    """The mean of the values between the 25th and the 75th percentile (of two different values: none, so their mean)."""
     low, high = np.percentile(values, [25, 75])
     middle = values[(values >= low) & (values <= high)]
-    return float(middle.mean())
+    return float(middle.mean() if len(middle) else values.mean())
 
 
 def bootstrap_ci(values: np.ndarray, statistic, seed: int = 0) -> tuple[float, float]:

@@ -273,6 +273,15 @@ def test_thresholds_per_env():
     assert summary_row("pendulum", [record], -200.0)["solved"] == 1
 
 
+def test_iqm_is_the_mean_of_the_middle_half():
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import numpy as np
+    from report import iqm
+
+    assert iqm(np.array([0.0, 10.0, 20.0, 30.0, 1000.0])) == 20.0  # the values within the 25th-75th percentiles
+    assert iqm(np.array([1.0, 4.0])) == 2.5  # none lies strictly inside: the mean, not NaN
+
+
 def test_rows_carry_the_machine_speed_and_load_of_their_records():
     """A row's machine cell: medians over the records that store the yardstick and the load; '-' for older ones."""
     sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
