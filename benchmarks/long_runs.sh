@@ -67,13 +67,14 @@ case "${1:-status}" in
   status)
     pgrep -fa "benchmarks/(compare|tune).py --" || echo "nothing runs"
     .venv/bin/python - "$STATE" <<'PY'
-import pickle, sys
+import json, pickle, sys, zipfile
 from pathlib import Path
 for state in sorted(Path(sys.argv[1]).glob("*/*/ckpt-*/state.pkl")):
     protocol = pickle.loads(state.read_bytes())["protocol"]
+    steps = json.loads(zipfile.ZipFile(state.parent / "model.zip").read("data"))["num_timesteps"]
     last = protocol["curve"][-1]
-    print(f"{state.parent.parent.name} {state.parent.name}: {last['steps']} steps, {protocol['train_cpu']:.0f} CPU s, "
-          f"last evaluation {last['mean']:.1f}")
+    print(f"{state.parent.parent.name} {state.parent.name}: {steps} env steps, {protocol['train_cpu']:.0f} training CPU s, "
+          f"last evaluation {last['mean']:.1f} at {last['steps']}")
 PY
     ;;
 esac
