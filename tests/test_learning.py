@@ -42,6 +42,7 @@ def held_out_return(model, env_id: str = ENV_ID) -> float:
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1200)  # PopulationES's run: 2 minutes on a fast machine here, 5 on a slow one
 @pytest.mark.parametrize("algo", list(PRESET_RUNS), ids=lambda algo: algo.__name__)
 def test_preset_solves(algo):
     seed, budget = PRESET_RUNS[algo]

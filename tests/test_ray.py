@@ -15,12 +15,15 @@ import pytest
 from tests.netns import loopback_namespace, run_in_namespace
 from tests.scenarios.settings import TIMESTEPS, make_reference_model
 
+#: the whole cluster scenario (start, runs, node removal, actor kills): about 4 minutes on a slow machine here
+pytestmark = pytest.mark.timeout(1200)
+
 
 @pytest.fixture(scope="module")
 def ray_result(tmp_path_factory):
     out = tmp_path_factory.mktemp("ray") / "result.json"
     with loopback_namespace(f"sb3gf-ray-{os.getpid()}") as namespace:
-        completed = run_in_namespace(namespace, "tests.scenarios.ray_cluster", str(out), timeout=400)
+        completed = run_in_namespace(namespace, "tests.scenarios.ray_cluster", str(out), timeout=1000)
     assert completed.returncode == 0, completed.stdout[-3000:] + completed.stderr[-5000:]
     return json.loads(out.read_text())
 
