@@ -862,6 +862,8 @@ def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | 
     lines = []
     for name in names:
         records, row = runs[name], summary_row(name, runs[name], solved)
+        timed, where = seconds_records(records)
+        seconds = summary_row(name, timed, solved) if timed else {"solve_cpu_s": None, "train_cpu_s": None}
         algo = records[0]["algo"] + (" (recommended)" if records[0]["algo"] == recommended else "")
         if records[0]["algo"] == "ars":
             algo = "ARS, the zoo's settings (run here)"
@@ -869,8 +871,8 @@ def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | 
         solved_cell = "-" if solved is None else f"{row['solved']}/{row['seeds']}"
         lines.append(
             f"| {env_id} | {algo} | {row['seeds']} | {row['env_steps']:,} | {row['final_mean']:.1f} ± {row['final_std']:.1f} "
-            f"| {solved_cell} | {fmt(row['solve_steps'])} | {fmt(row['solve_cpu_s'], '{:,.1f}')} | {row['train_cpu_s']:,.1f} "
-            f"| {cpu_share} | {suite_goal(records, zoo, cpu_share)} |"
+            f"| {solved_cell} | {fmt(row['solve_steps'])} | {fmt(seconds['solve_cpu_s'], '{:,.1f}')}{where} "
+            f"| {fmt(seconds['train_cpu_s'], '{:,.1f}')}{where} | {cpu_share} | {suite_goal(records, zoo, cpu_share)} |"
         )
     if zoo is not None:
         lines.append(
@@ -878,6 +880,19 @@ def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | 
             f"{zoo['mean']:.1f} ± {zoo['std']:.1f} (episodes) | - | - | - | - | - | - |"
         )
     return lines
+
+
+def seconds_records(records: list[dict]) -> tuple[list[dict], str]:
+    """The records whose seconds a suite row shows, those of the machine that ran most of its seeds, and a note that
+    names that machine where other seeds ran elsewhere (no records: every seed was resumed on another machine)."""
+    counts = Counter(machine_of(record) for record in records)
+    counts.pop(MIXED, None)
+    if not counts:
+        return [], f" ({MIXED})"
+    machine, count = counts.most_common(1)[0]
+    if count == len(records):
+        return records, ""
+    return on_machine(records, machine), f" ({count} of {len(records)} seeds, machine {machine})"
 
 
 #: the CPU share cell of a run whose env's ARS records were all measured on other machines
@@ -928,7 +943,8 @@ def suite_lines(suite: dict[str, list[dict]], config: dict, zoo: dict, planned: 
         "same protocol. Final: the mean over seeds of each seed's 100 held-out episodes (± the std over seeds). "
         "Threshold: gymnasium's `reward_threshold`, the ARS paper's for MuJoCo (Swimmer 325, Hopper 3120, "
         "HalfCheetah 3430, Walker2d 4390), none for Pendulum; solved: final >= threshold; env steps and training "
-        "CPU seconds to the first periodic evaluation >= threshold, medians over the seeds that got there. CPU share: "
+        "CPU seconds to the first periodic evaluation >= threshold, medians over the seeds that got there (seconds: of "
+        "the machine that ran most of the run's seeds, named where others ran elsewhere). CPU share: "
         "median training CPU seconds over those of the ARS run here, on the same machine. The zoo's published "
         "numbers are single runs "
         f"(source: {zoo['source']}, configs/zoo_ars.yml). Goal: final at or above the zoo's, with a budget "

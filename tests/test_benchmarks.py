@@ -344,8 +344,8 @@ def test_a_ratio_bound_is_infinite_where_too_many_baseline_seeds_never_solved():
 
 def test_seconds_are_compared_only_between_records_of_one_machine():
     """A run measured on two machines has a row per machine, a run resumed on another machine compares with
-    nothing, CPU-second ratios pair a baseline's seeds with ours on the same machine (env steps: all seeds), and the
-    suite's CPU share is taken on a machine that ran both."""
+    nothing, CPU-second ratios pair a baseline's seeds with ours on the same machine (env steps: all seeds), the
+    suite's CPU share is taken on a machine that ran both, and a suite row's seconds on one machine."""
     sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
     import report
 
@@ -385,6 +385,10 @@ def test_seconds_are_compared_only_between_records_of_one_machine():
     assert report.suite_cpu_share(ours, runs["population_es"][:1]) == "0.50"  # on the one machine ARS ran on: 10 / 20
     assert report.suite_cpu_share(ours, runs["population_es"]) == "1.00"  # the machine with most of ours: 80 / 80
     assert report.suite_cpu_share(ours[:1], runs["population_es"][1:]) == report.OTHER_MACHINE
+    timed, where = report.seconds_records(ours)  # a suite row's seconds: the machine of most of its seeds
+    assert [record["train_cpu_s"] for record in timed] == [60.0, 100.0] and where == " (2 of 3 seeds, machine slow)"
+    assert report.seconds_records(ours[1:]) == (ours[1:], "")
+    assert report.seconds_records(runs["sac-zoo"][2:]) == ([], " (mixed machines)")
 
 
 SUITE = REPO_ROOT / "benchmarks" / "configs" / "suite.yml"

@@ -156,6 +156,16 @@ def test_env_kwargs_it_honours():
     assert max(episode["l"] for episode in model.ep_info_buffer) == 30
 
 
+def test_mujoco_envs_train_on_envpool_whose_actions_are_float64():
+    """EnvPool's MuJoCo action spaces are float64 where gymnasium's are float32: the same task."""
+    model = ZerothOrder("LinearPolicy", "Hopper-v5", evaluator="envpool", n_directions=2, top_directions=None, seed=0)
+    start = model.policy.parameters_vector().copy()
+    model.learn(2_000)
+    assert model.num_timesteps >= 2_000
+    assert np.isfinite(model.policy.parameters_vector()).all()
+    assert not np.array_equal(model.policy.parameters_vector(), start)
+
+
 def test_envpool_needs_an_env_id():
     with pytest.raises(ValueError, match="makes its envs from an env id"):
         make_model(ZerothOrder, env=DummyVecEnv([lambda: gym.make(ENV_ID)]), evaluator="envpool")

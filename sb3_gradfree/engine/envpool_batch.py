@@ -233,11 +233,23 @@ def pool_runner_factory(setup: EngineSetup) -> Callable[[], PoolRunner]:
     )
 
 
+def same_actions(pool_space: gym.Space, space: gym.Space) -> bool:
+    """Whether EnvPool's action space is the model's, up to its dtype (EnvPool's MuJoCo actions are float64,
+    gymnasium's float32; the pool's steps cast the actions)."""
+    if isinstance(pool_space, gym.spaces.Box) and isinstance(space, gym.spaces.Box):
+        return (
+            pool_space.shape == space.shape
+            and np.array_equal(pool_space.low, space.low)
+            and np.array_equal(pool_space.high, space.high)
+        )
+    return pool_space == space
+
+
 def fits(env_id: str | None, env: VecEnv) -> None:
     """Raise a ``ValueError`` if EnvPool's env has other spaces than the model's env."""
     check_envpool_env(env_id, {})
     spec = import_envpool().make_spec(env_id)
-    if spec.observation_space.shape != env.observation_space.shape or spec.action_space != env.action_space:
+    if spec.observation_space.shape != env.observation_space.shape or not same_actions(spec.action_space, env.action_space):
         raise ValueError(
             f"EnvPool's {env_id} has observation space {spec.observation_space} and action space {spec.action_space}; "
             f"the model's env has {env.observation_space} and {env.action_space}"
