@@ -72,11 +72,23 @@ def load_settings(path: Path, env_id: str, algo: str, budget_steps: int | None =
         "budget_steps": env["budget_steps"] if budget_steps is None else budget_steps,
         "n_timesteps": env["n_timesteps"],
         "hyperparams": env.get("hyperparams", {}),  # fixed for every trial (e.g. the survival-bonus offset)
+        "engine": engine_settings(env.get("engine", {}), env_id),  # what trials train on; not part of the preset
         "first_trials": env.get("first_trials", {}).get(algo, []),  # known settings, tried before the sampler's
         "evaluation": {**config["evaluation"], **env.get("evaluation", {})},
         "warmup_evaluations": env.get("warmup_evaluations", config["warmup_evaluations"]),
         "startup_trials": config["startup_trials"],
     }
+
+
+#: the engine settings a search may train its trials with (evaluations are always on gymnasium's env)
+ENGINE_SETTINGS = ("evaluator", "evaluator_kwargs")
+
+
+def engine_settings(engine: dict, env_id: str) -> dict:
+    unknown = sorted(set(engine) - set(ENGINE_SETTINGS))
+    if unknown:
+        raise SystemExit(f"tune.yml envs.{env_id}.engine: {unknown} are not engine settings; accepted: {ENGINE_SETTINGS}")
+    return engine
 
 
 # ------------------------------------------------------------------------------------------------ one trial
@@ -86,7 +98,7 @@ def train_trial(settings: dict, kwargs: dict, seed: int, trial: optuna.Trial | N
     spec = {
         "algo": settings["algo"],
         "budget_steps": settings["budget_steps"],
-        "hyperparams": {**settings["hyperparams"], **kwargs},
+        "hyperparams": {**settings["hyperparams"], **settings.get("engine", {}), **kwargs},
     }
     config = {"env": settings["env"], "evaluation": settings["evaluation"], "runs": {"trial": spec}}
 
@@ -315,7 +327,8 @@ def summary_markdown(record: dict, presets: Path) -> str:
         f"# Preset search: {algo} on {record['settings']['env']}",
         "",
         f"Command: `{record['command']}` (settings in benchmarks/configs/tune.yml)  ",
-        f"Budget {record['settings']['budget_steps']:,} env steps per trial, search seeds {record['settings']['seeds']}.",
+        f"Budget {record['settings']['budget_steps']:,} env steps per trial, search seeds {record['settings']['seeds']}."
+        + engine_line(record["settings"].get("engine", {})),
         "",
         "| trial | state | seed | final (held-out) | CPU s | confirmation finals | parameters |",
         "|---:|---|---:|---:|---:|---|---|",
@@ -338,6 +351,12 @@ def summary_markdown(record: dict, presets: Path) -> str:
         lines += [yaml.safe_dump({record["settings"]["env"]: chosen["preset"]}, sort_keys=False).strip(), "```", ""]
         lines.append(shipped_line(record, presets))
     return "\n".join(lines) + "\n"
+
+
+def engine_line(engine: dict) -> str:
+    if not engine:
+        return ""
+    return f" Trials train with {json.dumps(engine)} (evaluations on gymnasium's env); the preset leaves the engine out."
 
 
 def shipped_line(record: dict, presets: Path) -> str:

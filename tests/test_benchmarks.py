@@ -283,6 +283,27 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     assert len(json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())["trials"]) == 5
 
 
+def test_a_search_may_train_its_trials_on_another_engine_which_its_preset_leaves_out(tmp_path):
+    """tune.yml's engine settings reach every trial's constructor (a bad one fails the trial), not the preset."""
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import tune
+
+    config = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())
+    engine = {"evaluator": "envpool", "evaluator_kwargs": {"pool_threads": 0}}
+    config["envs"] = {"CartPole-v1": {"n_timesteps": 3000, "budget_steps": 1000, "engine": engine}}
+    (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
+    settings = tune.load_settings(tmp_path / "tune.yml", "CartPole-v1", "zeroth_order")
+    kwargs = {"n_directions": 2, "top_directions": None, "policy": "LinearPolicy", "policy_kwargs": {}}
+    with pytest.raises(ValueError, match=r"pool_threads'\] must be an integer >= 1, got 0"):
+        tune.train_trial(settings, kwargs, seed=100)
+    assert {"evaluator", "evaluator_kwargs"}.isdisjoint(tune.preset_entry(settings, kwargs))
+    assert "Trials train with" in tune.engine_line(engine) and tune.engine_line({}) == ""
+    config["envs"]["CartPole-v1"]["engine"] = {"simulator": "envpool"}
+    (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
+    with pytest.raises(SystemExit, match=r"engine: \['simulator'\] are not engine settings; accepted: \('evaluator'"):
+        tune.load_settings(tmp_path / "tune.yml", "CartPole-v1", "zeroth_order")
+
+
 def test_thresholds_per_env():
     """Solving is gymnasium's reward_threshold, the ARS paper's for the MuJoCo tasks, and undefined for Pendulum."""
     sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
