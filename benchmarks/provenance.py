@@ -23,6 +23,8 @@ PACKAGES = (
     "ray",
     "cma",
     "evotorch",
+    "envpool",
+    "mujoco",
 )
 
 

@@ -304,6 +304,18 @@ def test_a_search_may_train_its_trials_on_another_engine_which_its_preset_leaves
         tune.load_settings(tmp_path / "tune.yml", "CartPole-v1", "zeroth_order")
 
 
+def test_mujoco_cost_measures_training_and_estimates_the_suites_cpu_hours():
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import mujoco_cost
+
+    learned = mujoco_cost.run_measurement("learn|Swimmer-v5|envpool", 2_000)
+    assert learned["steps"] >= 2_000 and learned["steps_per_cpu_s"] > 0
+    assert mujoco_cost.run_measurement("random|Hopper-v5|gymnasium", 500)["steps"] == 500
+    hours = mujoco_cost.cpu_hours("Swimmer-v5", 1_000.0)  # tune.yml: 1M steps a trial, 2M a suite run
+    assert hours["search"] == pytest.approx(5 * 26 * 1_000_000 / 1_000 / 3600)
+    assert hours["suite"] == pytest.approx(13 * 2_000_000 / 1_000 / 3600)
+
+
 def test_thresholds_per_env():
     """Solving is gymnasium's reward_threshold, the ARS paper's for the MuJoCo tasks, and undefined for Pendulum."""
     sys.path.insert(0, str(REPO_ROOT / "benchmarks"))

@@ -5,6 +5,10 @@
 # first_trials: per algorithm, settings tried before the sampler's own (Optuna's enqueue_trial), in the search space's
 # parameters: the zoo's ARS settings where ZerothOrder's space holds them (ARS's step alpha is learning_rate
 # 2 * alpha / sigma here, as ZerothOrder's delta carries sigma and halves the pair's difference; hidden 16 -> mlp32).
+# engine: what an env's trials train on, where EnvPool is the same task and cheaper (benchmarks/results/envpool/
+# parity.md, mujoco_cost.md: BipedalWalker-v3 3.4x, HalfCheetah-v5 1.4x the env steps per CPU second of gymnasium's
+# engine; Hopper and Walker2d are dearer on EnvPool while their episodes are short); every evaluation is on
+# gymnasium's env, and the preset leaves the engine out.
 # n_timesteps: the budget of the preset the search finds (the zoo's ARS budget for the env; BipedalWalker and Walker2d
 # capped at 20M, against the zoo's 100M and 75M), written into the preset and run by the suite benchmark.
 #   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30
@@ -40,6 +44,7 @@ envs:
     n_timesteps: 20000000
     budget_steps: 2000000
     evaluation: {every_steps: 200000}
+    engine: {evaluator: envpool}
     hyperparams: {reward_offset: -0.1}
     # the zoo's ARS: MLP [16], 64 directions, the best 32, delta_std 0.0075, step 0.02 (learning_rate 5.33 here,
     # capped at the space's 5.0; hidden 16 -> mlp32)
@@ -69,6 +74,7 @@ envs:
     n_timesteps: 12500000
     budget_steps: 2000000
     evaluation: {every_steps: 200000}
+    engine: {evaluator: envpool}
     # the zoo's ARS: linear, 32 directions, the best 4 (the space's nearest: the best 8), delta_std 0.03, step 0.02
     first_trials:
       zeroth_order: [{n_directions: 32, top_fraction: 0.25, sigma: 0.03, learning_rate: 1.33, network: linear,
