@@ -141,7 +141,7 @@ def markdown(record: dict) -> str:
         "",
         "## Same start, same actions (reset noise 0)",
         "",
-        "| env | policy | max obs diff, first 100 steps | first step apart > 1e-6 | gymnasium: return, end | "
+        "| env | policy | max obs diff, first 100 steps | steps before an obs diff > 1e-6 | gymnasium: return, end | "
         "EnvPool: return, end |",
         "|---|---:|---:|---:|---|---|",
     ]

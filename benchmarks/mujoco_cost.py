@@ -7,9 +7,10 @@ measurement ``--repeats`` times in interleaved rounds and writes ``benchmarks/re
 with the command, versions and machine. Run it on an idle machine (pause the long runs first).
 
 - ``learn-<env>-<simulator>``: ``learn`` from scratch for ``--steps`` env steps (after a warm-up iteration) with the
-  first setting the env's preset search tries (benchmarks/configs/tune.yml: the zoo's ARS settings, linear policy),
-  seed 0. The policy is the untrained one, so on Hopper and Walker2d the episodes are short: EnvPool makes a pool
-  for each iteration (about 5 ms of CPU per MuJoCo env), which costs more against short episodes than long ones.
+  first setting the env's preset search tries (benchmarks/configs/tune.yml's first trial: the zoo's ARS settings
+  where the space holds them; Swimmer's: 4 directions, the best 1, learning rate 2.0), seed 0. The policy is the
+  untrained one, so on Hopper and Walker2d the episodes are short: EnvPool makes a pool for each iteration (it
+  compiles the MuJoCo model for each env), which costs more against short episodes than long ones.
 - ``random-<env>-<simulator>``: the simulator alone, random actions (gymnasium: one env; EnvPool: 16 envs on one
   thread), episodes reset as they end.
 
@@ -147,7 +148,8 @@ def markdown(record: dict) -> str:
         f"Machine: {environment['machine']}  ",
         "Versions: " + ", ".join(f"{k} {v}" for k, v in environment["versions"].items()) + "  ",
         f"Settings: {record['steps']:,} env steps per measurement, {record['repeats']} repeats (medians), seed {SEED}; "
-        "ZerothOrder with each env's first search trial (tune.yml), from its untrained policy.",
+        "ZerothOrder with each env's first search trial (tune.yml), from its untrained policy. The estimate below "
+        "counts no zoo ARS run and no evaluation.",
         "",
         "| env | learn: gymnasium (steps / CPU s) | learn: EnvPool | EnvPool / gymnasium | random actions: gymnasium, "
         f"1 env | random actions: EnvPool, {POOL_ENVS} envs |",
@@ -170,7 +172,7 @@ def markdown(record: dict) -> str:
         "EnvPool: search + suite CPU-h |",
         "|---|---:|---:|---:|---:|",
     ]
-    totals = dict.fromkeys(SIMULATORS, 0.0)
+    totals, cheaper = dict.fromkeys(SIMULATORS, 0.0), 0.0
     tune = yaml.safe_load((ROOT / "configs" / "tune.yml").read_text())["envs"]
     for env_id, row in record["summary"].items():
         cells = []
@@ -178,9 +180,11 @@ def markdown(record: dict) -> str:
             hours = row["cpu_hours"][simulator]
             totals[simulator] += hours["search"] + hours["suite"]
             cells.append(f"{hours['search']:,.0f} + {hours['suite']:,.0f}")
+        cheaper += min(hours["search"] + hours["suite"] for hours in row["cpu_hours"].values())
         budget, n_timesteps = tune[env_id]["budget_steps"], tune[env_id]["n_timesteps"]
         lines.append(f"| {env_id} | {budget:,} | {n_timesteps:,} | {cells[0]} | {cells[1]} |")
     lines.append(f"| all | | | {totals['gymnasium']:,.0f} | {totals['envpool']:,.0f} |")
+    lines += ["", f"With the cheaper engine for each env: {cheaper:,.0f} CPU-hours."]
     return "\n".join(lines) + "\n"
 
 

@@ -882,14 +882,21 @@ def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | 
     return lines
 
 
+def most_seeds_machine(records: list[dict], among: list[dict] | None = None) -> tuple[str, int] | None:
+    """The machine that ran most of ``records`` (only machines that also ran one of ``among``, if given), with its
+    count; None where there is none (runs resumed on another machine count for none)."""
+    counts = Counter(machine_of(record) for record in records if among is None or on_machine(among, machine_of(record)))
+    counts.pop(MIXED, None)
+    return counts.most_common(1)[0] if counts else None
+
+
 def seconds_records(records: list[dict]) -> tuple[list[dict], str]:
     """The records whose seconds a suite row shows, those of the machine that ran most of its seeds, and a note that
     names that machine where other seeds ran elsewhere (no records: every seed was resumed on another machine)."""
-    counts = Counter(machine_of(record) for record in records)
-    counts.pop(MIXED, None)
-    if not counts:
+    most = most_seeds_machine(records)
+    if most is None:
         return [], f" ({MIXED})"
-    machine, count = counts.most_common(1)[0]
+    machine, count = most
     if count == len(records):
         return records, ""
     return on_machine(records, machine), f" ({count} of {len(records)} seeds, machine {machine})"
@@ -902,11 +909,10 @@ OTHER_MACHINE = "other machine"
 def suite_cpu_share(records: list[dict], ars: list[dict]) -> str:
     """Median training CPU seconds of ``records`` over those of the env's ARS run, on the machine that ran most of
     our seeds among those that ran ARS too (:data:`OTHER_MACHINE` where there is none)."""
-    shared = Counter(machine_of(record) for record in records if on_machine(ars, machine_of(record)))
-    shared.pop(MIXED, None)
-    if not shared:
+    most = most_seeds_machine(records, among=ars)
+    if most is None:
         return OTHER_MACHINE
-    machine = shared.most_common(1)[0][0]
+    machine = most[0]
     ours, theirs = (np.median([record["train_cpu_s"] for record in on_machine(group, machine)]) for group in (records, ars))
     return f"{ours / theirs:.2f}"
 

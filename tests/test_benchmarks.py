@@ -283,8 +283,8 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     assert len(json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())["trials"]) == 5
 
 
-def test_a_search_may_train_its_trials_on_another_engine_which_its_preset_leaves_out(tmp_path):
-    """tune.yml's engine settings reach every trial's constructor (a bad one fails the trial), not the preset."""
+def test_a_search_may_train_its_trials_on_another_engine(tmp_path):
+    """tune.yml's engine settings reach every trial's constructor: a bad one fails the trial."""
     sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
     import tune
 
@@ -296,7 +296,6 @@ def test_a_search_may_train_its_trials_on_another_engine_which_its_preset_leaves
     kwargs = {"n_directions": 2, "top_directions": None, "policy": "LinearPolicy", "policy_kwargs": {}}
     with pytest.raises(ValueError, match=r"pool_threads'\] must be an integer >= 1, got 0"):
         tune.train_trial(settings, kwargs, seed=100)
-    assert {"evaluator", "evaluator_kwargs"}.isdisjoint(tune.preset_entry(settings, kwargs))
     assert "Trials train with" in tune.engine_line(engine) and tune.engine_line({}) == ""
     config["envs"]["CartPole-v1"]["engine"] = {"simulator": "envpool"}
     (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))

@@ -1,8 +1,8 @@
 # Does training on EnvPool's MuJoCo and BipedalWalker envs give gymnasium's result? The same ZerothOrder settings (the
 # zoo's ARS settings for the env, as the preset search's first trials write them: benchmarks/configs/tune.yml) trained
 # on gymnasium's env (the default engine) and on EnvPool's (evaluator="envpool"), every policy evaluated on gymnasium's
-# env under the suite's protocol. If the curves and finals agree within the seeds' spread, the preset searches may
-# train on EnvPool (2.6-3.1x fewer CPU seconds per env step here) and still choose by gymnasium returns.
+# env under the suite's protocol: if the finals agree within the seeds' spread, a preset search may train on EnvPool
+# and still choose by gymnasium returns (what each engine costs: benchmarks/results/envpool/mujoco_cost.md).
 #   python benchmarks/compare.py --config benchmarks/configs/envpool_mujoco.yml --out benchmarks/results/envpool_mujoco \
 #     --checkpoints /work/bench-state/envpool-mujoco-checkpoints
 seeds: [0, 1]

@@ -6,9 +6,9 @@
 # parameters: the zoo's ARS settings where ZerothOrder's space holds them (ARS's step alpha is learning_rate
 # 2 * alpha / sigma here, as ZerothOrder's delta carries sigma and halves the pair's difference; hidden 16 -> mlp32).
 # engine: what an env's trials train on, where EnvPool is the same task and cheaper (benchmarks/results/envpool/
-# parity.md, mujoco_cost.md: BipedalWalker-v3 3.4x, HalfCheetah-v5 1.4x the env steps per CPU second of gymnasium's
-# engine; Hopper and Walker2d are dearer on EnvPool while their episodes are short); every evaluation is on
-# gymnasium's env, and the preset leaves the engine out.
+# parity.md; mujoco_cost.md, untrained policies: BipedalWalker-v3 3.4x, HalfCheetah-v5 1.4x the env steps per CPU
+# second of gymnasium's engine, Hopper and Walker2d 0.87x and 0.79x while their episodes are short); every evaluation
+# is on gymnasium's env, and the preset leaves the engine out.
 # n_timesteps: the budget of the preset the search finds (the zoo's ARS budget for the env; BipedalWalker and Walker2d
 # capped at 20M, against the zoo's 100M and 75M), written into the preset and run by the suite benchmark.
 #   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30
