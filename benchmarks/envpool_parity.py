@@ -132,6 +132,11 @@ def random_starts(env_id: str, policy_seed: int, episodes: int) -> dict:
     return result
 
 
+def per_side(run: dict, cell) -> list[str]:
+    """A run's cell for gymnasium, then for EnvPool."""
+    return [cell(run[side]) for side in ("gymnasium", "envpool")]
+
+
 def markdown(record: dict) -> str:
     lines = [
         "# EnvPool against gymnasium: the same task?",
@@ -147,10 +152,7 @@ def markdown(record: dict) -> str:
     ]
     for env_id, runs in record["same_start"].items():
         for run in runs:
-            ends = [
-                f"{run[side]['return']:.3f}, {run[side]['end'][1]} at {run[side]['end'][0]}"
-                for side in ("gymnasium", "envpool")
-            ]
+            ends = per_side(run, lambda side: f"{side['return']:.3f}, {side['end'][1]} at {side['end'][0]}")
             apart = "never" if run["first_step_apart"] is None else run["first_step_apart"]
             diff = f"{run['max_obs_diff_first_100_steps']:.1e}"
             lines.append(f"| {env_id} | {run['policy_seed']} | {diff} | {apart} | {ends[0]} | {ends[1]} |")
@@ -176,10 +178,7 @@ def markdown(record: dict) -> str:
     ]
     for env_id, runs in record["random_starts"].items():
         for run in runs:
-            cells = [
-                f"{run[side]['mean']:.2f} ± {run[side]['std']:.2f}, {run[side]['mean_length']:.1f}"
-                for side in ("gymnasium", "envpool")
-            ]
+            cells = per_side(run, lambda side: f"{side['mean']:.2f} ± {side['std']:.2f}, {side['mean_length']:.1f}")
             lines.append(
                 f"| {env_id} | {run['policy_seed']} | {cells[0]} | {cells[1]} | {run['diff_in_standard_errors']:+.1f} |"
             )
