@@ -2,11 +2,13 @@
 # The long benchmark work in the background, resumable, in two lanes (one per core: a third process inflates the
 # CPU seconds of the others, not only their wall seconds):
 #   lane A: the shipped defaults' seeds of configs/main.yml still to run (10-14: timed on the machine that runs the
-#           baselines now), SB3 DDPG, SB3 SAC, the suite runs still to do (configs/suite.yml), then the Swimmer-v5
-#           PopulationES preset search (benchmarks/tune.py);
+#           baselines now), SB3 DDPG, SB3 SAC, the suite runs still to do (configs/suite.yml), then every other preset
+#           search still to run (benchmarks/tune.py, tune.yml's plan; SEARCHES below), from the first;
 #   lane B: the same defaults' seeds, SB3 SAC (the baselines two at a time), the seed report's presets, the suite
-#           runs, then the Swimmer-v5 ZerothOrder search. The two lanes' drivers share the runs of a config through
-#           the records folder's claims; a search runs in one lane only (a second process would fail its trial).
+#           runs, then the other searches, from the second. The two lanes' drivers share the runs of a config through
+#           the records folder's claims; a search runs in one lane only (a second process would fail its trial), and a
+#           finished one only rewrites its summary. Shipping a search's choice stays a step by hand (tune.py
+#           --summary --write-preset, then its suite runs into SUITE_RUNS).
 # Records and search summaries go into the checkout (commit them); checkpoints and Optuna's SQLite files go to STATE,
 # outside it (a search whose SQLite file is lost is rebuilt from its committed summary). Each lane imports the package
 # from a worktree of the commit it was started at (STATE/tree-a, STATE/tree-b), so editing the checkout meanwhile
@@ -14,9 +16,16 @@
 #   benchmarks/long_runs.sh start [a|b]   # start both lanes (or one), or resume them from the last checkpoints
 #   benchmarks/long_runs.sh stop [a|b]    # pause (SIGTERM: a checkpoint, then exit; `start` resumes), e.g. before timing
 #   benchmarks/long_runs.sh status        # what runs, and where each checkpointed run stands
+#   benchmarks/long_runs.sh plan [a|b]    # the commands each lane would run, one a line; starts nothing
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SUITE_RUNS=${SUITE_RUNS:-"LunarLander-v3.zeroth_order LunarLander-v3.population_es Pendulum-v1.population_es Pendulum-v1.ars-zoo Swimmer-v5.ars-zoo"}
+# the preset searches still to run (ENV:ALGO, tune.yml's plan), shared out in turn: lane A the first, lane B the second, ...
+SEARCHES=${SEARCHES:-"$(for env in Swimmer-v5 LunarLander-v3 HalfCheetah-v5 BipedalWalker-v3 Hopper-v5 Walker2d-v5; do
+  for algo in zeroth_order population_es cem pgpe cmaes; do
+    [[ $env == LunarLander-v3 && $algo =~ zeroth_order|population_es ]] || echo "$env:$algo"
+  done
+done)"}
 LANES=${2:-a b}
 case "$LANES" in a | b | "a b") ;; *) echo "long_runs.sh: the lane is a or b (both when left out), not '$LANES'" >&2; exit 2 ;; esac
 [[ $# -le 2 ]] || { echo "long_runs.sh: one lane or none, not '${*:2}'" >&2; exit 2; }
@@ -34,6 +43,7 @@ lane() {  # lane NAME COMMAND...: the commands one after the other, in the lane'
   local name=$1
   shift
   [[ " $LANES " == *" $name "* ]] || return 0
+  if [[ -n ${PLAN_ONLY:-} ]]; then printf "lane $name: %s\n" "$@"; return 0; fi
   if [[ -n $(lane_processes "$name") ]]; then echo "lane $name runs already"; return 0; fi
   git worktree remove --force "$STATE/tree-$name" 2>/dev/null || true
   git worktree add --detach "$STATE/tree-$name" HEAD >/dev/null
@@ -42,17 +52,22 @@ lane() {  # lane NAME COMMAND...: the commands one after the other, in the lane'
     "long-runs-lane-$name") < /dev/null >> "$STATE/lane-$name.log" 2>&1 &
 }
 case "${1:-status}" in
-  start)
+  start | plan)
+    [[ $1 == plan ]] && PLAN_ONLY=1
     results=$(pwd)/benchmarks/results
     python=$(pwd)/.venv/bin/python
     main=(benchmarks/compare.py --config benchmarks/configs/main.yml --out "$results/main" --checkpoints "$STATE/main-checkpoints")
     suite=(benchmarks/compare.py --config benchmarks/configs/suite.yml --out "$results/suite" --checkpoints "$STATE/suite-checkpoints")
-    tune=(benchmarks/tune.py --env Swimmer-v5 --trials 20 --confirm 3 --storage "$STATE/tune" --out "$results/tune")
+    searches_a=() searches_b=() i=0
+    for search in $SEARCHES; do
+      command="$python benchmarks/tune.py --env ${search%%:*} --algo ${search#*:} --storage $STATE/tune --out $results/tune"
+      if ((i++ % 2 == 0)); then searches_a+=("$command"); else searches_b+=("$command"); fi
+    done
     lane a "$python ${main[*]} --only population_es zeroth_order" "$python ${main[*]} --only ddpg-zoo" \
-      "$python ${main[*]} --only sac-zoo" "$python ${suite[*]} --only $SUITE_RUNS" "$python ${tune[*]} --algo population_es"
+      "$python ${main[*]} --only sac-zoo" "$python ${suite[*]} --only $SUITE_RUNS" "${searches_a[@]}"
     lane b "$python ${main[*]} --only zeroth_order population_es" "$python ${main[*]} --only sac-zoo" \
       "$python ${main[*]} --only population_es-seed-report zeroth_order-seed-report" \
-      "$python ${suite[*]} --only $SUITE_RUNS" "$python ${tune[*]} --algo zeroth_order"
+      "$python ${suite[*]} --only $SUITE_RUNS" "${searches_b[@]}"
     ;;
   stop)
     # SIGTERM: each benchmark run checkpoints at its next safe point (SAC and DDPG: the end of an episode) and exits, a

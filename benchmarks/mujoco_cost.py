@@ -21,6 +21,7 @@ with the command, versions and machine. Run it on an idle machine (pause the lon
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import statistics
 import subprocess
@@ -39,11 +40,16 @@ POOL_ENVS = 16
 SEED = 0
 
 
+@functools.cache
+def tune_config() -> dict:
+    return yaml.safe_load((ROOT / "configs" / "tune.yml").read_text())
+
+
 def first_trial_kwargs(env_id: str) -> dict:
     """The constructor arguments of the env's first ZerothOrder search trial (with the env's fixed hyperparams)."""
     from sb3_gradfree.hyperparams.search_spaces import trial_kwargs
 
-    env = yaml.safe_load((ROOT / "configs" / "tune.yml").read_text())["envs"][env_id]
+    env = tune_config()["envs"][env_id]
     params = env["first_trials"]["zeroth_order"][0]
     return {**env.get("hyperparams", {}), **trial_kwargs("zeroth_order", params)}
 
@@ -108,18 +114,25 @@ def run_child(name: str, n_steps: int) -> dict:
     return json.loads(completed.stdout.strip().splitlines()[-1])
 
 
-#: the work the suite asks for per env (an estimate's inputs): every algorithm's search (its trials and the
-#: confirmation of the best 3 on the 2 other search seeds, none pruned) at tune.yml's budget_steps; the suite's runs at
-#: the preset's n_timesteps, 5 seeds of the recommended algorithm and 2 of each other
-ALGORITHMS_SEARCHED, TRIALS, CONFIRMATION_RUNS = 5, 20, 6
-SUITE_RUNS = 5 + 2 * (ALGORITHMS_SEARCHED - 1)
+def search_runs_per_env() -> int:
+    """The training runs of an env's searches under tune.yml's plan: every algorithm's trials and the confirmation
+    of its best on the other search seeds (none pruned)."""
+    tune = tune_config()
+    other_seeds = len(tune["seeds"]) - 1
+    return sum(trials + other_seeds * tune["plan"]["confirm"][algo] for algo, trials in tune["plan"]["trials"].items())
+
+
+def suite_runs_per_env() -> int:
+    """5 seeds of the algorithm README recommends for the env, 2 of each other one searched."""
+    return 5 + 2 * (len(tune_config()["plan"]["trials"]) - 1)
 
 
 def cpu_hours(env_id: str, steps_per_cpu_s: float) -> dict:
-    """CPU-hours of the env's searches and suite runs at this training rate (evaluations and pruning left out)."""
-    env = yaml.safe_load((ROOT / "configs" / "tune.yml").read_text())["envs"][env_id]
-    search_steps = ALGORITHMS_SEARCHED * (TRIALS + CONFIRMATION_RUNS) * env["budget_steps"]
-    suite_steps = SUITE_RUNS * env["n_timesteps"]
+    """CPU-hours of the env's searches (at tune.yml's budget_steps) and suite runs (at the presets' n_timesteps) at
+    this training rate; evaluations and pruning left out."""
+    env = tune_config()["envs"][env_id]
+    search_steps = search_runs_per_env() * env["budget_steps"]
+    suite_steps = suite_runs_per_env() * env["n_timesteps"]
     return {"search": search_steps / steps_per_cpu_s / 3600, "suite": suite_steps / steps_per_cpu_s / 3600}
 
 
@@ -136,6 +149,12 @@ def summarise(runs: dict[str, list[dict]]) -> dict:
             "settings": first_trial_kwargs(env_id),
         }
     return rows
+
+
+def plan_line() -> str:
+    plan = tune_config()["plan"]
+    counts = ", ".join(f"{algo} {trials} ({plan['confirm'][algo]})" for algo, trials in plan["trials"].items())
+    return f"trials (of them confirmed): {counts}"
 
 
 def markdown(record: dict) -> str:
@@ -163,17 +182,17 @@ def markdown(record: dict) -> str:
         )
     lines += [
         "",
-        f"What the suite asks for at these rates (an estimate, CPU-hours on this machine): for each env, the searches "
-        f"of {ALGORITHMS_SEARCHED} algorithms ({TRIALS} trials and {CONFIRMATION_RUNS} confirmation runs each, at "
-        f"tune.yml's budget_steps, none pruned) and {SUITE_RUNS} suite runs at the preset's n_timesteps (5 seeds of the "
-        "recommended algorithm, 2 of each other); evaluations left out.",
+        "What the suite asks for at these rates (an estimate, CPU-hours on this machine): for each env, the searches "
+        f"of tune.yml's plan ({plan_line()}; {search_runs_per_env()} training runs at tune.yml's budget_steps, none "
+        f"pruned) and {suite_runs_per_env()} suite runs at the presets' n_timesteps (5 seeds of the recommended "
+        "algorithm, 2 of each other); evaluations left out.",
         "",
         "| env | search steps per trial | suite steps per run | gymnasium: search + suite CPU-h | "
         "EnvPool: search + suite CPU-h |",
         "|---|---:|---:|---:|---:|",
     ]
     totals, cheaper = dict.fromkeys(SIMULATORS, 0.0), 0.0
-    tune = yaml.safe_load((ROOT / "configs" / "tune.yml").read_text())["envs"]
+    tune = tune_config()["envs"]
     for env_id, row in record["summary"].items():
         cells = []
         for simulator in SIMULATORS:

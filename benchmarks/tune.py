@@ -20,7 +20,8 @@ Read top to bottom: settings (benchmarks/configs/tune.yml), one trial, the searc
 
 Usage::
 
-    python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30        # resumable
+    python benchmarks/tune.py --env Swimmer-v5 --algo zeroth_order                   # tune.yml's plan: resumable
+    python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30        # a plan of its own
     python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --confirm 3       # then the best 3 on all seeds
     python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --summary         # rewrite the summary only
     python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --summary --write-preset  # ship the choice
@@ -78,6 +79,18 @@ def load_settings(path: Path, env_id: str, algo: str, budget_steps: int | None =
         "warmup_evaluations": env.get("warmup_evaluations", config["warmup_evaluations"]),
         "startup_trials": config["startup_trials"],
     }
+
+
+def load_plan(path: Path, algo: str) -> dict[str, int]:
+    """How many trials a search of the algorithm runs, and how many of its best it confirms (tune.yml's plan)."""
+    config_plan = yaml.safe_load(path.read_text()).get("plan", {})
+    counts = {}
+    for key in ("trials", "confirm"):
+        named = config_plan.get(key, {})
+        if algo not in named:
+            raise SystemExit(f"{path} plan.{key}: {algo!r} has no count; it names {', '.join(named) or 'none'}")
+        counts[key] = named[algo]
+    return counts
 
 
 #: the engine settings a search may train its trials with (evaluations are always on gymnasium's env)
@@ -398,8 +411,8 @@ def main() -> None:
     parser.add_argument("--env", required=True)
     parser.add_argument("--algo", required=True)
     parser.add_argument("--budget-steps", type=int, help="env steps per trial, in place of the env's (a search of its own)")
-    parser.add_argument("--trials", type=int, default=0, help="finished or pruned trials the study should have")
-    parser.add_argument("--confirm", type=int, default=0, help="the best K trials on every search seed")
+    parser.add_argument("--trials", type=int, help="finished or pruned trials the study should have (default: the plan's)")
+    parser.add_argument("--confirm", type=int, help="the best K trials on every search seed (default: the plan's)")
     parser.add_argument("--summary", action="store_true", help="only rewrite the summary")
     parser.add_argument("--write-preset", action="store_true", help="put the chosen trial into the presets file")
     parser.add_argument("--presets", type=Path, default=PRESETS, help="folder of the presets files")
@@ -415,8 +428,9 @@ def main() -> None:
         write_summary(summary(the_study, settings), folder, args.presets)
 
     if not args.summary:
-        search(the_study, settings, args.trials, after_each=write)
-        confirm(the_study, settings, args.confirm, after_each=write)
+        planned = load_plan(args.config, args.algo)
+        search(the_study, settings, planned["trials"] if args.trials is None else args.trials, after_each=write)
+        confirm(the_study, settings, planned["confirm"] if args.confirm is None else args.confirm, after_each=write)
     record = summary(the_study, settings)
     if args.write_preset:
         write_preset(record, args.presets)

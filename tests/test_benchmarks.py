@@ -228,6 +228,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     first = {"n_directions": 4, "top_fraction": 0.5, "sigma": 0.3, "learning_rate": 0.2, "network": "linear-nobias"}
     first |= {"normalize_obs": False, "n_eval_episodes": 1, "common_random_numbers": False}
     config["envs"] = {"CartPole-v1": {"n_timesteps": 3000, "budget_steps": 3000, "first_trials": {"zeroth_order": [first]}}}
+    config["plan"] = {"trials": {"zeroth_order": 5}, "confirm": {"zeroth_order": 0}}  # what a search naming no counts runs
     (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
     tune = str(REPO_ROOT / "benchmarks" / "tune.py")
     common = ["--config", str(tmp_path / "tune.yml"), "--env", "CartPole-v1", "--algo", "zeroth_order"]
@@ -254,7 +255,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     written = tmp_path / "presets" / "zeroth_order.yml"
     assert f"This is the `CartPole-v1` preset that `{written}` ships." in markdown.read_text()
     shutil.rmtree(tmp_path / "studies")  # a new machine: the study is rebuilt from the summary and goes on
-    rebuilt = run(tune, *common, "--trials", "5")
+    rebuilt = run(tune, *common)  # the plan's 5 trials
     assert rebuilt.returncode == 0 and "study rebuilt from its summary: 4 trials" in rebuilt.stdout, rebuilt.stderr
     after = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())
     kept = ("number", "state", "params", "seed", "value", "pruned_at", "confirmation", "intermediate_values")
@@ -281,6 +282,19 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
         and "--budget-steps 2000" in longer["command"]
     )
     assert len(json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())["trials"]) == 5
+
+
+def test_a_search_plan_names_every_algorithms_counts(tmp_path):
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import tune
+
+    from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
+
+    shipped = REPO_ROOT / "benchmarks" / "configs" / "tune.yml"
+    assert all(tune.load_plan(shipped, algo)["trials"] >= 1 for algo in SEARCH_SPACES)
+    (tmp_path / "tune.yml").write_text(yaml.safe_dump({"plan": {"trials": {"cem": 6}, "confirm": {"cem": 1}}}))
+    with pytest.raises(SystemExit, match=r"plan.trials: 'pgpe' has no count; it names cem"):
+        tune.load_plan(tmp_path / "tune.yml", "pgpe")
 
 
 def test_a_search_may_train_its_trials_on_another_engine(tmp_path):
@@ -311,7 +325,8 @@ def test_mujoco_cost_measures_training_and_estimates_the_suites_cpu_hours():
     assert learned["steps"] >= 2_000 and learned["steps_per_cpu_s"] > 0
     assert mujoco_cost.run_measurement("random|Hopper-v5|gymnasium", 500)["steps"] == 500
     hours = mujoco_cost.cpu_hours("Swimmer-v5", 1_000.0)  # tune.yml: 1M steps a trial, 2M a suite run
-    assert hours["search"] == pytest.approx(5 * 26 * 1_000_000 / 1_000 / 3600)
+    runs = 2 * (10 + 2 * 2) + 3 * (6 + 2 * 1)  # the plan: each algorithm's trials, its best confirmed on 2 more seeds
+    assert hours["search"] == pytest.approx(runs * 1_000_000 / 1_000 / 3600)
     assert hours["suite"] == pytest.approx(13 * 2_000_000 / 1_000 / 3600)
 
 
@@ -477,3 +492,24 @@ def test_a_suite_run_without_a_preset_is_refused(tmp_path):
         assert "cem has no preset for MountainCar-v0" in str(error)
     else:
         raise AssertionError("a run of ours with no preset for its env must not fall back to the defaults")
+
+
+def test_the_long_runs_queue_every_planned_search_in_one_lane_only(tmp_path):
+    """A study must never run in two processes: long_runs.sh gives each search still to run to exactly one lane."""
+    script = REPO_ROOT / "benchmarks" / "long_runs.sh"
+    planned = subprocess.run(
+        ["bash", str(script), "plan"],
+        capture_output=True,
+        text=True,
+        check=True,
+        env={"STATE": str(tmp_path), "PATH": "/usr/bin:/bin"},
+    ).stdout.splitlines()
+    searches = [line.split() for line in planned if "benchmarks/tune.py" in line]
+    lanes_of = {}
+    for words in searches:
+        key = (words[words.index("--env") + 1], words[words.index("--algo") + 1])
+        lanes_of.setdefault(key, []).append(words[1])
+    assert all(lanes == [lanes[0]] for lanes in lanes_of.values())
+    assert {lanes[0] for lanes in lanes_of.values()} == {"a:", "b:"}
+    tune_envs = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())["envs"]
+    assert {env for env, _ in lanes_of} <= set(tune_envs) and ("Walker2d-v5", "cmaes") in lanes_of

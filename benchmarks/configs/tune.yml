@@ -9,12 +9,20 @@
 # parity.md; mujoco_cost.md, untrained policies: BipedalWalker-v3 3.4x, HalfCheetah-v5 1.4x the env steps per CPU
 # second of gymnasium's engine, Hopper and Walker2d 0.87x and 0.79x while their episodes are short); every evaluation
 # is on gymnasium's env, and the preset leaves the engine out.
-# n_timesteps: the budget of the preset the search finds (the zoo's ARS budget for the env; BipedalWalker and Walker2d
-# capped at 20M, against the zoo's 100M and 75M), written into the preset and run by the suite benchmark.
-#   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30
-#   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --confirm 3
+# n_timesteps: the budget of the preset the search finds, written into the preset and run by the suite benchmark: the
+# zoo's ARS budget for the env up to Swimmer-v5; below it for the four envs the CPU of this project cannot afford at
+# the zoo's (Hopper-v5 3M of its 7M, HalfCheetah-v5 5M of 12.5M, Walker2d-v5 5M of 75M, BipedalWalker-v3 5M of 100M).
+# plan: the trials of a search that names none (tune.py --trials / --confirm override it), and how many of its best
+# trials are confirmed on the other search seeds. The searches of the classic envs ran 20-40 trials and confirmed 3
+# (their summaries list them); the MuJoCo and BipedalWalker ones run this plan, so that the suite's MuJoCo and
+# BipedalWalker part fits the CPU lent here (benchmarks/results/envpool/mujoco_cost.md: its estimate).
+#   python benchmarks/tune.py --env Swimmer-v5 --algo zeroth_order                   # the plan
+#   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30 --confirm 3
 #   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 20 --budget-steps 2000000   # a search of its own
 seeds: [100, 101, 102]
+plan:
+  trials: {zeroth_order: 10, population_es: 10, cem: 6, pgpe: 6, cmaes: 6}
+  confirm: {zeroth_order: 2, population_es: 2, cem: 1, pgpe: 1, cmaes: 1}
 startup_trials: 5             # random trials before TPE, and trials before the pruner prunes
 warmup_evaluations: 3         # no pruning before this many periodic evaluations
 evaluation:
@@ -23,6 +31,12 @@ evaluation:
   final_episodes: 20          # env seeds final_seed_offset + i: disjoint from every training and periodic-eval seed
   final_seed_offset: 10000000
   periodic_seed_offset: 20000000
+
+
+# the policy and episode settings of the zoo's ARS, as first trials share them
+x-linear-raw: &linear-raw {network: linear, normalize_obs: false, n_eval_episodes: 1, common_random_numbers: false}
+x-linear-normalised: &linear-normalised {network: linear, normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}
+x-mlp-normalised: &mlp-normalised {network: mlp32, normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}
 
 envs:
   CartPole-v1: {n_timesteps: 50000, budget_steps: 50000, evaluation: {every_steps: 5000}}
@@ -40,17 +54,25 @@ envs:
       zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.1, learning_rate: 0.36, network: mlp32,
                       normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
   LunarLander-v3: {n_timesteps: 2000000, budget_steps: 1000000, evaluation: {every_steps: 100000}}
+  # The MuJoCo and BipedalWalker searches' first trials: the zoo's ARS settings for ZerothOrder (where the space lacks
+  # a value, the nearest one, said so); for the other algorithms the same settings carried over: the zoo's policy
+  # and observation normalisation, one episode per candidate, no common random numbers, about twice the zoo's
+  # directions as candidates (the space's nearest size), its delta_std as sigma where the space reaches it (CEM, PGPE
+  # and CMA-ES from 0.05) and PGPE's step size at the space's floor, 0.01, for sigma 0.05 (as LunarLander's 0.15 for 1.06).
   BipedalWalker-v3:
-    n_timesteps: 20000000
-    budget_steps: 2000000
-    evaluation: {every_steps: 200000}
+    n_timesteps: 5000000
+    budget_steps: 1000000
+    evaluation: {every_steps: 100000}
     engine: {evaluator: envpool}
     hyperparams: {reward_offset: -0.1}
     # the zoo's ARS: MLP [16], 64 directions, the best 32, delta_std 0.0075, step 0.02 (learning_rate 5.33 here,
     # capped at the space's 5.0; hidden 16 -> mlp32)
     first_trials:
-      zeroth_order: [{n_directions: 64, top_fraction: 0.5, sigma: 0.0075, learning_rate: 5.0, network: mlp32,
-                      normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
+      zeroth_order: [{n_directions: 64, top_fraction: 0.5, sigma: 0.0075, learning_rate: 5.0, <<: *mlp-normalised}]
+      population_es: [{n_perturbations: 64, sigma: 0.0075, top_k: 8, elitism: false, <<: *mlp-normalised}]
+      cem: [{n_perturbations: 128, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *mlp-normalised}]
+      pgpe: [{n_directions: 50, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *mlp-normalised}]
+      cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *mlp-normalised}]
   Swimmer-v5:
     n_timesteps: 2000000
     budget_steps: 1000000
@@ -58,33 +80,45 @@ envs:
     # the zoo's ARS: linear, no normalisation, n_delta 1, delta_std 0.01, step 0.02 (learning_rate 4.0 here); trial 0
     # ran before the space held them: 4 directions, the best 1, learning_rate 2.0
     first_trials:
-      zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.01, learning_rate: 2.0, network: linear,
-                      normalize_obs: false, n_eval_episodes: 1, common_random_numbers: false},
-                     {n_directions: 1, top_fraction: 1.0, sigma: 0.01, learning_rate: 4.0, network: linear,
-                      normalize_obs: false, n_eval_episodes: 1, common_random_numbers: false}]
+      zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.01, learning_rate: 2.0, <<: *linear-raw},
+                     {n_directions: 1, top_fraction: 1.0, sigma: 0.01, learning_rate: 4.0, <<: *linear-raw}]
+      population_es: [{n_perturbations: 8, sigma: 0.01, top_k: 1, elitism: false, <<: *linear-raw}]
+      cem: [{n_perturbations: 16, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *linear-raw}]
+      pgpe: [{n_directions: 8, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *linear-raw}]
+      cmaes: [{n_perturbations: 8, sigma: 0.05, separable: false, <<: *linear-raw}]
   Hopper-v5:
-    n_timesteps: 7000000
-    budget_steps: 1500000
-    evaluation: {every_steps: 150000}
+    n_timesteps: 3000000
+    budget_steps: 1000000
+    evaluation: {every_steps: 100000}
     hyperparams: {reward_offset: -1.0}
+    # the zoo's ARS: linear, 8 directions, the best 4, delta_std 0.025, step 0.01
     first_trials:
-      zeroth_order: [{n_directions: 8, top_fraction: 0.5, sigma: 0.025, learning_rate: 0.8, network: linear,
-                      normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
+      zeroth_order: [{n_directions: 8, top_fraction: 0.5, sigma: 0.025, learning_rate: 0.8, <<: *linear-normalised}]
+      population_es: [{n_perturbations: 16, sigma: 0.025, top_k: 4, elitism: false, <<: *linear-normalised}]
+      cem: [{n_perturbations: 16, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *linear-normalised}]
+      pgpe: [{n_directions: 8, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *linear-normalised}]
+      cmaes: [{n_perturbations: 16, sigma: 0.05, separable: false, <<: *linear-normalised}]
   HalfCheetah-v5:
-    n_timesteps: 12500000
-    budget_steps: 2000000
-    evaluation: {every_steps: 200000}
+    n_timesteps: 5000000
+    budget_steps: 1000000
+    evaluation: {every_steps: 100000}
     engine: {evaluator: envpool}
     # the zoo's ARS: linear, 32 directions, the best 4 (the space's nearest: the best 8), delta_std 0.03, step 0.02
     first_trials:
-      zeroth_order: [{n_directions: 32, top_fraction: 0.25, sigma: 0.03, learning_rate: 1.33, network: linear,
-                      normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
+      zeroth_order: [{n_directions: 32, top_fraction: 0.25, sigma: 0.03, learning_rate: 1.33, <<: *linear-normalised}]
+      population_es: [{n_perturbations: 64, sigma: 0.03, top_k: 8, elitism: false, <<: *linear-normalised}]
+      cem: [{n_perturbations: 64, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *linear-normalised}]
+      pgpe: [{n_directions: 25, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *linear-normalised}]
+      cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *linear-normalised}]
   Walker2d-v5:
-    n_timesteps: 20000000
-    budget_steps: 2000000
-    evaluation: {every_steps: 200000}
+    n_timesteps: 5000000
+    budget_steps: 1000000
+    evaluation: {every_steps: 100000}
     hyperparams: {reward_offset: -1.0}
     # the zoo's ARS: linear, 40 directions, the best 30 (the space's nearest: 32, all kept), delta_std 0.025, step 0.03
     first_trials:
-      zeroth_order: [{n_directions: 32, top_fraction: 1.0, sigma: 0.025, learning_rate: 2.4, network: linear,
-                      normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
+      zeroth_order: [{n_directions: 32, top_fraction: 1.0, sigma: 0.025, learning_rate: 2.4, <<: *linear-normalised}]
+      population_es: [{n_perturbations: 64, sigma: 0.025, top_k: 8, elitism: false, <<: *linear-normalised}]
+      cem: [{n_perturbations: 64, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *linear-normalised}]
+      pgpe: [{n_directions: 50, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *linear-normalised}]
+      cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *linear-normalised}]
