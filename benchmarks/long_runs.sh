@@ -20,9 +20,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SUITE_RUNS=${SUITE_RUNS:-"LunarLander-v3.zeroth_order LunarLander-v3.population_es Pendulum-v1.population_es Pendulum-v1.ars-zoo Swimmer-v5.ars-zoo"}
-# the preset searches still to run (ENV:ALGO, tune.yml's plan), shared out in turn: lane A the first, lane B the second, ...
-SEARCHES=${SEARCHES:-"$(for env in Swimmer-v5 LunarLander-v3 HalfCheetah-v5 BipedalWalker-v3 Hopper-v5 Walker2d-v5; do
-  for algo in zeroth_order population_es cem pgpe cmaes; do
+# the preset searches still to run (ENV:ALGO, tune.yml's plan), shared out in turn: lane A the first, lane B the second,
+# ... (a failed search is logged and the lane goes on with the next; tune.py's lock keeps a study to one process)
+SEARCHES=${SEARCHES-"$(for env in Swimmer-v5 LunarLander-v3 HalfCheetah-v5 BipedalWalker-v3 Hopper-v5 Walker2d-v5; do
+  for algo in population_es zeroth_order cem pgpe cmaes; do
     [[ $env == LunarLander-v3 && $algo =~ zeroth_order|population_es ]] || echo "$env:$algo"
   done
 done)"}
@@ -60,8 +61,9 @@ case "${1:-status}" in
     suite=(benchmarks/compare.py --config benchmarks/configs/suite.yml --out "$results/suite" --checkpoints "$STATE/suite-checkpoints")
     searches_a=() searches_b=() i=0
     for search in $SEARCHES; do
-      command="$python benchmarks/tune.py --env ${search%%:*} --algo ${search#*:} --storage $STATE/tune --out $results/tune"
-      if ((i++ % 2 == 0)); then searches_a+=("$command"); else searches_b+=("$command"); fi
+      search_command="$python benchmarks/tune.py --env ${search%%:*} --algo ${search#*:} --storage $STATE/tune"
+      search_command+=" --out $results/tune || echo 'search $search failed'"
+      if ((i++ % 2 == 0)); then searches_a+=("{ $search_command; }"); else searches_b+=("{ $search_command; }"); fi
     done
     lane a "$python ${main[*]} --only population_es zeroth_order" "$python ${main[*]} --only ddpg-zoo" \
       "$python ${main[*]} --only sac-zoo" "$python ${suite[*]} --only $SUITE_RUNS" "${searches_a[@]}"

@@ -114,29 +114,41 @@ def run_child(name: str, n_steps: int) -> dict:
     return json.loads(completed.stdout.strip().splitlines()[-1])
 
 
-def search_runs_per_env() -> int:
-    """The training runs of an env's searches under tune.yml's plan: every algorithm's trials and the confirmation
+def search_runs(env_id: str) -> int:
+    """The training runs of the env's searches under tune.yml's plan: every algorithm's trials and the confirmation
     of its best on the other search seeds (none pruned)."""
-    tune = tune_config()
-    other_seeds = len(tune["seeds"]) - 1
-    return sum(trials + other_seeds * tune["plan"]["confirm"][algo] for algo, trials in tune["plan"]["trials"].items())
+    from tune import load_plan
+
+    from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
+
+    other_seeds = len(tune_config()["envs"][env_id].get("seeds", tune_config()["seeds"])) - 1
+    plans = [load_plan(ROOT / "configs" / "tune.yml", env_id, algo) for algo in SEARCH_SPACES]
+    return sum(plan["trials"] + other_seeds * plan["confirm"] for plan in plans)
 
 
-def suite_runs_per_env() -> int:
-    """5 seeds of the algorithm README recommends for the env, 2 of each other one searched."""
-    return 5 + 2 * (len(tune_config()["plan"]["trials"]) - 1)
+def suite_runs() -> int:
+    """5 seeds of the algorithm README recommends for an env, 2 of each other one."""
+    from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
+
+    return 5 + 2 * (len(SEARCH_SPACES) - 1)
+
+
+def configured_engine(env_id: str) -> str:
+    """What the env's searches train on (tune.yml's engine), and its suite runs with them."""
+    return "envpool" if tune_config()["envs"][env_id].get("engine", {}).get("evaluator") == "envpool" else "gymnasium"
 
 
 def cpu_hours(env_id: str, steps_per_cpu_s: float) -> dict:
     """CPU-hours of the env's searches (at tune.yml's budget_steps) and suite runs (at the presets' n_timesteps) at
     this training rate; evaluations and pruning left out."""
     env = tune_config()["envs"][env_id]
-    search_steps = search_runs_per_env() * env["budget_steps"]
-    suite_steps = suite_runs_per_env() * env["n_timesteps"]
+    search_steps = search_runs(env_id) * env["budget_steps"]
+    suite_steps = suite_runs() * env["n_timesteps"]
     return {"search": search_steps / steps_per_cpu_s / 3600, "suite": suite_steps / steps_per_cpu_s / 3600}
 
 
-def summarise(runs: dict[str, list[dict]]) -> dict:
+def summarise(runs: dict[str, list[dict]], settings: dict[str, dict]) -> dict:
+    """Medians of the measurements and the estimate, per env; ``settings``: the ZerothOrder arguments measured."""
     median = {name: statistics.median(run["steps_per_cpu_s"] for run in results) for name, results in runs.items()}
     rows = {}
     for env_id in ENVS:
@@ -146,7 +158,7 @@ def summarise(runs: dict[str, list[dict]]) -> dict:
             "random_steps_per_cpu_s": {simulator: median[f"random|{env_id}|{simulator}"] for simulator in SIMULATORS},
             "learn_envpool_over_gymnasium": learn["envpool"] / learn["gymnasium"],
             "cpu_hours": {simulator: cpu_hours(env_id, rate) for simulator, rate in learn.items()},
-            "settings": first_trial_kwargs(env_id),
+            "settings": settings[env_id],
         }
     return rows
 
@@ -183,15 +195,15 @@ def markdown(record: dict) -> str:
     lines += [
         "",
         "What the suite asks for at these rates (an estimate, CPU-hours on this machine): for each env, the searches "
-        f"of tune.yml's plan ({plan_line()}; {search_runs_per_env()} training runs at tune.yml's budget_steps, none "
-        f"pruned) and {suite_runs_per_env()} suite runs at the presets' n_timesteps (5 seeds of the recommended "
+        f"of tune.yml's plan ({plan_line()}; {search_runs(ENVS[0])} training runs at tune.yml's budget_steps, none "
+        f"pruned) and {suite_runs()} suite runs at the presets' n_timesteps (5 seeds of the recommended "
         "algorithm, 2 of each other); evaluations left out.",
         "",
         "| env | search steps per trial | suite steps per run | gymnasium: search + suite CPU-h | "
-        "EnvPool: search + suite CPU-h |",
-        "|---|---:|---:|---:|---:|",
+        "EnvPool: search + suite CPU-h | tune.yml's engine |",
+        "|---|---:|---:|---:|---:|---|",
     ]
-    totals, cheaper = dict.fromkeys(SIMULATORS, 0.0), 0.0
+    totals, configured = dict.fromkeys(SIMULATORS, 0.0), 0.0
     tune = tune_config()["envs"]
     for env_id, row in record["summary"].items():
         cells = []
@@ -199,11 +211,12 @@ def markdown(record: dict) -> str:
             hours = row["cpu_hours"][simulator]
             totals[simulator] += hours["search"] + hours["suite"]
             cells.append(f"{hours['search']:,.0f} + {hours['suite']:,.0f}")
-        cheaper += min(hours["search"] + hours["suite"] for hours in row["cpu_hours"].values())
+        engine = configured_engine(env_id)
+        configured += sum(row["cpu_hours"][engine].values())
         budget, n_timesteps = tune[env_id]["budget_steps"], tune[env_id]["n_timesteps"]
-        lines.append(f"| {env_id} | {budget:,} | {n_timesteps:,} | {cells[0]} | {cells[1]} |")
-    lines.append(f"| all | | | {totals['gymnasium']:,.0f} | {totals['envpool']:,.0f} |")
-    lines += ["", f"With the cheaper engine for each env: {cheaper:,.0f} CPU-hours."]
+        lines.append(f"| {env_id} | {budget:,} | {n_timesteps:,} | {cells[0]} | {cells[1]} | {engine} |")
+    lines.append(f"| all | | | {totals['gymnasium']:,.0f} | {totals['envpool']:,.0f} | {configured:,.0f} |")
+    lines += ["", f"With each env's engine as tune.yml sets it (its suite runs on the same): {configured:,.0f} CPU-hours."]
     return "\n".join(lines) + "\n"
 
 
@@ -220,7 +233,8 @@ def main() -> None:
         return
     if args.summary:
         record = json.loads((args.out / "mujoco_cost.json").read_text())
-        write(record | {"summary": summarise(record["runs"])}, args.out)
+        measured = {env_id: row["settings"] for env_id, row in record["summary"].items()}  # not tune.yml's now
+        write(record | {"summary": summarise(record["runs"], measured)}, args.out)
         return
     runs: dict[str, list[dict]] = {name: [] for name in measurement_names()}
     for round_index in range(args.repeats):
@@ -236,7 +250,7 @@ def main() -> None:
         "steps": args.steps,
         "repeats": args.repeats,
         "runs": runs,
-        "summary": summarise(runs),
+        "summary": summarise(runs, {env_id: first_trial_kwargs(env_id) for env_id in ENVS}),
     }
     write(record, args.out)
 

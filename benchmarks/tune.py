@@ -14,7 +14,8 @@ Read top to bottom: settings (benchmarks/configs/tune.yml), one trial, the searc
   value, pruner reports and confirmation runs): where the SQLite file is lost (a new machine), the study is rebuilt
   from the summary in the checkout and goes on from there.
 - ``--confirm K`` runs the K best finished trials on the search seeds they have not played; the preset is the trial
-  with the best mean over all search seeds (the cheaper in CPU seconds among equal ones). The summary (every
+  with the best mean over all search seeds (the cheaper in CPU seconds among equal ones; where an env's seeds grew
+  after a confirmation, among the trials played on the most of them). The summary (every
   trial's parameters, value, steps, CPU seconds, and the confirmation) goes to
   ``benchmarks/results/tune/<env>/<algo>.json``, a table of the trials to ``<algo>.md``.
 
@@ -30,6 +31,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import fcntl
 import inspect
 import json
 import statistics
@@ -69,7 +71,7 @@ def load_settings(path: Path, env_id: str, algo: str, budget_steps: int | None =
         "env": env_id,
         "algo": algo,
         "name": name,  # of the study (with the env) and of the summary files
-        "seeds": config["seeds"],
+        "seeds": env.get("seeds", config["seeds"]),  # an env may confirm on more (where 3 seeds cannot tell luck)
         "budget_steps": env["budget_steps"] if budget_steps is None else budget_steps,
         "n_timesteps": env["n_timesteps"],
         "hyperparams": env.get("hyperparams", {}),  # fixed for every trial (e.g. the survival-bonus offset)
@@ -77,16 +79,18 @@ def load_settings(path: Path, env_id: str, algo: str, budget_steps: int | None =
         "first_trials": env.get("first_trials", {}).get(algo, []),  # known settings, tried before the sampler's
         "evaluation": {**config["evaluation"], **env.get("evaluation", {})},
         "warmup_evaluations": env.get("warmup_evaluations", config["warmup_evaluations"]),
-        "startup_trials": config["startup_trials"],
+        "startup_trials": env.get("startup_trials", config["startup_trials"]),
     }
 
 
-def load_plan(path: Path, algo: str) -> dict[str, int]:
-    """How many trials a search of the algorithm runs, and how many of its best it confirms (tune.yml's plan)."""
-    config_plan = yaml.safe_load(path.read_text()).get("plan", {})
+def load_plan(path: Path, env_id: str, algo: str) -> dict[str, int]:
+    """How many trials a search of the algorithm runs, and how many of its best it confirms: tune.yml's plan, where
+    the env's own ``plan`` may change a count."""
+    config = yaml.safe_load(path.read_text())
+    env_plan = config.get("envs", {}).get(env_id, {}).get("plan", {})
     counts = {}
     for key in ("trials", "confirm"):
-        named = config_plan.get(key, {})
+        named = {**config.get("plan", {}).get(key, {}), **env_plan.get(key, {})}
         if algo not in named:
             raise SystemExit(f"{path} plan.{key}: {algo!r} has no count; it names {', '.join(named) or 'none'}")
         counts[key] = named[algo]
@@ -147,6 +151,20 @@ def objective(settings: dict):
 
 
 # ------------------------------------------------------------------------------------------------ the search
+def hold_study_lock(settings: dict, storage: Path) -> Any:
+    """An exclusive lock on the study for this process's life: a second process would mark the first one's running
+    trial failed. Keep the returned file open."""
+    storage.mkdir(parents=True, exist_ok=True)
+    lock = (storage / f"{settings['env']}__{settings['name']}.lock").open("w")
+    try:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        raise SystemExit(
+            f"another tune.py runs the study {settings['env']}__{settings['name']} ({lock.name} is locked)"
+        ) from None
+    return lock
+
+
 def study(settings: dict, storage: Path, summary_file: Path | None = None) -> optuna.Study:
     """The study from its SQLite file; where the file is new and ``summary_file`` exists, rebuilt from that."""
     storage.mkdir(parents=True, exist_ok=True)
@@ -212,12 +230,19 @@ def search(the_study: optuna.Study, settings: dict, n_trials: int, after_each=la
     """Run trials until the study has ``n_trials`` finished or pruned ones; ``after_each`` after every trial."""
     for stale in the_study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
         the_study.tell(stale.number, state=optuna.trial.TrialState.FAIL)  # its process was killed
-    for params in settings["first_trials"]:  # once per study: a later run finds it among the trials
-        the_study.enqueue_trial(params, skip_if_exists=True)
+    kept = (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED, optuna.trial.TrialState.WAITING)
+    for params in settings["first_trials"]:  # once per study, and again where its run was killed (a failed trial)
+        if all(given_params(trial) != params for trial in the_study.get_trials(deepcopy=False, states=kept)):
+            the_study.enqueue_trial(params)
     done = (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED)
     remaining = n_trials - len(the_study.get_trials(deepcopy=False, states=done))
     if remaining > 0:
         the_study.optimize(objective(settings), n_trials=remaining, gc_after_trial=True, callbacks=[lambda *_: after_each()])
+
+
+def given_params(trial: optuna.trial.FrozenTrial) -> dict:
+    """A trial's parameters; a waiting one's are those it was enqueued with."""
+    return trial.system_attrs.get("fixed_params", {}) if trial.state == optuna.trial.TrialState.WAITING else trial.params
 
 
 # ------------------------------------------------------------------------------------------------ confirmation
@@ -247,11 +272,13 @@ def best_trials(the_study: optuna.Study, k: int) -> list[optuna.trial.FrozenTria
     return sorted(complete, key=lambda trial: -trial.value)[:k]
 
 
-def preference(the_study: optuna.Study, trial: optuna.trial.FrozenTrial) -> tuple[float, float]:
-    """The best trial: the highest mean final over the search seeds; among equal ones (e.g. CartPole's cap of 500), the
-    one that trained in the fewest CPU seconds."""
+def preference(the_study: optuna.Study, trial: optuna.trial.FrozenTrial, seeds: list[int]) -> tuple[bool, float, float]:
+    """The best trial: of those played on every search seed (where an env's seeds grew after a confirmation, a trial
+    not yet rerun on the new ones comes after), the highest mean final; among equal ones (e.g. CartPole's cap of
+    500), the one that trained in the fewest CPU seconds."""
     cpu = [trial.user_attrs["train_cpu_s"], *(run["train_cpu_s"] for run in confirmation(the_study, trial))]
-    return statistics.mean(all_seed_finals(the_study, trial)), -statistics.mean(cpu)
+    finals = all_seed_finals(the_study, trial)
+    return len(finals) >= len(seeds), statistics.mean(finals), -statistics.mean(cpu)
 
 
 def all_seed_finals(the_study: optuna.Study, trial: optuna.trial.FrozenTrial) -> list[float]:
@@ -305,7 +332,7 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
             }
         )
     confirmed = [trial for trial in the_study.get_trials(deepcopy=False) if confirmation(the_study, trial)]
-    chosen = max(confirmed, key=lambda trial: preference(the_study, trial), default=None)
+    chosen = max(confirmed, key=lambda trial: preference(the_study, trial, settings["seeds"]), default=None)
     return {
         "command": f"python benchmarks/tune.py --env {settings['env']} --algo {settings['algo']}"
         + ("" if settings["name"] == settings["algo"] else f" --budget-steps {settings['budget_steps']}"),
@@ -390,6 +417,11 @@ def write_preset(record: dict, presets: Path) -> None:
     settings, chosen = record["settings"], record["chosen"]
     if chosen is None:
         raise SystemExit("--write-preset: no trial is confirmed yet (run with --confirm K first)")
+    if len(chosen["finals"]) < len(settings["seeds"]):
+        raise SystemExit(
+            f"--write-preset: trial {chosen['number']} has played {len(chosen['finals'])} of the {len(settings['seeds'])} "
+            "search seeds: finish its confirmation first (--confirm K)"
+        )
     env, algo = settings["env"], settings["algo"]
     finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])
     n_trials = sum(trial["state"] in ("COMPLETE", "PRUNED") for trial in record["trials"])
@@ -397,7 +429,7 @@ def write_preset(record: dict, presets: Path) -> None:
         f"# {env}: the preset search's choice (benchmarks/tune.py, configs/tune.yml: {n_trials} Optuna trials of "
         f"{settings['budget_steps']:,} env steps\n# on search seeds {settings['seeds']}, the best rerun on every search seed; "
         f"trial {chosen['number']}, finals {finals};\n# benchmarks/results/tune/{env}/{settings['name']}.md). "
-        "n_timesteps: the zoo's ARS budget for the env.\n"
+        "n_timesteps: the env's preset budget in configs/tune.yml.\n"
     )
     entry = comment + yaml.safe_dump({env: chosen["preset"]}, sort_keys=False, default_flow_style=None)
     path = presets / f"{algo}.yml"
@@ -411,8 +443,8 @@ def main() -> None:
     parser.add_argument("--env", required=True)
     parser.add_argument("--algo", required=True)
     parser.add_argument("--budget-steps", type=int, help="env steps per trial, in place of the env's (a search of its own)")
-    parser.add_argument("--trials", type=int, help="finished or pruned trials the study should have (default: the plan's)")
-    parser.add_argument("--confirm", type=int, help="the best K trials on every search seed (default: the plan's)")
+    parser.add_argument("--trials", type=int, help="finished or pruned trials the study should have")
+    parser.add_argument("--confirm", type=int, help="the best K trials on every search seed")
     parser.add_argument("--summary", action="store_true", help="only rewrite the summary")
     parser.add_argument("--write-preset", action="store_true", help="put the chosen trial into the presets file")
     parser.add_argument("--presets", type=Path, default=PRESETS, help="folder of the presets files")
@@ -422,15 +454,17 @@ def main() -> None:
     optuna.logging.set_verbosity(optuna.logging.INFO)
     settings = load_settings(args.config, args.env, args.algo, args.budget_steps)
     folder = args.out / args.env
+    _lock = hold_study_lock(settings, args.storage)  # held until the process ends
     the_study = study(settings, args.storage, folder / f"{settings['name']}.json")
 
     def write() -> None:
         write_summary(summary(the_study, settings), folder, args.presets)
 
     if not args.summary:
-        planned = load_plan(args.config, args.algo)
-        search(the_study, settings, planned["trials"] if args.trials is None else args.trials, after_each=write)
-        confirm(the_study, settings, planned["confirm"] if args.confirm is None else args.confirm, after_each=write)
+        given = {"trials": args.trials or 0, "confirm": args.confirm or 0}  # one count given: the other is none
+        counts = load_plan(args.config, args.env, args.algo) if args.trials is None and args.confirm is None else given
+        search(the_study, settings, counts["trials"], after_each=write)
+        confirm(the_study, settings, counts["confirm"], after_each=write)
     record = summary(the_study, settings)
     if args.write_preset:
         write_preset(record, args.presets)

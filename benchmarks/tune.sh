@@ -3,13 +3,15 @@
 # its SQLite file in STATE/tune, or, on a new machine, from its summary in the checkout (rewritten after every trial:
 # commit it). It imports the package from a worktree of the commit it was started at (STATE/tune-tree), and writes
 # the summaries into this checkout's benchmarks/results/tune/.
+#   bash benchmarks/tune.sh Swimmer-v5                               # tune.yml's plan
 #   TRIALS=20 CONFIRM=3 bash benchmarks/tune.sh CartPole-v1 Acrobot-v1
 #   BUDGET=2000000 TREE=/work/bench-state/tune-tree-2 bash benchmarks/tune.sh Pendulum-v1   # 2M-step trials, beside another search
 set -euo pipefail
 cd "$(dirname "$0")/.."
 STATE=${STATE:-/work/bench-state}
-TRIALS=${TRIALS:-20}
-CONFIRM=${CONFIRM:-3}
+counts=()  # none: tune.yml's plan
+[[ -n "${TRIALS:-}" ]] && counts+=(--trials "$TRIALS")
+[[ -n "${CONFIRM:-}" ]] && counts+=(--confirm "$CONFIRM")
 ALGOS=${ALGOS:-"zeroth_order population_es cem pgpe cmaes"}
 TREE=${TREE:-$STATE/tune-tree}   # a second search running beside another needs its own
 budget=()
@@ -22,7 +24,7 @@ cd "$TREE"
 export PYTHONPATH="$TREE"
 for env in "$@"; do
   for algo in $ALGOS; do
-    "$python" benchmarks/tune.py --env "$env" --algo "$algo" --trials "$TRIALS" --confirm "$CONFIRM" \
-      --storage "$STATE/tune" --out "$results" "${budget[@]}"
+    "$python" benchmarks/tune.py --env "$env" --algo "$algo" "${counts[@]}" --storage "$STATE/tune" --out "$results" \
+      "${budget[@]}"
   done
 done

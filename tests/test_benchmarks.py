@@ -206,10 +206,14 @@ def test_every_first_trial_of_the_searches_is_a_point_of_its_search_space():
         for params in trials
     ]
     assert len(first_trials) >= 6
+    for env_id in ("Swimmer-v5", "Hopper-v5", "HalfCheetah-v5", "Walker2d-v5", "BipedalWalker-v3"):
+        assert set(config["envs"][env_id]["first_trials"]) == set(SEARCH_SPACES)  # a start for every algorithm
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         for algo, params in first_trials:
-            SEARCH_SPACES[algo](optuna.trial.FixedTrial(params))  # raises on a value outside the space
+            replay = optuna.trial.FixedTrial(params)
+            SEARCH_SPACES[algo](replay)  # raises on a value outside the space
+            assert set(replay.distributions) == set(params)  # and names no parameter the space does not draw
         try:
             SEARCH_SPACES["zeroth_order"](optuna.trial.FixedTrial({**first_trials[0][1], "top_fraction": 0.125}))
         except (ValueError, UserWarning) as error:
@@ -284,17 +288,46 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     assert len(json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())["trials"]) == 5
 
 
-def test_a_search_plan_names_every_algorithms_counts(tmp_path):
+def test_a_search_plan_names_every_algorithms_counts_and_an_env_may_change_them(tmp_path):
     sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
     import tune
 
     from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
 
     shipped = REPO_ROOT / "benchmarks" / "configs" / "tune.yml"
-    assert all(tune.load_plan(shipped, algo)["trials"] >= 1 for algo in SEARCH_SPACES)
-    (tmp_path / "tune.yml").write_text(yaml.safe_dump({"plan": {"trials": {"cem": 6}, "confirm": {"cem": 1}}}))
+    assert all(tune.load_plan(shipped, "Hopper-v5", algo)["trials"] >= 1 for algo in SEARCH_SPACES)
+    config = {"plan": {"trials": {"cem": 6}, "confirm": {"cem": 1}}, "envs": {"Acrobot-v1": {"plan": {"confirm": {"cem": 3}}}}}
+    (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
+    assert tune.load_plan(tmp_path / "tune.yml", "Acrobot-v1", "cem") == {"trials": 6, "confirm": 3}
+    assert tune.load_plan(tmp_path / "tune.yml", "CartPole-v1", "cem") == {"trials": 6, "confirm": 1}
     with pytest.raises(SystemExit, match=r"plan.trials: 'pgpe' has no count; it names cem"):
-        tune.load_plan(tmp_path / "tune.yml", "pgpe")
+        tune.load_plan(tmp_path / "tune.yml", "CartPole-v1", "pgpe")
+
+
+def test_a_first_trial_whose_run_was_killed_is_tried_again_and_a_study_runs_in_one_process(tmp_path):
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import optuna
+    import tune
+
+    first = {"x": 0.25}
+    the_study = optuna.create_study(direction="maximize")
+    the_study.enqueue_trial(first)
+    the_study.ask()  # it started, and its process was killed: RUNNING
+    tune.search(the_study, {"first_trials": [first]}, n_trials=0)
+    states = [(trial.state.name, trial.params.get("x", first["x"])) for trial in the_study.get_trials()]
+    assert states == [("FAIL", 0.25), ("WAITING", 0.25)]
+    tune.search(the_study, {"first_trials": [first]}, n_trials=0)
+    assert len(the_study.get_trials()) == 2  # waiting already: not enqueued twice
+    settings = {"env": "CartPole-v1", "name": "cem"}
+    held = tune.hold_study_lock(settings, tmp_path)
+    other = subprocess.run(
+        [sys.executable, "-c", f"import tune, pathlib; tune.hold_study_lock({settings}, pathlib.Path({str(tmp_path)!r}))"],
+        capture_output=True,
+        text=True,
+        cwd=REPO_ROOT / "benchmarks",
+    )
+    assert other.returncode == 1 and "another tune.py runs the study CartPole-v1__cem" in other.stderr
+    held.close()
 
 
 def test_a_search_may_train_its_trials_on_another_engine(tmp_path):
@@ -494,8 +527,9 @@ def test_a_suite_run_without_a_preset_is_refused(tmp_path):
         raise AssertionError("a run of ours with no preset for its env must not fall back to the defaults")
 
 
-def test_the_long_runs_queue_every_planned_search_in_one_lane_only(tmp_path):
-    """A study must never run in two processes: long_runs.sh gives each search still to run to exactly one lane."""
+def test_the_long_runs_queue_every_search_still_to_run_in_one_lane_only(tmp_path):
+    """A study must never run in two processes: long_runs.sh gives each search whose env has no preset yet to exactly
+    one lane, and leaves none out."""
     script = REPO_ROOT / "benchmarks" / "long_runs.sh"
     planned = subprocess.run(
         ["bash", str(script), "plan"],
@@ -511,5 +545,31 @@ def test_the_long_runs_queue_every_planned_search_in_one_lane_only(tmp_path):
         lanes_of.setdefault(key, []).append(words[1])
     assert all(lanes == [lanes[0]] for lanes in lanes_of.values())
     assert {lanes[0] for lanes in lanes_of.values()} == {"a:", "b:"}
+    from sb3_gradfree.hyperparams import env_presets
+    from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
+
     tune_envs = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())["envs"]
-    assert {env for env, _ in lanes_of} <= set(tune_envs) and ("Walker2d-v5", "cmaes") in lanes_of
+    unshipped = {(env, algo) for env in tune_envs for algo in SEARCH_SPACES if env not in env_presets(algo)}
+    assert set(lanes_of) == unshipped and ("Walker2d-v5", "cmaes") in unshipped
+
+
+def test_a_search_chooses_among_the_trials_played_on_the_most_search_seeds():
+    """Where an env's search seeds grow after a confirmation, a trial rerun on all of them beats one with a higher mean
+    over fewer (3 lucky seeds must not outrank 8 that include its failures)."""
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import optuna
+    import tune
+
+    the_study = optuna.create_study(direction="maximize")
+    distributions = {"x": optuna.distributions.FloatDistribution(0.0, 1.0)}
+    for number, (value, confirmed) in enumerate([(99.0, [98.0, 99.0]), (95.0, [94.0] * 7)]):
+        the_study.add_trial(
+            optuna.trial.create_trial(
+                value=value, params={"x": 0.5}, distributions=distributions, user_attrs={"seed": 100, "train_cpu_s": 1.0}
+            )
+        )
+        the_study.set_user_attr(f"confirmation-{number}", [{"final_mean": final, "train_cpu_s": 1.0} for final in confirmed])
+    lucky, steady = the_study.get_trials()
+    seeds = list(range(100, 108))
+    assert tune.preference(the_study, steady, seeds) > tune.preference(the_study, lucky, seeds)
+    assert tune.preference(the_study, lucky, seeds)[1] > tune.preference(the_study, steady, seeds)[1]  # higher, on 3

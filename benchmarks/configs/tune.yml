@@ -1,24 +1,29 @@
-# The preset search (benchmarks/tune.py): Optuna trials on search seeds 100-102 (the suite benchmark uses 0-9), each
-# trained under the benchmark protocol for the env's budget_steps, shorter than the suite's budgets (CPU is the
-# constraint here), and pruned by Optuna's median pruner on its periodic evaluations after warmup_evaluations. An env's
-# hyperparams are fixed for every trial: the survival-bonus offsets of the zoo's ARS settings (alive_bonus_offset).
-# first_trials: per algorithm, settings tried before the sampler's own (Optuna's enqueue_trial), in the search space's
-# parameters: the zoo's ARS settings where ZerothOrder's space holds them (ARS's step alpha is learning_rate
-# 2 * alpha / sigma here, as ZerothOrder's delta carries sigma and halves the pair's difference; hidden 16 -> mlp32).
+# The preset search (benchmarks/tune.py): Optuna trials on search seeds 100-102 (MountainCarContinuous-v0: 100-107;
+# the suite benchmark uses 0-9), each trained under the benchmark protocol for the env's budget_steps, shorter than
+# the suite's budgets (CPU is the constraint here), and pruned by Optuna's median pruner on its periodic evaluations
+# after warmup_evaluations. An env's hyperparams are fixed for every trial: the survival-bonus offsets of the zoo's ARS
+# settings (alive_bonus_offset).
+# first_trials: per algorithm, settings tried before the sampler's own (Optuna's enqueue_trial; again where such a
+# trial's run was killed), in the search space's parameters: the zoo's ARS settings where ZerothOrder's space holds
+# them (ARS's step alpha is learning_rate 2 * alpha / sigma here, as ZerothOrder's delta carries sigma and halves the
+# pair's difference; hidden 16 -> mlp32). The zoo's linear ARS policy has no bias and clips its actions; ours has
+# the bias optional and squashes with tanh.
 # engine: what an env's trials train on, where EnvPool is the same task and cheaper (benchmarks/results/envpool/
 # parity.md; mujoco_cost.md, untrained policies: BipedalWalker-v3 3.4x, HalfCheetah-v5 1.4x the env steps per CPU
 # second of gymnasium's engine, Hopper and Walker2d 0.87x and 0.79x while their episodes are short); every evaluation
 # is on gymnasium's env, and the preset leaves the engine out.
 # n_timesteps: the budget of the preset the search finds, written into the preset and run by the suite benchmark: the
-# zoo's ARS budget for the env up to Swimmer-v5; below it for the four envs the CPU of this project cannot afford at
-# the zoo's (Hopper-v5 3M of its 7M, HalfCheetah-v5 5M of 12.5M, Walker2d-v5 5M of 75M, BipedalWalker-v3 5M of 100M).
-# plan: the trials of a search that names none (tune.py --trials / --confirm override it), and how many of its best
-# trials are confirmed on the other search seeds. The searches of the classic envs ran 20-40 trials and confirmed 3
-# (their summaries list them); the MuJoCo and BipedalWalker ones run this plan, so that the suite's MuJoCo and
-# BipedalWalker part fits the CPU lent here (benchmarks/results/envpool/mujoco_cost.md: its estimate).
+# zoo's ARS budget for the classic envs, LunarLander-v3 and Swimmer-v5; below it for the four envs the CPU of this
+# project cannot afford at the zoo's (Hopper-v5 3M of its 7M, HalfCheetah-v5 5M of 12.5M, Walker2d-v5 5M of 75M,
+# BipedalWalker-v3 5M of 100M).
+# plan: the trials of a search run without --trials and --confirm, and how many of its best are confirmed on the
+# other search seeds (an env's own plan may change a count). The classic envs' searches and LunarLander-v3's
+# ZerothOrder and PopulationES ones ran 20-62 trials and confirmed 3 (their summaries list them); the others run this
+# plan, so that the suite's MuJoCo and BipedalWalker part fits the CPU lent here (benchmarks/results/envpool/
+# mujoco_cost.md: its estimate), with 3 startup trials (the first trial, 2 random ones, then TPE and the pruner).
 #   python benchmarks/tune.py --env Swimmer-v5 --algo zeroth_order                   # the plan
 #   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30 --confirm 3
-#   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 20 --budget-steps 2000000   # a search of its own
+#   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 20 --confirm 3 --budget-steps 2000000   # a search of its own
 seeds: [100, 101, 102]
 plan:
   trials: {zeroth_order: 10, population_es: 10, cem: 6, pgpe: 6, cmaes: 6}
@@ -33,9 +38,12 @@ evaluation:
   periodic_seed_offset: 20000000
 
 
-# the policy and episode settings of the zoo's ARS, as first trials share them
+# the zoo's ARS policies and episode settings, as first trials share them (linear-raw: with a bias, as Swimmer-v5's
+# trial 0 ran)
 x-linear-raw: &linear-raw {network: linear, normalize_obs: false, n_eval_episodes: 1, common_random_numbers: false}
-x-linear-normalised: &linear-normalised {network: linear, normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}
+x-nobias-raw: &nobias-raw {network: linear-nobias, normalize_obs: false, n_eval_episodes: 1, common_random_numbers: false}
+x-nobias-normalised: &nobias-normalised {network: linear-nobias, normalize_obs: true, n_eval_episodes: 1,
+                                         common_random_numbers: false}
 x-mlp-normalised: &mlp-normalised {network: mlp32, normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}
 
 envs:
@@ -44,6 +52,10 @@ envs:
   MountainCarContinuous-v0:
     n_timesteps: 500000
     budget_steps: 500000
+    # the best 3 of each search confirmed on 5 more search seeds: on 3, settings that find the flag only on some
+    # seeds (CEM's and CMAES's choices: 3 of 5 and 1 of 2 benchmark seeds) looked as reliable as those that always do
+    seeds: [100, 101, 102, 103, 104, 105, 106, 107]
+    plan: {confirm: {zeroth_order: 3, population_es: 3, cem: 3, pgpe: 3, cmaes: 3}}
     first_trials:   # the zoo's ARS settings (its Pendulum-v1 ones), added after trial 40
       zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.1, learning_rate: 0.36, network: mlp32,
                       normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
@@ -53,16 +65,22 @@ envs:
     first_trials:
       zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.1, learning_rate: 0.36, network: mlp32,
                       normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
-  LunarLander-v3: {n_timesteps: 2000000, budget_steps: 1000000, evaluation: {every_steps: 100000}}
+  LunarLander-v3: {n_timesteps: 2000000, budget_steps: 1000000, evaluation: {every_steps: 100000}, startup_trials: 3}
   # The MuJoCo and BipedalWalker searches' first trials: the zoo's ARS settings for ZerothOrder (where the space lacks
-  # a value, the nearest one, said so); for the other algorithms the same settings carried over: the zoo's policy
-  # and observation normalisation, one episode per candidate, no common random numbers, about twice the zoo's
-  # directions as candidates (the space's nearest size), its delta_std as sigma where the space reaches it (CEM, PGPE
-  # and CMA-ES from 0.05) and PGPE's step size at the space's floor, 0.01, for sigma 0.05 (as LunarLander's 0.15 for 1.06).
+  # a value, the nearest one, said so). For the other algorithms the zoo's policy, observation normalisation, one
+  # episode per candidate and no common random numbers, and:
+  # - PopulationES: twice the zoo's directions as perturbations and its top directions as top_k (the space's
+  #   nearest: 8-64 and at most 8), sigma the zoo's delta_std, no elitism (ARS keeps no elite);
+  # - CEM, PGPE (whose n_directions are pairs) and CMAES: twice the zoo's directions as candidates (the space's
+  #   nearest), sigma 0.05, the floor of their spaces (1.7-6.7x the zoo's delta_std), and the constructors' defaults
+  #   otherwise (CEM elite_fraction 0.25, extra_noise 0.01; PGPE stdev_learning_rate 0.1; CMAES not separable), with
+  #   PGPE's step size at its space's floor, 0.01 (its LunarLanderContinuous-v3 preset's 0.15 for sigma 1.06 scaled
+  #   to 0.05: 0.007).
   BipedalWalker-v3:
     n_timesteps: 5000000
     budget_steps: 1000000
     evaluation: {every_steps: 100000}
+    startup_trials: 3
     engine: {evaluator: envpool}
     hyperparams: {reward_offset: -0.1}
     # the zoo's ARS: MLP [16], 64 directions, the best 32, delta_std 0.0075, step 0.02 (learning_rate 5.33 here,
@@ -77,48 +95,52 @@ envs:
     n_timesteps: 2000000
     budget_steps: 1000000
     evaluation: {every_steps: 100000}
+    startup_trials: 3
     # the zoo's ARS: linear, no normalisation, n_delta 1, delta_std 0.01, step 0.02 (learning_rate 4.0 here); trial 0
-    # ran before the space held them: 4 directions, the best 1, learning_rate 2.0
+    # ran before the space held them: 4 directions, the best 1, learning_rate 2.0 (with a bias)
     first_trials:
       zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.01, learning_rate: 2.0, <<: *linear-raw},
-                     {n_directions: 1, top_fraction: 1.0, sigma: 0.01, learning_rate: 4.0, <<: *linear-raw}]
-      population_es: [{n_perturbations: 8, sigma: 0.01, top_k: 1, elitism: false, <<: *linear-raw}]
-      cem: [{n_perturbations: 16, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *linear-raw}]
-      pgpe: [{n_directions: 8, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *linear-raw}]
-      cmaes: [{n_perturbations: 8, sigma: 0.05, separable: false, <<: *linear-raw}]
+                     {n_directions: 1, top_fraction: 1.0, sigma: 0.01, learning_rate: 4.0, <<: *nobias-raw}]
+      population_es: [{n_perturbations: 8, sigma: 0.01, top_k: 1, elitism: false, <<: *nobias-raw}]
+      cem: [{n_perturbations: 16, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *nobias-raw}]
+      pgpe: [{n_directions: 8, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *nobias-raw}]
+      cmaes: [{n_perturbations: 8, sigma: 0.05, separable: false, <<: *nobias-raw}]
   Hopper-v5:
     n_timesteps: 3000000
     budget_steps: 1000000
     evaluation: {every_steps: 100000}
+    startup_trials: 3
     hyperparams: {reward_offset: -1.0}
     # the zoo's ARS: linear, 8 directions, the best 4, delta_std 0.025, step 0.01
     first_trials:
-      zeroth_order: [{n_directions: 8, top_fraction: 0.5, sigma: 0.025, learning_rate: 0.8, <<: *linear-normalised}]
-      population_es: [{n_perturbations: 16, sigma: 0.025, top_k: 4, elitism: false, <<: *linear-normalised}]
-      cem: [{n_perturbations: 16, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *linear-normalised}]
-      pgpe: [{n_directions: 8, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *linear-normalised}]
-      cmaes: [{n_perturbations: 16, sigma: 0.05, separable: false, <<: *linear-normalised}]
+      zeroth_order: [{n_directions: 8, top_fraction: 0.5, sigma: 0.025, learning_rate: 0.8, <<: *nobias-normalised}]
+      population_es: [{n_perturbations: 16, sigma: 0.025, top_k: 4, elitism: false, <<: *nobias-normalised}]
+      cem: [{n_perturbations: 16, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *nobias-normalised}]
+      pgpe: [{n_directions: 8, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *nobias-normalised}]
+      cmaes: [{n_perturbations: 16, sigma: 0.05, separable: false, <<: *nobias-normalised}]
   HalfCheetah-v5:
     n_timesteps: 5000000
     budget_steps: 1000000
     evaluation: {every_steps: 100000}
+    startup_trials: 3
     engine: {evaluator: envpool}
     # the zoo's ARS: linear, 32 directions, the best 4 (the space's nearest: the best 8), delta_std 0.03, step 0.02
     first_trials:
-      zeroth_order: [{n_directions: 32, top_fraction: 0.25, sigma: 0.03, learning_rate: 1.33, <<: *linear-normalised}]
-      population_es: [{n_perturbations: 64, sigma: 0.03, top_k: 8, elitism: false, <<: *linear-normalised}]
-      cem: [{n_perturbations: 64, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *linear-normalised}]
-      pgpe: [{n_directions: 25, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *linear-normalised}]
-      cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *linear-normalised}]
+      zeroth_order: [{n_directions: 32, top_fraction: 0.25, sigma: 0.03, learning_rate: 1.33, <<: *nobias-normalised}]
+      population_es: [{n_perturbations: 64, sigma: 0.03, top_k: 4, elitism: false, <<: *nobias-normalised}]
+      cem: [{n_perturbations: 64, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *nobias-normalised}]
+      pgpe: [{n_directions: 25, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *nobias-normalised}]
+      cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *nobias-normalised}]
   Walker2d-v5:
     n_timesteps: 5000000
     budget_steps: 1000000
     evaluation: {every_steps: 100000}
+    startup_trials: 3
     hyperparams: {reward_offset: -1.0}
     # the zoo's ARS: linear, 40 directions, the best 30 (the space's nearest: 32, all kept), delta_std 0.025, step 0.03
     first_trials:
-      zeroth_order: [{n_directions: 32, top_fraction: 1.0, sigma: 0.025, learning_rate: 2.4, <<: *linear-normalised}]
-      population_es: [{n_perturbations: 64, sigma: 0.025, top_k: 8, elitism: false, <<: *linear-normalised}]
-      cem: [{n_perturbations: 64, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *linear-normalised}]
-      pgpe: [{n_directions: 50, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *linear-normalised}]
-      cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *linear-normalised}]
+      zeroth_order: [{n_directions: 32, top_fraction: 1.0, sigma: 0.025, learning_rate: 2.4, <<: *nobias-normalised}]
+      population_es: [{n_perturbations: 64, sigma: 0.025, top_k: 8, elitism: false, <<: *nobias-normalised}]
+      cem: [{n_perturbations: 64, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *nobias-normalised}]
+      pgpe: [{n_directions: 50, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *nobias-normalised}]
+      cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *nobias-normalised}]
