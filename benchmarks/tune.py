@@ -35,6 +35,7 @@ import fcntl
 import inspect
 import json
 import statistics
+import textwrap
 import time
 from pathlib import Path
 from typing import Any
@@ -426,10 +427,17 @@ def write_preset(record: dict, presets: Path) -> None:
     finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])
     n_trials = sum(trial["state"] in ("COMPLETE", "PRUNED") for trial in record["trials"])
     comment = (
-        f"# {env}: the preset search's choice (benchmarks/tune.py, configs/tune.yml: {n_trials} Optuna trials of "
-        f"{settings['budget_steps']:,} env steps\n# on search seeds {settings['seeds']}, the best rerun on every search seed; "
-        f"trial {chosen['number']}, finals {finals};\n# benchmarks/results/tune/{env}/{settings['name']}.md). "
-        "n_timesteps: the env's preset budget in configs/tune.yml.\n"
+        textwrap.fill(
+            f"{env}: the preset search's choice (benchmarks/tune.py, configs/tune.yml: {n_trials} Optuna trials of "
+            f"{settings['budget_steps']:,} env steps on search seeds {settings['seeds']}, the best rerun on every search "
+            f"seed; trial {chosen['number']}, finals {finals}; benchmarks/results/tune/{env}/{settings['name']}.md). "
+            "n_timesteps: the env's preset budget in configs/tune.yml.",
+            width=118,
+            initial_indent="# ",
+            subsequent_indent="# ",
+            break_on_hyphens=False,
+        )
+        + "\n"
     )
     entry = comment + yaml.safe_dump({env: chosen["preset"]}, sort_keys=False, default_flow_style=None)
     path = presets / f"{algo}.yml"

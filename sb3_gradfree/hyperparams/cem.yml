@@ -50,26 +50,6 @@ Acrobot-v1:
     net_arch: [32]
     normalize_obs: false
 
-# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
-# on search seeds [100, 101, 102], the best rerun on every search seed; trial 15, finals 98.5, 98.7, 99.0;
-# benchmarks/results/tune/MountainCarContinuous-v0/cem.md). n_timesteps: the zoo's ARS budget for the env.
-MountainCarContinuous-v0:
-  n_timesteps: 500000
-  policy: MlpPolicy
-  n_perturbations: 16
-  sigma: 0.081
-  elite_fraction: 0.159
-  extra_noise: 0.00114
-  n_eval_episodes: 2
-  n_center_episodes: 0
-  common_random_numbers: true
-  noise_correlation: 0.0
-  weight_decay: 0.0
-  reward_offset: 0.0
-  policy_kwargs:
-    net_arch: [32]
-    normalize_obs: true
-
 # Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
 # on search seeds [100, 101, 102], the best rerun on every search seed; trial 14, finals -599.7, -260.1, -1374.5;
 # benchmarks/results/tune/Pendulum-v1/cem.md). n_timesteps: the zoo's ARS budget for the env.
@@ -89,3 +69,24 @@ Pendulum-v1:
   policy_kwargs:
     net_arch: [64]
     normalize_obs: false
+
+# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of
+# 500,000 env steps on search seeds [100, 101, 102, 103, 104, 105, 106, 107], the best rerun on every search seed;
+# trial 6, finals 97.7, 98.4, 98.3, 98.5, 98.3, 98.5, 98.8, 98.4;
+# benchmarks/results/tune/MountainCarContinuous-v0/cem.md). n_timesteps: the env's preset budget in configs/tune.yml.
+MountainCarContinuous-v0:
+  n_timesteps: 500000
+  policy: MlpPolicy
+  n_perturbations: 16
+  sigma: 0.189
+  elite_fraction: 0.188
+  extra_noise: 0.00108
+  n_eval_episodes: 2
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: true

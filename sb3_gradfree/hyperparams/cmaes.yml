@@ -47,23 +47,6 @@ Acrobot-v1:
     net_arch: [32]
     normalize_obs: true
 
-# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
-# on search seeds [100, 101, 102], the best rerun on every search seed; trial 10, finals 98.6, 98.0, 98.2;
-# benchmarks/results/tune/MountainCarContinuous-v0/cmaes.md). n_timesteps: the zoo's ARS budget for the env.
-MountainCarContinuous-v0:
-  n_timesteps: 500000
-  policy: MlpPolicy
-  n_perturbations: 24
-  sigma: 0.0503
-  separable: false
-  n_eval_episodes: 2
-  n_center_episodes: 0
-  common_random_numbers: false
-  reward_offset: 0.0
-  policy_kwargs:
-    net_arch: [64]
-    normalize_obs: true
-
 # Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
 # on search seeds [100, 101, 102], the best rerun on every search seed; trial 1, finals -606.3, -804.3, -718.4;
 # benchmarks/results/tune/Pendulum-v1/cmaes.md). n_timesteps: the zoo's ARS budget for the env.
@@ -80,3 +63,22 @@ Pendulum-v1:
   policy_kwargs:
     net_arch: [64]
     normalize_obs: false
+
+# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of
+# 500,000 env steps on search seeds [100, 101, 102, 103, 104, 105, 106, 107], the best rerun on every search seed;
+# trial 10, finals 98.6, 98.0, 98.2, 96.4, 97.9, -0.1, 98.1, 98.6;
+# benchmarks/results/tune/MountainCarContinuous-v0/cmaes.md). n_timesteps: the env's preset budget in
+# configs/tune.yml.
+MountainCarContinuous-v0:
+  n_timesteps: 500000
+  policy: MlpPolicy
+  n_perturbations: 24
+  sigma: 0.0503
+  separable: false
+  n_eval_episodes: 2
+  n_center_episodes: 0
+  common_random_numbers: false
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [64]
+    normalize_obs: true

@@ -65,28 +65,6 @@ Acrobot-v1:
   reward_offset: 0.0
   policy_kwargs: {bias: true, normalize_obs: false}
 
-# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
-# on search seeds [100, 101, 102], the best rerun on every search seed; trial 12, finals 98.4, 94.7, 95.4;
-# benchmarks/results/tune/MountainCarContinuous-v0/pgpe.md). n_timesteps: the zoo's ARS budget for the env.
-MountainCarContinuous-v0:
-  n_timesteps: 500000
-  policy: LinearPolicy
-  learning_rate: 0.0517
-  sigma: 0.336
-  n_directions: 25
-  max_speed: null
-  momentum: 0.9
-  stdev_learning_rate: 0.193
-  stdev_max_change: 0.2
-  fitness_shaping: centered_ranks
-  n_eval_episodes: 1
-  n_center_episodes: 0
-  common_random_numbers: true
-  noise_correlation: 0.0
-  weight_decay: 0.0
-  reward_offset: 0.0
-  policy_kwargs: {bias: true, normalize_obs: true}
-
 # Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 500,000 env steps
 # on search seeds [100, 101, 102], the best rerun on every search seed; trial 11, finals -195.0, -920.3, -216.6;
 # benchmarks/results/tune/Pendulum-v1/pgpe.md). n_timesteps: the zoo's ARS budget for the env.
@@ -110,3 +88,26 @@ Pendulum-v1:
   policy_kwargs:
     net_arch: [64]
     normalize_obs: false
+
+# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of
+# 500,000 env steps on search seeds [100, 101, 102, 103, 104, 105, 106, 107], the best rerun on every search seed;
+# trial 12, finals 98.4, 94.7, 95.4, 93.9, 95.5, -0.2, 97.7, 95.3;
+# benchmarks/results/tune/MountainCarContinuous-v0/pgpe.md). n_timesteps: the env's preset budget in configs/tune.yml.
+MountainCarContinuous-v0:
+  n_timesteps: 500000
+  policy: LinearPolicy
+  learning_rate: 0.0517
+  sigma: 0.336
+  n_directions: 25
+  max_speed: null
+  momentum: 0.9
+  stdev_learning_rate: 0.193
+  stdev_max_change: 0.2
+  fitness_shaping: centered_ranks
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: true, normalize_obs: true}

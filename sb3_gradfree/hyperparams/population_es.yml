@@ -67,24 +67,6 @@ Acrobot-v1:
     net_arch: [32]
     normalize_obs: false
 
-# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 40 Optuna trials of 500,000 env steps
-# on search seeds [100, 101, 102], the best rerun on every search seed; trial 30, finals 99.1, -0.0, 89.1;
-# benchmarks/results/tune/MountainCarContinuous-v0/population_es.md). n_timesteps: the zoo's ARS budget for the env.
-MountainCarContinuous-v0:
-  n_timesteps: 500000
-  policy: LinearPolicy
-  n_perturbations: 16
-  sigma: 0.0406
-  n_eval_episodes: 1
-  elitism: true
-  top_k: 4
-  n_center_episodes: 0
-  common_random_numbers: false
-  noise_correlation: 0.0
-  weight_decay: 0.0
-  reward_offset: 0.0
-  policy_kwargs: {bias: false, normalize_obs: true}
-
 # LunarLander-v3: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 1,000,000 env steps
 # on search seeds [100, 101, 102], the best rerun on every search seed; trial 20, finals 261.4, 261.4, 276.6;
 # benchmarks/results/tune/LunarLander-v3/population_es.md). n_timesteps: the zoo's ARS budget for the env.
@@ -122,3 +104,23 @@ Pendulum-v1:
   policy_kwargs:
     net_arch: [64]
     normalize_obs: true
+
+# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 40 Optuna trials of
+# 500,000 env steps on search seeds [100, 101, 102, 103, 104, 105, 106, 107], the best rerun on every search seed;
+# trial 30, finals 99.1, -0.0, 89.1, -0.2, 99.0, -0.3, 99.0, 89.2;
+# benchmarks/results/tune/MountainCarContinuous-v0/population_es.md). n_timesteps: the env's preset budget in
+# configs/tune.yml.
+MountainCarContinuous-v0:
+  n_timesteps: 500000
+  policy: LinearPolicy
+  n_perturbations: 16
+  sigma: 0.0406
+  n_eval_episodes: 1
+  elitism: true
+  top_k: 4
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: false, normalize_obs: true}
