@@ -179,8 +179,8 @@ def markdown(record: dict) -> str:
         f"Machine: {environment['machine']}  ",
         "Versions: " + ", ".join(f"{k} {v}" for k, v in environment["versions"].items()) + "  ",
         f"Settings: {record['steps']:,} env steps per measurement, {record['repeats']} repeats (medians), seed {SEED}; "
-        "ZerothOrder with each env's first search trial (tune.yml), from its untrained policy. The estimate below "
-        "counts no zoo ARS run and no evaluation.",
+        "ZerothOrder with each env's first search trial as tune.yml had it when measured (the record's settings), "
+        "from its untrained policy. The estimate below counts no zoo ARS run and no evaluation.",
         "",
         "| env | learn: gymnasium (steps / CPU s) | learn: EnvPool | EnvPool / gymnasium | random actions: gymnasium, "
         f"1 env | random actions: EnvPool, {POOL_ENVS} envs |",

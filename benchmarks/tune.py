@@ -15,7 +15,7 @@ Read top to bottom: settings (benchmarks/configs/tune.yml), one trial, the searc
   from the summary in the checkout and goes on from there.
 - ``--confirm K`` runs the K best finished trials on the search seeds they have not played; the preset is the trial
   with the best mean over all search seeds (the cheaper in CPU seconds among equal ones; where an env's seeds grew
-  after a confirmation, among the trials played on the most of them). The summary (every
+  after a confirmation, among the trials played on all of them). The summary (every
   trial's parameters, value, steps, CPU seconds, and the confirmation) goes to
   ``benchmarks/results/tune/<env>/<algo>.json``, a table of the trials to ``<algo>.md``.
 
@@ -229,11 +229,12 @@ def rebuild(the_study: optuna.Study, algo: str, record: dict) -> None:
 
 def search(the_study: optuna.Study, settings: dict, n_trials: int, after_each=lambda: None) -> None:
     """Run trials until the study has ``n_trials`` finished or pruned ones; ``after_each`` after every trial."""
-    for stale in the_study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
-        the_study.tell(stale.number, state=optuna.trial.TrialState.FAIL)  # its process was killed
-    kept = (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED, optuna.trial.TrialState.WAITING)
-    for params in settings["first_trials"]:  # once per study, and again where its run was killed (a failed trial)
-        if all(given_params(trial) != params for trial in the_study.get_trials(deepcopy=False, states=kept)):
+    killed = [trial.number for trial in the_study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,))]
+    for number in killed:
+        the_study.tell(number, state=optuna.trial.TrialState.FAIL)  # its process was killed
+    tried = [given_params(trial) for trial in the_study.get_trials(deepcopy=False) if trial.number not in killed]
+    for params in settings["first_trials"]:  # once per study, and again where its run was killed (not where it raised)
+        if params not in tried:
             the_study.enqueue_trial(params)
     done = (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED)
     remaining = n_trials - len(the_study.get_trials(deepcopy=False, states=done))
@@ -242,8 +243,8 @@ def search(the_study: optuna.Study, settings: dict, n_trials: int, after_each=la
 
 
 def given_params(trial: optuna.trial.FrozenTrial) -> dict:
-    """A trial's parameters; a waiting one's are those it was enqueued with."""
-    return trial.system_attrs.get("fixed_params", {}) if trial.state == optuna.trial.TrialState.WAITING else trial.params
+    """A trial's parameters; those it was enqueued with where it has none (waiting, or failed before it drew them)."""
+    return trial.params or trial.system_attrs.get("fixed_params", {})
 
 
 # ------------------------------------------------------------------------------------------------ confirmation
@@ -278,8 +279,12 @@ def preference(the_study: optuna.Study, trial: optuna.trial.FrozenTrial, seeds: 
     not yet rerun on the new ones comes after), the highest mean final; among equal ones (e.g. CartPole's cap of
     500), the one that trained in the fewest CPU seconds."""
     cpu = [trial.user_attrs["train_cpu_s"], *(run["train_cpu_s"] for run in confirmation(the_study, trial))]
-    finals = all_seed_finals(the_study, trial)
-    return len(finals) >= len(seeds), statistics.mean(finals), -statistics.mean(cpu)
+    every_seed = set(seeds) <= set(played_seeds(the_study, trial))
+    return every_seed, statistics.mean(all_seed_finals(the_study, trial)), -statistics.mean(cpu)
+
+
+def played_seeds(the_study: optuna.Study, trial: optuna.trial.FrozenTrial) -> list[int]:
+    return [trial.user_attrs["seed"], *(run["seed"] for run in confirmation(the_study, trial))]
 
 
 def all_seed_finals(the_study: optuna.Study, trial: optuna.trial.FrozenTrial) -> list[float]:
@@ -344,6 +349,7 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
         else {
             "number": chosen.number,
             "finals": all_seed_finals(the_study, chosen),
+            "seeds": played_seeds(the_study, chosen),
             "kwargs": trial_kwargs(settings["algo"], chosen.params),
             "preset": preset_entry(settings, trial_kwargs(settings["algo"], chosen.params)),
         },
@@ -418,10 +424,11 @@ def write_preset(record: dict, presets: Path) -> None:
     settings, chosen = record["settings"], record["chosen"]
     if chosen is None:
         raise SystemExit("--write-preset: no trial is confirmed yet (run with --confirm K first)")
-    if len(chosen["finals"]) < len(settings["seeds"]):
+    missing = sorted(set(settings["seeds"]) - set(chosen.get("seeds", [])))
+    if missing:
         raise SystemExit(
-            f"--write-preset: trial {chosen['number']} has played {len(chosen['finals'])} of the {len(settings['seeds'])} "
-            "search seeds: finish its confirmation first (--confirm K)"
+            f"--write-preset: trial {chosen['number']} has not played search seeds {missing}: finish its confirmation "
+            "first (--confirm K)"
         )
     env, algo = settings["env"], settings["algo"]
     finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])

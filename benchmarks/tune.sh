@@ -4,7 +4,7 @@
 # commit it). It imports the package from a worktree of the commit it was started at (STATE/tune-tree), and writes
 # the summaries into this checkout's benchmarks/results/tune/.
 #   bash benchmarks/tune.sh Swimmer-v5                               # tune.yml's plan
-#   TRIALS=20 CONFIRM=3 bash benchmarks/tune.sh CartPole-v1 Acrobot-v1
+#   TRIALS=20 CONFIRM=3 bash benchmarks/tune.sh CartPole-v1 Acrobot-v1 # counts of its own (one alone: none of the other)
 #   BUDGET=2000000 TREE=/work/bench-state/tune-tree-2 bash benchmarks/tune.sh Pendulum-v1   # 2M-step trials, beside another search
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -7,6 +7,7 @@ import shutil
 import statistics
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 import yaml
@@ -314,10 +315,15 @@ def test_a_first_trial_whose_run_was_killed_is_tried_again_and_a_study_runs_in_o
     the_study.enqueue_trial(first)
     the_study.ask()  # it started, and its process was killed: RUNNING
     tune.search(the_study, {"first_trials": [first]}, n_trials=0)
-    states = [(trial.state.name, trial.params.get("x", first["x"])) for trial in the_study.get_trials()]
-    assert states == [("FAIL", 0.25), ("WAITING", 0.25)]
+    states = [(trial.state.name, tune.given_params(trial)) for trial in the_study.get_trials()]
+    assert states == [("FAIL", first), ("WAITING", first)]
     tune.search(the_study, {"first_trials": [first]}, n_trials=0)
     assert len(the_study.get_trials()) == 2  # waiting already: not enqueued twice
+    raised = optuna.create_study(direction="maximize")
+    raised.enqueue_trial(first)
+    raised.tell(raised.ask(), state=optuna.trial.TrialState.FAIL)  # it raised (not killed): not tried again
+    tune.search(raised, {"first_trials": [first]}, n_trials=0)
+    assert [trial.state.name for trial in raised.get_trials()] == ["FAIL"]
     settings = {"env": "CartPole-v1", "name": "cem"}
     held = tune.hold_study_lock(settings, tmp_path)
     other = subprocess.run(
@@ -327,6 +333,11 @@ def test_a_first_trial_whose_run_was_killed_is_tried_again_and_a_study_runs_in_o
         cwd=REPO_ROOT / "benchmarks",
     )
     assert other.returncode == 1 and "another tune.py runs the study CartPole-v1__cem" in other.stderr
+    searched_args = ["--storage", str(tmp_path), "--out", str(tmp_path / "out")]
+    searched = run(
+        str(REPO_ROOT / "benchmarks" / "tune.py"), "--env", "CartPole-v1", "--algo", "cem", "--summary", *searched_args
+    )
+    assert searched.returncode == 1 and "another tune.py runs the study" in searched.stderr  # the script takes the lock
     held.close()
 
 
@@ -553,23 +564,27 @@ def test_the_long_runs_queue_every_search_still_to_run_in_one_lane_only(tmp_path
     assert set(lanes_of) == unshipped and ("Walker2d-v5", "cmaes") in unshipped
 
 
-def test_a_search_chooses_among_the_trials_played_on_the_most_search_seeds():
+def test_a_search_chooses_among_the_trials_played_on_every_search_seed():
     """Where an env's search seeds grow after a confirmation, a trial rerun on all of them beats one with a higher mean
-    over fewer (3 lucky seeds must not outrank 8 that include its failures)."""
+    over fewer (3 lucky seeds must not outrank 8 that include its failures), and only such a trial is shipped."""
     sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
     import optuna
     import tune
 
     the_study = optuna.create_study(direction="maximize")
     distributions = {"x": optuna.distributions.FloatDistribution(0.0, 1.0)}
+    seeds = list(range(100, 108))
     for number, (value, confirmed) in enumerate([(99.0, [98.0, 99.0]), (95.0, [94.0] * 7)]):
         the_study.add_trial(
             optuna.trial.create_trial(
                 value=value, params={"x": 0.5}, distributions=distributions, user_attrs={"seed": 100, "train_cpu_s": 1.0}
             )
         )
-        the_study.set_user_attr(f"confirmation-{number}", [{"final_mean": final, "train_cpu_s": 1.0} for final in confirmed])
+        runs = [{"seed": seed, "final_mean": final, "train_cpu_s": 1.0} for seed, final in zip(seeds[1:], confirmed)]
+        the_study.set_user_attr(f"confirmation-{number}", runs)
     lucky, steady = the_study.get_trials()
-    seeds = list(range(100, 108))
     assert tune.preference(the_study, steady, seeds) > tune.preference(the_study, lucky, seeds)
     assert tune.preference(the_study, lucky, seeds)[1] > tune.preference(the_study, steady, seeds)[1]  # higher, on 3
+    chosen = {"number": 0, "finals": [99.0, 98.0, 99.0], "seeds": [100, 101, 102], "preset": {}}
+    with pytest.raises(SystemExit, match=r"trial 0 has not played search seeds \[103, 104, 105, 106, 107\]"):
+        tune.write_preset({"settings": {"seeds": seeds, "env": "X", "algo": "cem"}, "chosen": chosen}, Path("unused"))
