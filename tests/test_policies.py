@@ -61,3 +61,22 @@ def test_no_bias_on_worker_processes_equals_in_process():
 def test_bad_linear_policy_kwargs(policy_kwargs, match):
     with pytest.raises(ValueError, match=match):
         PopulationES("LinearPolicy", ENV_ID, policy_kwargs=policy_kwargs)
+
+
+@pytest.mark.parametrize("policy", ["MlpPolicy", "LinearPolicy"])
+def test_zero_output_starts_every_seed_from_the_zero_action_and_saves(algo, policy, tmp_path):
+    """``zero_output``: the output layer starts at zero (the midpoint action for every observation and seed, where the
+    default starts elsewhere), and a trained and saved model keeps the setting."""
+    obs = np.stack([gym.make(ENV_ID).observation_space.sample() for _ in range(10)])
+    kwargs = {**FAST_KWARGS.get(algo, {}), "policy_kwargs": {"zero_output": True}}
+    models = [algo(policy, ENV_ID, seed=seed, **kwargs) for seed in (0, 1)]
+    for model in models:
+        np.testing.assert_array_equal(model.predict(obs, deterministic=True)[0], np.zeros((10, 2), dtype=np.float32))
+    assert not np.array_equal(algo(policy, ENV_ID, seed=0).predict(obs)[0], np.zeros((10, 2), dtype=np.float32))
+    models[0].learn(1_500)
+    models[0].save(tmp_path / "model.zip")
+    loaded = algo.load(tmp_path / "model.zip")
+    assert loaded.policy.zero_output is True
+    np.testing.assert_array_equal(loaded.predict(obs)[0], models[0].predict(obs)[0])
+    with pytest.raises(ValueError, match="zero_output must be True or False, got 1"):
+        algo(policy, ENV_ID, policy_kwargs={"zero_output": 1})

@@ -64,6 +64,10 @@ class MlpPolicy(BasePolicy):
     :param clip_obs: bound of the normalised observations (with ``normalize_obs``)
     :param normalize_images: SB3's flag (image observations are rejected, so it has no effect)
     :param bias: whether every layer has a bias
+    :param zero_output: start from the zero output (the midpoint of the action bounds; action 0 for Discrete): the
+        output layer's weights and bias are zero, as sb3-contrib ARS's ``zero_policy`` starts its linear policy. The
+        hidden layers keep their random initialisation, so the search starts from the same action everywhere whatever
+        the seed (on MountainCarContinuous-v0 a seed's random output layer decides whether a run ever finds the flag)
     """
 
     #: added to the variance before the square root, as VecNormalize's default epsilon
@@ -79,6 +83,7 @@ class MlpPolicy(BasePolicy):
         clip_obs: float = 10.0,
         normalize_images: bool = True,
         bias: bool = True,
+        zero_output: bool = False,
     ) -> None:
         check_spaces(observation_space, action_space, type(self).__name__)
         if activation_fn not in ACTIVATIONS:
@@ -93,6 +98,8 @@ class MlpPolicy(BasePolicy):
             raise ValueError(f"clip_obs must be a number > 0, got {clip_obs!r}")
         if not isinstance(bias, bool):
             raise ValueError(f"bias must be True or False, got {bias!r}")
+        if not isinstance(zero_output, bool):
+            raise ValueError(f"zero_output must be True or False, got {zero_output!r}")
         super().__init__(
             observation_space,
             action_space,
@@ -108,6 +115,11 @@ class MlpPolicy(BasePolicy):
             if index < len(net_arch):
                 modules.append(activation_fn())
         self.net = nn.Sequential(*modules)
+        self.zero_output = zero_output
+        if zero_output:
+            with th.no_grad():
+                for parameter in modules[-1].parameters():
+                    parameter.zero_()
         self.normalize_obs, self.clip_obs = normalize_obs, float(clip_obs)
         obs_dim = self.layer_sizes[0]
         # VecNormalize's initial statistics (mean 0, var 1, count 1e-4); float64 buffers are not parameters (theta)
@@ -126,6 +138,7 @@ class MlpPolicy(BasePolicy):
             normalize_obs=self.normalize_obs,
             clip_obs=self.clip_obs,
             bias=self.bias,
+            zero_output=self.zero_output,
         )
         return data
 
@@ -193,6 +206,7 @@ class LinearPolicy(MlpPolicy):
     :param normalize_obs: normalise observations with the policy's own running statistics (see :class:`MlpPolicy`)
     :param clip_obs: bound of the normalised observations (with ``normalize_obs``)
     :param normalize_images: SB3's flag (image observations are rejected, so it has no effect)
+    :param zero_output: start from the zero policy (see :class:`MlpPolicy`), as sb3-contrib ARS's ``zero_policy``
     """
 
     def __init__(
@@ -204,12 +218,13 @@ class LinearPolicy(MlpPolicy):
         clip_obs: float = 10.0,
         normalize_images: bool = True,
         net_arch: list[int] | None = None,
+        zero_output: bool = False,
     ) -> None:
         if net_arch not in (None, []):
             raise ValueError(f"LinearPolicy has no hidden layer: net_arch must be [] or left out, got {net_arch!r}")
         super().__init__(
             observation_space, action_space, net_arch=[], activation_fn=nn.Identity, normalize_obs=normalize_obs,
-            clip_obs=clip_obs, normalize_images=normalize_images, bias=bias,
+            clip_obs=clip_obs, normalize_images=normalize_images, bias=bias, zero_output=zero_output,
         )  # fmt: skip
 
     def _get_constructor_parameters(self) -> dict[str, Any]:

@@ -1,0 +1,90 @@
+"""Whether a MountainCarContinuous-v0 run finds the flag depends on its seed's random output layer: CEM's preset for
+the env from its random initialisation and from a zero output layer (``policy_kwargs["zero_output"]``), on the
+benchmark seeds 0-4 and the fresh seeds 200-204, each run evaluated on 20 fixed-seed episodes.
+
+Read top to bottom: settings, one run, the driver that writes ``benchmarks/results/zero_output/mcc.{json,md}`` with
+the command, versions and machine. It times nothing.
+
+    python benchmarks/zero_output.py
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import time
+from pathlib import Path
+
+import gymnasium as gym
+from provenance import provenance
+from records import write_atomically
+
+from sb3_gradfree import CEM
+from sb3_gradfree.hyperparams import load_preset
+
+ENV_ID = "MountainCarContinuous-v0"
+SEEDS = [0, 1, 2, 3, 4, 200, 201, 202, 203, 204]
+EPISODES, EVAL_SEED_OFFSET = 20, 10_000_000
+FLAG = 90.0  # gymnasium's reward_threshold: a run that ends below it has not learnt to reach the flag
+OUT = Path(__file__).resolve().parent / "results" / "zero_output"
+
+
+def run(seed: int, zero_output: bool) -> float:
+    """The preset's mean return over the held-out episodes after its n_timesteps, from seed ``seed``."""
+    extra = {"policy_kwargs": {"zero_output": True}} if zero_output else {}  # updates the preset's policy_kwargs
+    model = CEM.from_preset(ENV_ID, ENV_ID, seed=seed, **extra)
+    model.learn(load_preset("cem", ENV_ID)["n_timesteps"])
+    env = gym.make(ENV_ID)
+    returns = []
+    for episode in range(EPISODES):
+        obs, _ = env.reset(seed=EVAL_SEED_OFFSET + episode)
+        done, total = False, 0.0
+        while not done:
+            action, _ = model.predict(obs, deterministic=True)
+            obs, reward, terminated, truncated, _ = env.step(action)
+            total, done = total + float(reward), terminated or truncated
+        returns.append(total)
+    return statistics.mean(returns)
+
+
+def main() -> None:
+    finals = {variant: {} for variant in ("random", "zero_output")}
+    for seed in SEEDS:
+        for variant in finals:
+            finals[variant][seed] = run(seed, variant == "zero_output")
+            print(f"seed {seed} {variant}: {finals[variant][seed]:.1f}", flush=True)
+    record = {
+        "command": "python benchmarks/zero_output.py",
+        "environment": {"date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **provenance()},
+        "settings": {"env": ENV_ID, "algo": "cem", "preset": ENV_ID, "seeds": SEEDS, "episodes": EPISODES},
+        "finals": finals,
+    }
+    OUT.mkdir(parents=True, exist_ok=True)
+    write_atomically(OUT / "mcc.json", (json.dumps(record, indent=1) + "\n").encode())
+    write_atomically(OUT / "mcc.md", markdown(record).encode())
+    print(markdown(record))
+
+
+def markdown(record: dict) -> str:
+    environment, finals = record["environment"], record["finals"]
+    lines = [
+        f"# {ENV_ID}: CEM's preset from its random output layer and from a zero one",
+        "",
+        f"Command: `{record['command']}`  ",
+        f"Date: {environment['date']}, commit {environment['git_commit'][:10]}, machine {environment['machine']}  ",
+        "Versions: " + ", ".join(f"{k} {v}" for k, v in environment["versions"].items()) + "  ",
+        f"Each run: the preset's n_timesteps from the seed, then {EPISODES} fixed-seed episodes (mean return); a run "
+        f"below {FLAG:.0f} has not learnt to reach the flag.",
+        "",
+        "| output layer | " + " | ".join(f"seed {seed}" for seed in SEEDS) + " | runs that reach the flag |",
+        "|---|" + "---:|" * (len(SEEDS) + 1),
+    ]
+    for variant, by_seed in finals.items():
+        values = list(by_seed.values())
+        cells = " | ".join(f"{value:.1f}" for value in values)
+        lines.append(f"| {variant.replace('_', ' ')} | {cells} | {sum(value >= FLAG for value in values)}/{len(values)} |")
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    main()
