@@ -4,11 +4,13 @@ a run paused with SIGTERM checkpoints at its next safe point, exits, and resumes
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
 import sys
 import time
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -162,7 +164,9 @@ def test_paused_run_checkpoints_exits_and_resumes_bit_identical(tmp_path, name):
     paused_at = int(stdout.split("paused at ")[1].split()[0])
     number = int(stdout.split(f"{paused_at} env steps (checkpoint ")[1].split(")")[0])
     newest = max(int(path.name[5:]) for path in folder.glob("ckpt-*") if path.name[5:].isdigit())
-    assert number == newest > 1  # written at the pause, after the periodic one the test waited for
+    assert number == newest  # the pause's own checkpoint, or the periodic one the pause came during (a slow write)
+    data = json.loads(zipfile.ZipFile(folder / f"ckpt-{newest}" / "model.zip").read("data"))
+    assert data["num_timesteps"] == paused_at  # either way written at the safe point where the run paused
     assert paused_at < RUNS[name]["budget_steps"]  # at a safe point mid-run, not at the end of training
     output = finish(driver(config, paused))
     assert f"resumed at {paused_at} env steps" in output
