@@ -37,6 +37,9 @@ def machine_name() -> str:
 
 def provenance() -> dict:
     commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=ROOT).stdout.strip()
+    changed = subprocess.run(
+        ["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True, cwd=ROOT
+    ).stdout.strip()
     versions = {"python": platform.python_version(), "sb3_gradfree": sb3_gradfree.__version__}
     for name in PACKAGES:
         try:  # from the installed metadata: importing ray, cma and evotorch costs seconds of CPU in every run
@@ -47,6 +50,7 @@ def provenance() -> dict:
         "machine": machine_name(),
         "machine_speed": machine_speed(),
         "git_commit": commit,
+        "git_dirty": bool(changed),  # tracked files differed from the commit: it is not the whole of what ran
         "versions": versions,
     }
 

@@ -47,7 +47,7 @@ from provenance import provenance
 from records import write_atomically
 
 from sb3_gradfree import ALGORITHMS
-from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES, trial_kwargs
+from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES, trial_kwargs, with_added_params
 
 ROOT = Path(__file__).resolve().parent
 DEFAULT_CONFIG = ROOT / "configs" / "tune.yml"
@@ -212,7 +212,7 @@ def rebuild(the_study: optuna.Study, algo: str, record: dict) -> None:
     for trial in sorted(record["trials"], key=lambda trial: trial["number"]):
         state = optuna.trial.TrialState[trial["state"]]
         finished = state in (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED)
-        params = trial["params"] if finished else {}  # a failed one only keeps the numbering (they may be partial)
+        params = with_added_params(trial["params"]) if finished else {}  # a failed one only keeps the numbering
         frozen = optuna.trial.create_trial(
             state=state if finished else optuna.trial.TrialState.FAIL,
             value=trial["value"] if finished else None,  # a pruned one: its last report
@@ -232,9 +232,11 @@ def search(the_study: optuna.Study, settings: dict, n_trials: int, after_each=la
     killed = [trial.number for trial in the_study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,))]
     for number in killed:
         the_study.tell(number, state=optuna.trial.TrialState.FAIL)  # its process was killed
-    tried = [given_params(trial) for trial in the_study.get_trials(deepcopy=False) if trial.number not in killed]
+    tried = [
+        with_added_params(given_params(trial)) for trial in the_study.get_trials(deepcopy=False) if trial.number not in killed
+    ]
     for params in settings["first_trials"]:  # once per study, and again where its run was killed (not where it raised)
-        if params not in tried:
+        if with_added_params(params) not in tried:
             the_study.enqueue_trial(params)
     done = (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED)
     remaining = n_trials - len(the_study.get_trials(deepcopy=False, states=done))

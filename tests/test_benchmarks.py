@@ -231,7 +231,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     config["startup_trials"], config["warmup_evaluations"] = 1, 1
     config["evaluation"].update(every_steps=1000, episodes=2, final_episodes=3)
     first = {"n_directions": 4, "top_fraction": 0.5, "sigma": 0.3, "learning_rate": 0.2, "network": "linear-nobias"}
-    first |= {"normalize_obs": False, "n_eval_episodes": 1, "common_random_numbers": False}
+    first |= {"normalize_obs": False, "zero_output": True, "n_eval_episodes": 1, "common_random_numbers": False}
     config["envs"] = {"CartPole-v1": {"n_timesteps": 3000, "budget_steps": 3000, "first_trials": {"zeroth_order": [first]}}}
     config["plan"] = {"trials": {"zeroth_order": 5}, "confirm": {"zeroth_order": 0}}  # what a search naming no counts runs
     (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
@@ -268,14 +268,16 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
         {key: trial[key] for key in kept} for trial in summary["trials"]
     ]
     assert len(after["trials"]) == 5 and after["trials"][4]["seed"] == 101 and after["chosen"]["number"] == chosen["number"]
-    for trial in after["trials"]:  # a summary written before it kept the pruner's reports: rebuilt all the same
+    for trial in after["trials"]:  # a summary written before it kept the pruner's reports and before zero_output
         del trial["intermediate_values"], trial["curve"]
+        trial["params"].pop("zero_output", None)
     (tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").write_text(json.dumps(after))
     shutil.rmtree(tmp_path / "studies")
     old = run(tune, *common, "--trials", "5", "--summary")
     assert old.returncode == 0 and "study rebuilt from its summary: 5 trials" in old.stdout, old.stderr
     again = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())
-    assert [trial["params"] for trial in again["trials"]] == [trial["params"] for trial in after["trials"]]
+    older = [{"zero_output": False, **trial["params"]} for trial in after["trials"]]  # what they ran with
+    assert [trial["params"] for trial in again["trials"]] == older
     pruned = [trial for trial in again["trials"] if trial["state"] == "PRUNED"]
     assert pruned and all(trial["intermediate_values"] == {str(trial["pruned_at"]): trial["value"]} for trial in pruned)
     other = run(tune, *common, "--trials", "1", "--budget-steps", "2000")  # another trial budget: a search of its own
@@ -588,3 +590,18 @@ def test_a_search_chooses_among_the_trials_played_on_every_search_seed():
     chosen = {"number": 0, "finals": [99.0, 98.0, 99.0], "seeds": [100, 101, 102], "preset": {}}
     with pytest.raises(SystemExit, match=r"trial 0 has not played search seeds \[103, 104, 105, 106, 107\]"):
         tune.write_preset({"settings": {"seeds": seeds, "env": "X", "algo": "cem"}, "chosen": chosen}, Path("unused"))
+
+
+def test_a_record_says_whether_tracked_files_differed_from_its_commit(tmp_path):
+    """provenance's git_dirty: a number measured from an uncommitted tree names the last commit, and says so."""
+    shutil.copy(REPO_ROOT / "benchmarks" / "provenance.py", tmp_path / "provenance.py")
+    git = ["git", "-C", str(tmp_path), "-c", "user.name=t", "-c", "user.email=t@t"]
+    for command in (["init", "-q"], ["add", "provenance.py"], ["commit", "-qm", "provenance"]):
+        subprocess.run([*git, *command], check=True)
+    read = [sys.executable, "-c", "import provenance; print(provenance.provenance()['git_dirty'])"]
+    assert subprocess.run(read, cwd=tmp_path, capture_output=True, text=True, check=True).stdout.strip() == "False"
+    (tmp_path / "untracked.txt").write_text("not part of the commit, not of what ran")
+    assert subprocess.run(read, cwd=tmp_path, capture_output=True, text=True, check=True).stdout.strip() == "False"
+    with (tmp_path / "provenance.py").open("a") as module:
+        module.write("\n# changed\n")
+    assert subprocess.run(read, cwd=tmp_path, capture_output=True, text=True, check=True).stdout.strip() == "True"

@@ -21,7 +21,7 @@ evaluation:
 recommended:
   CartPole-v1: zeroth_order
   Acrobot-v1: population_es
-  MountainCarContinuous-v0: cem
+  MountainCarContinuous-v0: zeroth_order
   Pendulum-v1: zeroth_order
   LunarLander-v3: zeroth_order
 
@@ -55,7 +55,7 @@ runs:
   MountainCarContinuous-v0.cem: {env: MountainCarContinuous-v0, algo: cem, preset: auto, seeds: *recommended,
                                  evaluation: {every_steps: 20000}}
   MountainCarContinuous-v0.zeroth_order: {env: MountainCarContinuous-v0, algo: zeroth_order, preset: auto,
-                                          evaluation: {every_steps: 20000}}
+                                          seeds: *recommended, evaluation: {every_steps: 20000}}
   MountainCarContinuous-v0.population_es: {env: MountainCarContinuous-v0, algo: population_es, preset: auto,
                                            evaluation: {every_steps: 20000}}
   MountainCarContinuous-v0.pgpe: {env: MountainCarContinuous-v0, algo: pgpe, preset: auto, evaluation: {every_steps: 20000}}

@@ -38,13 +38,17 @@ evaluation:
   periodic_seed_offset: 20000000
 
 
-# the zoo's ARS policies and episode settings, as first trials share them (linear-raw: with a bias, as Swimmer-v5's
-# trial 0 ran)
-x-linear-raw: &linear-raw {network: linear, normalize_obs: false, n_eval_episodes: 1, common_random_numbers: false}
-x-nobias-raw: &nobias-raw {network: linear-nobias, normalize_obs: false, n_eval_episodes: 1, common_random_numbers: false}
-x-nobias-normalised: &nobias-normalised {network: linear-nobias, normalize_obs: true, n_eval_episodes: 1,
+# the zoo's ARS policies and episode settings, as first trials share them: its policy starts from zero (sb3-contrib
+# ARS's zero_policy; ours zeroes the output layer, theirs every weight, the same for a linear policy); linear-raw:
+# with a bias and from a random output layer, as Swimmer-v5's trial 0 ran
+x-linear-raw: &linear-raw {network: linear, normalize_obs: false, zero_output: false, n_eval_episodes: 1,
+                           common_random_numbers: false}
+x-nobias-raw: &nobias-raw {network: linear-nobias, normalize_obs: false, zero_output: true, n_eval_episodes: 1,
+                           common_random_numbers: false}
+x-nobias-normalised: &nobias-normalised {network: linear-nobias, normalize_obs: true, zero_output: true, n_eval_episodes: 1,
                                          common_random_numbers: false}
-x-mlp-normalised: &mlp-normalised {network: mlp32, normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}
+x-mlp-normalised: &mlp-normalised {network: mlp32, normalize_obs: true, zero_output: true, n_eval_episodes: 1,
+                                   common_random_numbers: false}
 
 envs:
   CartPole-v1: {n_timesteps: 50000, budget_steps: 50000, evaluation: {every_steps: 5000}}
@@ -55,16 +59,52 @@ envs:
     # the best 3 of each search confirmed on 5 more search seeds: on 3, settings that find the flag only on some
     # seeds (CEM's and CMAES's choices: 3 of 5 and 1 of 2 benchmark seeds) looked as reliable as those that always do
     seeds: [100, 101, 102, 103, 104, 105, 106, 107]
-    plan: {confirm: {zeroth_order: 3, population_es: 3, cem: 3, pgpe: 3, cmaes: 3}}
-    first_trials:   # the zoo's ARS settings (its Pendulum-v1 ones), added after trial 40
-      zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.1, learning_rate: 0.36, network: mlp32,
-                      normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
+    # trials 42 (ZerothOrder), 20 (CEM, PGPE, CMAES) and 40 (PopulationES) and later: each search's choice on 8
+    # seeds again from a zero output layer (zero_output; from its random one, seeds 1 and 3 of the suite never found
+    # the flag with CEM's: benchmarks/results/zero_output/mcc.md), ZerothOrder's also with the zoo's settings
+    plan:
+      trials: {zeroth_order: 66, population_es: 41, cem: 21, pgpe: 21, cmaes: 21}
+      confirm: {zeroth_order: 3, population_es: 3, cem: 3, pgpe: 3, cmaes: 3}
+    first_trials:
+      zeroth_order:   # the zoo's ARS settings of Pendulum-v1, from a random output layer (trial 42)
+        - {n_directions: 4, top_fraction: 0.25, sigma: 0.1, learning_rate: 0.36, network: mlp32, normalize_obs: true,
+           zero_output: false, n_eval_episodes: 1, common_random_numbers: false}
+        # the zoo's settings for this env (its Pendulum-v1 ones with delta_std 0.2: learning_rate 0.18 here), from a
+        # random output layer as the zoo's (zero_policy: false) and from a zero one
+        - {n_directions: 4, top_fraction: 0.25, sigma: 0.2, learning_rate: 0.18, network: mlp32, normalize_obs: true,
+           zero_output: false, n_eval_episodes: 1, common_random_numbers: false}
+        - {n_directions: 4, top_fraction: 0.25, sigma: 0.2, learning_rate: 0.18, network: mlp32, normalize_obs: true,
+           zero_output: true, n_eval_episodes: 1, common_random_numbers: false}
+        # the choices of the search (trial 44) and the shipped preset (trial 32), from a zero output layer
+        - {n_directions: 4, top_fraction: 0.25, sigma: 0.0857687439335979, learning_rate: 0.15142391336502556,
+           network: mlp32, normalize_obs: true, zero_output: true, n_eval_episodes: 1, common_random_numbers: false}
+        - {n_directions: 8, top_fraction: 0.25, sigma: 0.11100257613912685, learning_rate: 1.5059576859606227,
+           network: mlp64, normalize_obs: true, zero_output: true, n_eval_episodes: 3, common_random_numbers: false}
+      population_es:
+        - {n_perturbations: 16, sigma: 0.040570432326003145, top_k: 4, elitism: true, network: linear-nobias,
+           normalize_obs: true, zero_output: true, n_eval_episodes: 1, common_random_numbers: false}
+      cem:
+        - {n_perturbations: 16, elite_fraction: 0.1882126153027429, sigma: 0.18885587459583283,
+           extra_noise: 0.0010754812537634385, network: mlp32, normalize_obs: true, zero_output: true, n_eval_episodes: 2,
+           common_random_numbers: false}
+      pgpe:
+        - {n_directions: 25, learning_rate: 0.05174645623871611, sigma: 0.3356494438431955,
+           stdev_learning_rate: 0.19321194887741325, network: linear, normalize_obs: true, zero_output: true,
+           n_eval_episodes: 1, common_random_numbers: true}
+      cmaes:
+        - {n_perturbations: 24, sigma: 0.05033879868890647, separable: false, network: mlp64, normalize_obs: true,
+           zero_output: true, n_eval_episodes: 2, common_random_numbers: false}
   Pendulum-v1:
     n_timesteps: 2000000
     budget_steps: 500000
     first_trials:
-      zeroth_order: [{n_directions: 4, top_fraction: 0.25, sigma: 0.1, learning_rate: 0.36, network: mlp32,
-                      normalize_obs: true, n_eval_episodes: 1, common_random_numbers: false}]
+      zeroth_order:
+        # the zoo's ARS settings, from a random output layer (trial 20; trial 0 of the 2M-step search)
+        - {n_directions: 4, top_fraction: 0.25, sigma: 0.1, learning_rate: 0.36, network: mlp32, normalize_obs: true,
+           zero_output: false, n_eval_episodes: 1, common_random_numbers: false}
+        # the 2M-step search's choice (its trial 10, the preset), from a zero output layer (its trial 20)
+        - {n_directions: 16, top_fraction: 0.25, sigma: 0.7108712754193253, learning_rate: 0.24182543763871467,
+           network: mlp64, normalize_obs: true, zero_output: true, n_eval_episodes: 1, common_random_numbers: true}
   LunarLander-v3: {n_timesteps: 2000000, budget_steps: 1000000, evaluation: {every_steps: 100000}, startup_trials: 3}
   # The MuJoCo and BipedalWalker searches' first trials: the zoo's ARS settings for ZerothOrder (where the space lacks
   # a value, the nearest one, said so). For the other algorithms the zoo's policy, observation normalisation, one

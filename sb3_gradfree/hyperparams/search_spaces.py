@@ -20,13 +20,24 @@ NETWORKS: dict[str, dict[str, Any]] = {
 }
 
 
+#: parameters a space gained after some searches had run, with the value their trials ran with (so that an older
+#: trial still replays): before zero_output, every policy started from its random output layer
+ADDED_PARAMS: dict[str, Any] = {"zero_output": False}
+
+
 def common(trial: Any, episodes: tuple[int, ...] = (1, 2, 3)) -> dict[str, Any]:
-    """The settings every algorithm shares: the network, observation normalisation, episodes per candidate, CRN."""
+    """The settings every algorithm shares: the network, observation normalisation, a zero or random output layer at
+    the start, episodes per candidate, CRN."""
     network = NETWORKS[trial.suggest_categorical("network", list(NETWORKS))]
     normalize_obs = trial.suggest_categorical("normalize_obs", [True, False])
+    zero_output = trial.suggest_categorical("zero_output", [False, True])
     return {
         "policy": network["policy"],
-        "policy_kwargs": {**network["policy_kwargs"], "normalize_obs": normalize_obs},
+        "policy_kwargs": {
+            **network["policy_kwargs"],
+            "normalize_obs": normalize_obs,
+            **({"zero_output": True} if zero_output else {}),
+        },
         "n_eval_episodes": trial.suggest_categorical("n_eval_episodes", list(episodes)),
         "common_random_numbers": trial.suggest_categorical("common_random_numbers", [True, False]),
     }
@@ -99,8 +110,13 @@ SEARCH_SPACES: dict[str, Callable[[Any], dict[str, Any]]] = {
 }
 
 
+def with_added_params(params: dict[str, Any]) -> dict[str, Any]:
+    """A trial's parameters with those it ran without (:data:`ADDED_PARAMS`)."""
+    return {**ADDED_PARAMS, **params}
+
+
 def trial_kwargs(algorithm: str, params: dict[str, Any]) -> dict[str, Any]:
     """The keyword arguments of a finished trial from its ``trial.params``."""
     import optuna
 
-    return SEARCH_SPACES[algorithm](optuna.trial.FixedTrial(params))
+    return SEARCH_SPACES[algorithm](optuna.trial.FixedTrial(with_added_params(params)))

@@ -71,30 +71,6 @@ Acrobot-v1:
   reward_offset: 0.0
   policy_kwargs: {bias: true, normalize_obs: true}
 
-# MountainCarContinuous-v0: trial 32 of the preset search (benchmarks/tune.py, configs/tune.yml: 62 Optuna trials of
-# 500,000 env steps; finals 93.9, 94.9, 94.3, 94.2, 93.8, 94.5, 94.6, 93.8 on search seeds 100-107), not its choice:
-# the search prefers trial 44, which never found the flag on benchmark seeds 0 and 1 (docs/modules/presets.md;
-# benchmarks/results/tune/MountainCarContinuous-v0/zeroth_order.md). Do not --write-preset over it unheard.
-# n_timesteps: the zoo's ARS budget for the env.
-MountainCarContinuous-v0:
-  n_timesteps: 500000
-  policy: MlpPolicy
-  learning_rate: 1.51
-  sigma: 0.111
-  n_eval_episodes: 3
-  n_directions: 8
-  top_directions: 2
-  normalize_step: true
-  fitness_shaping: none
-  n_center_episodes: 0
-  common_random_numbers: false
-  noise_correlation: 0.0
-  weight_decay: 0.0
-  reward_offset: 0.0
-  policy_kwargs:
-    net_arch: [64]
-    normalize_obs: true
-
 # LunarLander-v3: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 1,000,000 env steps
 # on search seeds [100, 101, 102], the best rerun on every search seed; trial 18, finals 266.1, 266.5, 265.8;
 # benchmarks/results/tune/LunarLander-v3/zeroth_order.md). n_timesteps: the zoo's ARS budget for the env.
@@ -136,3 +112,28 @@ Pendulum-v1:
   policy_kwargs:
     net_arch: [64]
     normalize_obs: true
+
+# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 66 Optuna trials of
+# 500,000 env steps on search seeds [100, 101, 102, 103, 104, 105, 106, 107], the best rerun on every search seed;
+# trial 64, finals 98.7, 98.6, 98.5, 98.1, 98.2, 98.5, 97.8, 98.5;
+# benchmarks/results/tune/MountainCarContinuous-v0/zeroth_order.md). n_timesteps: the env's preset budget in
+# configs/tune.yml.
+MountainCarContinuous-v0:
+  n_timesteps: 500000
+  policy: MlpPolicy
+  learning_rate: 0.151
+  sigma: 0.0858
+  n_eval_episodes: 1
+  n_directions: 4
+  top_directions: 1
+  normalize_step: true
+  fitness_shaping: none
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: true
+    zero_output: true
