@@ -270,14 +270,16 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     assert len(after["trials"]) == 5 and after["trials"][4]["seed"] == 101 and after["chosen"]["number"] == chosen["number"]
     for trial in after["trials"]:  # a summary written before it kept the pruner's reports and before zero_output
         del trial["intermediate_values"], trial["curve"]
-        trial["params"].pop("zero_output", None)
+        if trial["params"]["zero_output"] is False:  # such a trial ran from a random output layer
+            del trial["params"]["zero_output"]
     (tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").write_text(json.dumps(after))
     shutil.rmtree(tmp_path / "studies")
     old = run(tune, *common, "--trials", "5", "--summary")
     assert old.returncode == 0 and "study rebuilt from its summary: 5 trials" in old.stdout, old.stderr
     again = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())
+    assert any("zero_output" not in trial["params"] for trial in after["trials"])
     older = [{"zero_output": False, **trial["params"]} for trial in after["trials"]]  # what they ran with
-    assert [trial["params"] for trial in again["trials"]] == older
+    assert [trial["params"] for trial in again["trials"]] == older and older[0]["zero_output"] is True
     pruned = [trial for trial in again["trials"] if trial["state"] == "PRUNED"]
     assert pruned and all(trial["intermediate_values"] == {str(trial["pruned_at"]): trial["value"]} for trial in pruned)
     other = run(tune, *common, "--trials", "1", "--budget-steps", "2000")  # another trial budget: a search of its own
@@ -321,6 +323,14 @@ def test_a_first_trial_whose_run_was_killed_is_tried_again_and_a_study_runs_in_o
     assert states == [("FAIL", first), ("WAITING", first)]
     tune.search(the_study, {"first_trials": [first]}, n_trials=0)
     assert len(the_study.get_trials()) == 2  # waiting already: not enqueued twice
+    older = optuna.create_study(direction="maximize")  # a trial of a search from before its space drew zero_output
+    older.add_trial(
+        optuna.trial.create_trial(params=first, distributions={"x": optuna.distributions.FloatDistribution(0, 1)}, value=1.0)
+    )
+    tune.search(older, {"first_trials": [{**first, "zero_output": False}]}, n_trials=0)
+    assert len(older.get_trials()) == 1  # it ran with zero_output off: this first trial is the one it played
+    tune.search(older, {"first_trials": [{**first, "zero_output": True}]}, n_trials=0)
+    assert [trial.state.name for trial in older.get_trials()] == ["COMPLETE", "WAITING"]  # this one it did not
     raised = optuna.create_study(direction="maximize")
     raised.enqueue_trial(first)
     raised.tell(raised.ask(), state=optuna.trial.TrialState.FAIL)  # it raised (not killed): not tried again

@@ -97,7 +97,7 @@ envs:
   Pendulum-v1:
     n_timesteps: 2000000
     budget_steps: 500000
-    first_trials:
+    first_trials:   # shared by the 500k-step search and the 2M-step one (tune.py --budget-steps 2000000)
       zeroth_order:
         # the zoo's ARS settings, from a random output layer (trial 20; trial 0 of the 2M-step search)
         - {n_directions: 4, top_fraction: 0.25, sigma: 0.1, learning_rate: 0.36, network: mlp32, normalize_obs: true,

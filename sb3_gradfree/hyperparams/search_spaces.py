@@ -2,8 +2,9 @@
 what rl_zoo3's ``--optimize`` samples (:mod:`sb3_gradfree.zoo`).
 
 A search space is a function of an ``optuna.Trial`` that returns constructor keyword arguments (with ``policy`` and
-``policy_kwargs``), in the preset files' format. Replayed on ``optuna.trial.FixedTrial(trial.params)`` it rebuilds a
-finished trial's keyword arguments, so that the same function samples and converts.
+``policy_kwargs``), in the preset files' format. Replayed on a finished trial's parameters (:func:`trial_kwargs`,
+which adds those an older trial ran without) it rebuilds its keyword arguments, so that the same function samples
+and converts.
 """
 
 from __future__ import annotations
@@ -112,7 +113,7 @@ SEARCH_SPACES: dict[str, Callable[[Any], dict[str, Any]]] = {
 
 def with_added_params(params: dict[str, Any]) -> dict[str, Any]:
     """A trial's parameters with those it ran without (:data:`ADDED_PARAMS`)."""
-    return {**ADDED_PARAMS, **params}
+    return {**params, **{name: value for name, value in ADDED_PARAMS.items() if name not in params}}
 
 
 def trial_kwargs(algorithm: str, params: dict[str, Any]) -> dict[str, Any]:
