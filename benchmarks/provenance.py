@@ -37,7 +37,10 @@ def machine_name() -> str:
 
 def provenance() -> dict:
     commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=ROOT).stdout.strip()
-    status = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True, cwd=ROOT)
+    inputs = ["--", ":(top,exclude)benchmarks/results"]  # the results written so far are outputs, not what ran
+    status = subprocess.run(
+        ["git", "status", "--porcelain", "--untracked-files=no", *inputs], capture_output=True, text=True, cwd=ROOT
+    )
     versions = {"python": platform.python_version(), "sb3_gradfree": sb3_gradfree.__version__}
     for name in PACKAGES:
         try:  # from the installed metadata: importing ray, cma and evotorch costs seconds of CPU in every run
@@ -48,7 +51,8 @@ def provenance() -> dict:
         "machine": machine_name(),
         "machine_speed": machine_speed(),
         "git_commit": commit,
-        # tracked files differed from the commit when this was written (untracked ones are not counted); None: no git
+        # tracked files (results aside; untracked ones are not counted) differed from the commit when this was written;
+        # None: no git
         "git_dirty": bool(status.stdout.strip()) if status.returncode == 0 else None,
         "versions": versions,
     }

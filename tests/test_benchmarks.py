@@ -611,6 +611,11 @@ def test_a_record_says_whether_tracked_files_differed_from_its_commit(tmp_path):
     read = [sys.executable, "-c", "import provenance; print(provenance.provenance()['git_dirty'])"]
     assert subprocess.run(read, cwd=tmp_path, capture_output=True, text=True, check=True).stdout.strip() == "False"
     (tmp_path / "untracked.txt").write_text("not part of the commit, not of what ran")
+    (tmp_path / "benchmarks" / "results").mkdir(parents=True)
+    (tmp_path / "benchmarks" / "results" / "record.json").write_text("{}")
+    subprocess.run([*git, "add", "benchmarks"], check=True)
+    subprocess.run([*git, "commit", "-qm", "a result"], check=True)
+    (tmp_path / "benchmarks" / "results" / "record.json").write_text('{"rewritten": true}')  # an output, not an input
     assert subprocess.run(read, cwd=tmp_path, capture_output=True, text=True, check=True).stdout.strip() == "False"
     with (tmp_path / "provenance.py").open("a") as module:
         module.write("\n# changed\n")
