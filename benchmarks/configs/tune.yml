@@ -105,7 +105,22 @@ envs:
         # the 2M-step search's choice (its trial 10, the preset), from a zero output layer (its trial 20)
         - {n_directions: 16, top_fraction: 0.25, sigma: 0.7108712754193253, learning_rate: 0.24182543763871467,
            network: mlp64, normalize_obs: true, zero_output: true, n_eval_episodes: 1, common_random_numbers: true}
-  LunarLander-v3: {n_timesteps: 2000000, budget_steps: 1000000, evaluation: {every_steps: 100000}, startup_trials: 3}
+  LunarLander-v3:
+    n_timesteps: 2000000
+    budget_steps: 1000000
+    evaluation: {every_steps: 100000}
+    startup_trials: 3
+    # CEM's search ran its 6 trials before it had a first trial (trial 6 is it)
+    plan: {trials: {cem: 7}}
+    # the LunarLanderContinuous-v3 presets of CEM, PGPE and CMAES, in their spaces (PGPE's step size 0.15 constant:
+    # the space has no schedule); the continuous env is the same lander
+    first_trials:
+      cem: [{n_perturbations: 64, elite_fraction: 0.25, sigma: 0.5, extra_noise: 0.01, network: linear,
+             normalize_obs: true, zero_output: false, n_eval_episodes: 1, common_random_numbers: true}]
+      pgpe: [{n_directions: 25, learning_rate: 0.15, sigma: 1.06, stdev_learning_rate: 0.1, network: linear,
+              normalize_obs: false, zero_output: false, n_eval_episodes: 1, common_random_numbers: true}]
+      cmaes: [{n_perturbations: 24, sigma: 0.5, separable: false, network: linear, normalize_obs: true,
+               zero_output: false, n_eval_episodes: 8, common_random_numbers: true}]
   # The MuJoCo and BipedalWalker searches' first trials: the zoo's ARS settings for ZerothOrder (where the space lacks
   # a value, the nearest one, said so). For the other algorithms the zoo's policy, observation normalisation, one
   # episode per candidate and no common random numbers, and:
