@@ -19,12 +19,12 @@
 #   benchmarks/long_runs.sh plan [a|b]    # the commands each lane would run, one a line; starts nothing
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SUITE_RUNS=${SUITE_RUNS:-"LunarLander-v3.zeroth_order LunarLander-v3.population_es Pendulum-v1.population_es Pendulum-v1.ars-zoo Swimmer-v5.ars-zoo"}
+SUITE_RUNS=${SUITE_RUNS:-"LunarLander-v3.zeroth_order LunarLander-v3.population_es LunarLander-v3.cem Pendulum-v1.population_es Pendulum-v1.ars-zoo Swimmer-v5.ars-zoo"}
 # the preset searches still to run (ENV:ALGO, tune.yml's plan), shared out in turn: lane A the first, lane B the second,
 # ... (a failed search is logged and the lane goes on with the next; tune.py's lock keeps a study to one process)
 SEARCHES=${SEARCHES-"$(for env in Swimmer-v5 LunarLander-v3 HalfCheetah-v5 BipedalWalker-v3 Hopper-v5 Walker2d-v5; do
   for algo in population_es zeroth_order cem pgpe cmaes; do
-    [[ $env == LunarLander-v3 && $algo =~ zeroth_order|population_es ]] || echo "$env:$algo"
+    [[ $env == LunarLander-v3 && $algo =~ zeroth_order|population_es|cem ]] || echo "$env:$algo"
   done
 done)"}
 LANES=${2:-a b}

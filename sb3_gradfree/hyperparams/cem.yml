@@ -90,3 +90,21 @@ MountainCarContinuous-v0:
   policy_kwargs:
     net_arch: [32]
     normalize_obs: true
+
+# LunarLander-v3: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 7 Optuna trials of 1,000,000 env
+# steps on search seeds [100, 101, 102], the best rerun on every search seed; trial 6, finals 198.8, 262.8, 36.8;
+# benchmarks/results/tune/LunarLander-v3/cem.md). n_timesteps: the env's preset budget in configs/tune.yml.
+LunarLander-v3:
+  n_timesteps: 2000000
+  policy: LinearPolicy
+  n_perturbations: 64
+  sigma: 0.5
+  elite_fraction: 0.25
+  extra_noise: 0.01
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: true, normalize_obs: true}
