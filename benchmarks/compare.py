@@ -576,6 +576,9 @@ def train(protocol: Protocol, model: Any, spec: dict) -> int:
     budget = spec["budget_steps"]
     if not protocol.finished and model is not None and budget > model.num_timesteps:
         callbacks = [*protocol.callbacks, protocol_callback(protocol, spec.get("budget_iterations"))]
+        from stable_baselines3.common.logger import Logger
+
+        model.set_logger(Logger(folder=None, output_formats=[]))  # SB3's own makes an empty /tmp/SB3-<time> per learn
         model.learn(budget - model.num_timesteps, callback=callbacks, reset_num_timesteps=model.num_timesteps == 0)
     if model is None or budget == 0:
         return 0

@@ -434,12 +434,14 @@ def write_preset(record: dict, presets: Path) -> None:
         )
     env, algo = settings["env"], settings["algo"]
     finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])
-    n_trials = sum(trial["state"] in ("COMPLETE", "PRUNED") for trial in record["trials"])
+    counted = [trial for trial in record["trials"] if trial["state"] in ("COMPLETE", "PRUNED")]
+    trial_seeds = sorted({trial["seed"] for trial in counted})  # an env's seeds may have grown during its search
     comment = (
         textwrap.fill(
-            f"{env}: the preset search's choice (benchmarks/tune.py, configs/tune.yml: {n_trials} Optuna trials of "
-            f"{settings['budget_steps']:,} env steps on search seeds {settings['seeds']}, the best rerun on every search "
-            f"seed; trial {chosen['number']}, finals {finals}; benchmarks/results/tune/{env}/{settings['name']}.md). "
+            f"{env}: the preset search's choice (benchmarks/tune.py, configs/tune.yml: {len(counted)} Optuna trials of "
+            f"{settings['budget_steps']:,} env steps, each on one of search seeds {trial_seeds}, the best rerun on every "
+            f"search seed {settings['seeds']}; trial {chosen['number']}, finals {finals}; "
+            f"benchmarks/results/tune/{env}/{settings['name']}.md). "
             "n_timesteps: the env's preset budget in configs/tune.yml.",
             width=118,
             initial_indent="# ",
@@ -450,8 +452,10 @@ def write_preset(record: dict, presets: Path) -> None:
     )
     entry = comment + yaml.safe_dump({env: chosen["preset"]}, sort_keys=False, default_flow_style=None)
     path = presets / f"{algo}.yml"
-    blocks = [block for block in path.read_text().rstrip("\n").split("\n\n") if f"\n{env}:" not in f"\n{block}"]
-    path.write_text("\n\n".join([*blocks, entry.rstrip("\n")]) + "\n")
+    blocks = path.read_text().rstrip("\n").split("\n\n")
+    shipped = next((i for i, block in enumerate(blocks) if f"\n{env}:" in f"\n{block}"), len(blocks))
+    blocks[shipped : shipped + 1] = [entry.rstrip("\n")]  # in the place of the entry it replaces
+    path.write_text("\n\n".join(blocks) + "\n")
 
 
 def main() -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import statistics
 import subprocess
@@ -23,8 +24,8 @@ MAIN = REPO_ROOT / "benchmarks" / "configs" / "main.yml"
 ENVPOOL = REPO_ROOT / "benchmarks" / "configs" / "envpool.yml"
 
 
-def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, *args], capture_output=True, text=True, timeout=1500, cwd=REPO_ROOT)
+def run(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, *args], capture_output=True, text=True, timeout=1500, cwd=REPO_ROOT, env=env)
 
 
 #: the presets.yml runs of the quick test: the two presets, their 1M-step baselines and two ablations (one each)
@@ -255,9 +256,12 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     assert again.returncode == 0, again.stdout + again.stderr
     assert len(json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())["trials"]) == 4
     presets = yaml.safe_load((tmp_path / "presets" / "zeroth_order.yml").read_text())
-    assert presets["CartPole-v1"] == chosen["preset"]  # the shipped entry replaced by this search's choice
+    assert presets["CartPole-v1"] == chosen["preset"]  # the shipped entry replaced by this search's choice, in its place
+    assert list(presets) == list(yaml.safe_load((REPO_ROOT / "sb3_gradfree" / "hyperparams" / "zeroth_order.yml").read_text()))
     assert presets["LunarLanderContinuous-v3"] == load_preset("zeroth_order", "LunarLanderContinuous-v3")  # the others kept
     written = tmp_path / "presets" / "zeroth_order.yml"
+    comment = "4 Optuna trials of 3,000 env steps, each on one of search seeds [100, 101, 102], the best rerun on every"
+    assert comment in written.read_text().replace("\n# ", " ")
     assert f"This is the `CartPole-v1` preset that `{written}` ships." in markdown.read_text()
     shutil.rmtree(tmp_path / "studies")  # a new machine: the study is rebuilt from the summary and goes on
     rebuilt = run(tune, *common)  # the plan's 5 trials
@@ -511,8 +515,23 @@ def test_suite_runs_the_env_presets_and_reports_beside_the_zoo(tmp_path):
         seeds = len(spec.get("seeds", config["seeds"]))
         assert seeds >= (5 if recommended.get(spec["env"]) == spec["algo"] else 2), name
     names = ["CartPole-v1.zeroth_order", "CartPole-v1.pgpe", "CartPole-v1.ars-zoo"]
-    done = run(str(COMPARE), "--quick", "--jobs", "2", "--config", str(SUITE), "--out", str(tmp_path), "--only", *names)
+    temp = tmp_path / "tmp"  # SB3's default logger would leave an empty SB3-<time> folder there per run
+    temp.mkdir()
+    done = run(
+        str(COMPARE),
+        "--quick",
+        "--jobs",
+        "2",
+        "--config",
+        str(SUITE),
+        "--out",
+        str(tmp_path),
+        "--only",
+        *names,
+        env={**os.environ, "TMPDIR": str(temp)},
+    )
     assert done.returncode == 0, done.stdout + done.stderr
+    assert not list(temp.glob("SB3-*"))
     pgpe = read_record(tmp_path / "CartPole-v1.pgpe__seed0.json.gz")
     assert pgpe["env"] == "CartPole-v1" and len(pgpe["final_returns"]) == 3
     zoo = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "zoo_ars.yml").read_text())

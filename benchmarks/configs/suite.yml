@@ -60,8 +60,9 @@ runs:
                                            evaluation: {every_steps: 20000}}
   MountainCarContinuous-v0.pgpe: {env: MountainCarContinuous-v0, algo: pgpe, preset: auto, evaluation: {every_steps: 20000}}
   MountainCarContinuous-v0.cmaes: {env: MountainCarContinuous-v0, algo: cmaes, preset: auto, evaluation: {every_steps: 20000}}
+  # seeds 5-9 ran on the machine of ZerothOrder's records (0-4 on another), so that their CPU seconds compare
   MountainCarContinuous-v0.ars-zoo: {env: MountainCarContinuous-v0, algo: ars, budget_steps: 500000, normalize_obs: true,
-                                     seeds: *recommended, evaluation: {every_steps: 20000},
+                                     seeds: *ten, evaluation: {every_steps: 20000},
                                      hyperparams: {<<: *pendulum-ars, delta_std: 0.2}}
 
   Pendulum-v1.zeroth_order: {env: Pendulum-v1, algo: zeroth_order, preset: auto, seeds: *recommended, evaluation: {every_steps: 50000}}

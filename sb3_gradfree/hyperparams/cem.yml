@@ -70,9 +70,9 @@ Pendulum-v1:
     net_arch: [64]
     normalize_obs: false
 
-# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of
-# 500,000 env steps on search seeds [100, 101, 102, 103, 104, 105, 106, 107], the best rerun on every search seed;
-# trial 6, finals 97.7, 98.4, 98.3, 98.5, 98.3, 98.5, 98.8, 98.4;
+# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 21 Optuna trials of
+# 500,000 env steps, each on one of search seeds [100, 101, 102, 104], the best rerun on every search seed [100, 101,
+# 102, 103, 104, 105, 106, 107]; trial 6, finals 97.7, 98.4, 98.3, 98.5, 98.3, 98.5, 98.8, 98.4;
 # benchmarks/results/tune/MountainCarContinuous-v0/cem.md). n_timesteps: the env's preset budget in configs/tune.yml.
 MountainCarContinuous-v0:
   n_timesteps: 500000

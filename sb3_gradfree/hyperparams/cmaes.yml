@@ -64,9 +64,9 @@ Pendulum-v1:
     net_arch: [64]
     normalize_obs: false
 
-# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of
-# 500,000 env steps on search seeds [100, 101, 102, 103, 104, 105, 106, 107], the best rerun on every search seed;
-# trial 10, finals 98.6, 98.0, 98.2, 96.4, 97.9, -0.1, 98.1, 98.6;
+# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 21 Optuna trials of
+# 500,000 env steps, each on one of search seeds [100, 101, 102, 104], the best rerun on every search seed [100, 101,
+# 102, 103, 104, 105, 106, 107]; trial 10, finals 98.6, 98.0, 98.2, 96.4, 97.9, -0.1, 98.1, 98.6;
 # benchmarks/results/tune/MountainCarContinuous-v0/cmaes.md). n_timesteps: the env's preset budget in
 # configs/tune.yml.
 MountainCarContinuous-v0:

@@ -89,9 +89,9 @@ Pendulum-v1:
     net_arch: [64]
     normalize_obs: false
 
-# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of
-# 500,000 env steps on search seeds [100, 101, 102, 103, 104, 105, 106, 107], the best rerun on every search seed;
-# trial 12, finals 98.4, 94.7, 95.4, 93.9, 95.5, -0.2, 97.7, 95.3;
+# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 21 Optuna trials of
+# 500,000 env steps, each on one of search seeds [100, 101, 102, 104], the best rerun on every search seed [100, 101,
+# 102, 103, 104, 105, 106, 107]; trial 12, finals 98.4, 94.7, 95.4, 93.9, 95.5, -0.2, 97.7, 95.3;
 # benchmarks/results/tune/MountainCarContinuous-v0/pgpe.md). n_timesteps: the env's preset budget in configs/tune.yml.
 MountainCarContinuous-v0:
   n_timesteps: 500000

@@ -105,9 +105,9 @@ Pendulum-v1:
     net_arch: [64]
     normalize_obs: true
 
-# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 40 Optuna trials of
-# 500,000 env steps on search seeds [100, 101, 102, 103, 104, 105, 106, 107], the best rerun on every search seed;
-# trial 30, finals 99.1, -0.0, 89.1, -0.2, 99.0, -0.3, 99.0, 89.2;
+# MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 41 Optuna trials of
+# 500,000 env steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102,
+# 103, 104, 105, 106, 107]; trial 30, finals 99.1, -0.0, 89.1, -0.2, 99.0, -0.3, 99.0, 89.2;
 # benchmarks/results/tune/MountainCarContinuous-v0/population_es.md). n_timesteps: the env's preset budget in
 # configs/tune.yml.
 MountainCarContinuous-v0:

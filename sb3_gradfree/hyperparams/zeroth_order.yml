@@ -114,8 +114,8 @@ Pendulum-v1:
     normalize_obs: true
 
 # MountainCarContinuous-v0: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 66 Optuna trials of
-# 500,000 env steps on search seeds [100, 101, 102, 103, 104, 105, 106, 107], the best rerun on every search seed;
-# trial 64, finals 98.7, 98.6, 98.5, 98.1, 98.2, 98.5, 97.8, 98.5;
+# 500,000 env steps, each on one of search seeds [100, 101, 102, 103, 106, 107], the best rerun on every search seed
+# [100, 101, 102, 103, 104, 105, 106, 107]; trial 64, finals 98.7, 98.6, 98.5, 98.1, 98.2, 98.5, 97.8, 98.5;
 # benchmarks/results/tune/MountainCarContinuous-v0/zeroth_order.md). n_timesteps: the env's preset budget in
 # configs/tune.yml.
 MountainCarContinuous-v0:
