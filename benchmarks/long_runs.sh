@@ -19,7 +19,7 @@
 #   benchmarks/long_runs.sh plan [a|b]    # the commands each lane would run, one a line; starts nothing
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SUITE_RUNS=${SUITE_RUNS:-"LunarLander-v3.zeroth_order LunarLander-v3.population_es LunarLander-v3.cem Pendulum-v1.population_es Pendulum-v1.ars-zoo Swimmer-v5.ars-zoo"}
+SUITE_RUNS=${SUITE_RUNS:-"LunarLander-v3.zeroth_order LunarLander-v3.population_es LunarLander-v3.cem Pendulum-v1.population_es Pendulum-v1.ars-zoo Swimmer-v5.ars-zoo Hopper-v5.ars-zoo"}
 # the preset searches still to run (ENV:ALGO, tune.yml's plan), shared out in turn: lane A the first, lane B the second,
 # ... (a failed search is logged and the lane goes on with the next; tune.py's lock keeps a study to one process)
 SEARCHES=${SEARCHES-"$(for env in Swimmer-v5 LunarLander-v3 HalfCheetah-v5 BipedalWalker-v3 Hopper-v5 Walker2d-v5; do
@@ -96,5 +96,9 @@ for state in sorted(Path(sys.argv[1]).glob("*/*/ckpt-*/state.pkl")):
     print(f"{state.parent.parent.name} {state.parent.name}: {steps} env steps, {protocol['train_cpu']:.0f} training CPU s, "
           f"last evaluation {last['mean']:.1f} at {last['steps']}")
 PY
+    ;;
+  *)
+    echo "long_runs.sh: the command is start, stop, status or plan, not '$1'" >&2
+    exit 2
     ;;
 esac
