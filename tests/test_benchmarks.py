@@ -593,6 +593,11 @@ def test_the_long_runs_queue_every_search_still_to_run_in_one_lane_only(tmp_path
     tune_envs = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())["envs"]
     unshipped = {(env, algo) for env in tune_envs for algo in SEARCH_SPACES if env not in env_presets(algo)}
     assert set(lanes_of) == unshipped and ("Walker2d-v5", "cmaes") in unshipped
+    suite_names = set(yaml.safe_load(SUITE.read_text())["runs"])
+    queued = {name for line in planned if "--only" in line for name in line.split("--only")[1].split() if "." in name}
+    assert queued and queued <= suite_names  # every suite run a lane queues is one of suite.yml's
+    wrong = subprocess.run(["bash", str(script), "frob"], capture_output=True, text=True, env={"STATE": str(tmp_path)})
+    assert wrong.returncode == 2 and "start, stop, status or plan, not 'frob'" in wrong.stderr
 
 
 def test_a_search_chooses_among_the_trials_played_on_every_search_seed():
