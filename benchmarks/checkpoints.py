@@ -82,14 +82,20 @@ class CheckpointStore:
             manifest = json.loads((checkpoint / MANIFEST).read_text())
         except (OSError, ValueError):
             return "no readable manifest (half-written)"
+        if not isinstance(manifest, dict) or not isinstance(files := manifest.get("files"), dict):
+            return "a manifest without its files (corrupt)"
         if manifest.get("key") != self.key:
             return "made by other settings"
         present = {path.name for path in checkpoint.iterdir()} - {MANIFEST}
-        if present != set(manifest["files"]):
-            return f"files {sorted(present)} differ from the manifest's {sorted(manifest['files'])}"
-        for name, expected in manifest["files"].items():
+        if present != set(files):
+            return f"files {sorted(present)} differ from the manifest's {sorted(files)}"
+        for name, expected in files.items():
             path = checkpoint / name
-            if path.stat().st_size != expected["bytes"] or sha256(path) != expected["sha256"]:
+            try:
+                intact = path.stat().st_size == expected["bytes"] and sha256(path) == expected["sha256"]
+            except (KeyError, TypeError):
+                return f"the manifest's entry of {name} is not a size and checksum (corrupt)"
+            if not intact:
                 return f"{name} does not match its checksum (corrupt)"
         return None
 

@@ -555,10 +555,13 @@ def run_env(config: dict, name: str) -> str:
     return config["runs"][name].get("env", config.get("env"))
 
 
-def run_key(config: dict, name: str, seed: int) -> str:
+def run_key(config: dict, name: str, seed: int, seeds: list[int] | None = None) -> str:
     """What makes a run this run: a checkpoint of other settings is never resumed. The run's list of seeds is not
-    one of its settings: adding seeds to a run keeps the checkpoints of the seeds it had."""
+    one of its settings: adding seeds to a run keeps the checkpoints of the seeds it had (``seeds``: the key as it was
+    computed before, with that list)."""
     spec = {key: value for key, value in config["runs"][name].items() if key != "seeds"}
+    if seeds is not None:
+        spec["seeds"] = seeds
     settings = {
         "spec": spec,
         "evaluation": config["evaluation"],
@@ -652,6 +655,7 @@ def run_one(
         "final_mean": float(np.mean(final_returns)),
         "final_std": float(np.std(final_returns)),
         "run_key": run_key(config, name, seed),
+        **({"preset_hyperparams": run_preset(config, name)} if spec["algo"] in OURS and "preset" in spec else {}),
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         **environment(),
     }
@@ -726,6 +730,14 @@ def pause_driver(signum: int, frame: Any) -> None:
         child.send_signal(signal.SIGTERM)
 
 
+def made_by_these_settings(record: dict, config: dict, name: str, seed: int) -> bool:
+    """Whether a record comes from the run's settings now: its key is the run's (or the run's as computed before the
+    seed list left it, with the seeds the record names); a record from before keys were stored is taken as it is."""
+    key = record.get("run_key")
+    seeds = record.get("settings", {}).get("seeds", config["seeds"])
+    return key is None or key in (run_key(config, name, seed), run_key(config, name, seed, seeds))
+
+
 def launch(args: argparse.Namespace, config: dict, name: str, seed: int) -> str:
     """Run one (name, seed) in a child process (its own CPU and memory accounting)."""
     if PauseRequest.requested:
@@ -741,9 +753,9 @@ def launch(args: argparse.Namespace, config: dict, name: str, seed: int) -> str:
             if not kept.exists():
                 continue
             record = read_record(kept)
-            if record.get("run_key", run_key(config, name, seed)) != run_key(config, name, seed):
+            if not made_by_these_settings(record, config, name, seed):
                 print(f"{name} seed {seed}: its kept record {kept} was made by other settings: running it again", flush=True)
-                break  # (records from before run keys were stored are taken as they are)
+                break
             write_record(record_path(args.out, name, seed), record)
             return f"restored {name} seed {seed}: its record from {kept}"
         return run_child(args, name, seed, descriptor)
@@ -816,11 +828,12 @@ def main() -> None:
         finish(args.out, args.checkpoints, name, seed, record)
         return
     signal.signal(signal.SIGTERM, pause_driver)
-    todo = [
-        (name, seed)
-        for name, seed in planned_runs(config, args.only, args.seeds)
-        if existing_record(args.out, name, seed) is None
-    ]
+    todo = []
+    for name, seed in planned_runs(config, args.only, args.seeds):
+        if (path := existing_record(args.out, name, seed)) is None:
+            todo.append((name, seed))
+        elif not made_by_these_settings(read_record(path), config, name, seed):  # e.g. its preset has changed since
+            print(f"WARNING: {path} was made by other settings than the config's now: delete it to run it again")
     print(f"{len(todo)} runs to do (finished ones in {args.out} are skipped)", flush=True)
     failed = paused = False
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:

@@ -244,9 +244,10 @@ def table_lines(rows: list[dict]) -> list[str]:
     ]
     for row in rows:
         low, high = row["iqm_ci"]
+        ci = f"[{low:.1f}, {high:.1f}]" if np.isfinite([low, high]).all() else "[-] (one seed)"
         lines.append(
             f"| {row['name']} | {row['seeds']} | {row['env_steps']:,} | {row['final_mean']:.1f} ± {row['final_std']:.1f} "
-            f"| {row['iqm']:.1f} [{low:.1f}, {high:.1f}] | {row['success_rate']:.0%} | {row['solved']}/{row['seeds']} "
+            f"| {row['iqm']:.1f} {ci} | {row['success_rate']:.0%} | {row['solved']}/{row['seeds']} "
             f"| {fmt(row['solve_steps'])} / {fmt(row['solve_wall_s'])} / {fmt(row['solve_cpu_s'])} "
             f"| {row['train_wall_s']:,.0f} | {row['train_cpu_s']:,.0f} | {row['energy_wh']:.2f} | {machine_cell(row)} |"
         )
@@ -860,9 +861,11 @@ def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | 
     ars = next((records for records in runs.values() if records[0]["algo"] == "ars"), None)
     names = sorted(runs, key=lambda name: (runs[name][0]["algo"] != recommended, runs[name][0]["algo"] == "ars", name))
     lines = []
+    # ARS's seconds as measured on the machine of the recommended run (that of the goal), where it ran there
+    ours = next((records for records in runs.values() if records[0]["algo"] == recommended), None)
     for name in names:
         records, row = runs[name], summary_row(name, runs[name], solved)
-        timed, where = seconds_records(records)
+        timed, where = seconds_records(records, among=ours if records[0]["algo"] == "ars" else None)
         seconds = summary_row(name, timed, solved) if timed else {"solve_cpu_s": None, "train_cpu_s": None}
         algo = records[0]["algo"] + (" (recommended)" if records[0]["algo"] == recommended else "")
         if records[0]["algo"] == "ars":
@@ -890,10 +893,11 @@ def most_seeds_machine(records: list[dict], among: list[dict] | None = None) -> 
     return counts.most_common(1)[0] if counts else None
 
 
-def seconds_records(records: list[dict]) -> tuple[list[dict], str]:
-    """The records whose seconds a suite row shows, those of the machine that ran most of its seeds, and a note that
-    names that machine where other seeds ran elsewhere (no records: every seed was resumed on another machine)."""
-    most = most_seeds_machine(records)
+def seconds_records(records: list[dict], among: list[dict] | None = None) -> tuple[list[dict], str]:
+    """The records whose seconds a suite row shows, those of the machine that ran most of its seeds (only machines
+    that also ran one of ``among``, if given and any did), and a note that names that machine where other seeds ran
+    elsewhere (no records: every seed was resumed on another machine)."""
+    most = (among is not None and most_seeds_machine(records, among)) or most_seeds_machine(records)
     if most is None:
         return [], f" ({MIXED})"
     machine, count = most
@@ -944,13 +948,15 @@ def suite_lines(suite: dict[str, list[dict]], config: dict, zoo: dict, planned: 
         "",
         "Made from the records of `python benchmarks/compare.py --jobs 2 --config benchmarks/configs/suite.yml --out "
         'benchmarks/results/suite`. Each run of ours trains with the env\'s preset (`from_preset("auto", env_id)`, '
-        "found by `benchmarks/tune.py` on search seeds 100-102) for its `n_timesteps`, on benchmark seeds 0-4 for the "
-        "algorithm README recommends for the env and 0-1 for the others; ARS with the zoo's settings runs under the "
-        "same protocol. Final: the mean over seeds of each seed's 100 held-out episodes (± the std over seeds). "
+        "found by `benchmarks/tune.py` on search seeds 100 and up, disjoint from the benchmark seeds: configs/tune.yml) "
+        "for its `n_timesteps`, on the benchmark seeds of suite.yml (at least 5 for the algorithm README recommends for "
+        "the env, at least 2 for the others: the seeds column); ARS with the zoo's settings runs under the same "
+        "protocol. Final: the mean over seeds of each seed's 100 held-out episodes (± the std over seeds). "
         "Threshold: gymnasium's `reward_threshold`, the ARS paper's for MuJoCo (Swimmer 325, Hopper 3120, "
         "HalfCheetah 3430, Walker2d 4390), none for Pendulum; solved: final >= threshold; env steps and training "
         "CPU seconds to the first periodic evaluation >= threshold, medians over the seeds that got there (seconds: of "
-        "the machine that ran most of the run's seeds, named where others ran elsewhere). CPU share: "
+        "the machine that ran most of the run's seeds, for ARS among the machines of the recommended run, named where "
+        "others ran elsewhere). CPU share: "
         "median training CPU seconds over those of the ARS run here, on the same machine. The zoo's published "
         "numbers are single runs "
         f"(source: {zoo['source']}, configs/zoo_ars.yml). Goal: final at or above the zoo's, with a budget "

@@ -11,8 +11,10 @@ Read top to bottom: settings (benchmarks/configs/tune.yml), one trial, the searc
 - The study lives in an SQLite file under ``--storage`` (outside the checkout): a killed search resumes with the
   next trial when started again (the trial that was running is marked failed and not counted). The summary is
   rewritten after every trial and every confirmation run, with what the study needs (each trial's parameters,
-  value, pruner reports and confirmation runs): where the SQLite file is lost (a new machine), the study is rebuilt
-  from the summary in the checkout and goes on from there.
+  value, pruner reports and confirmation runs): where the SQLite file is lost (a new machine), or its trials drew
+  from a search space that has changed since (Optuna would refuse new trials; the file is kept beside), the study is
+  rebuilt from the summary in the checkout and goes on from there. The sampler is seeded by the number of trials so
+  far, so that a resumed search does not draw the parameters of its first start again.
 - ``--confirm K`` runs the K best finished trials on the search seeds they have not played; the preset is the trial
   with the best mean over all search seeds (the cheaper in CPU seconds among equal ones; where an env's seeds grew
   after a confirmation, among the trials played on all of them). The summary (every
@@ -167,25 +169,56 @@ def hold_study_lock(settings: dict, storage: Path) -> Any:
 
 
 def study(settings: dict, storage: Path, summary_file: Path | None = None) -> optuna.Study:
-    """The study from its SQLite file; where the file is new and ``summary_file`` exists, rebuilt from that."""
+    """The study from its SQLite file; where the file is new, or its trials were drawn from an older search space
+    (Optuna refuses new trials then; the file is kept beside), rebuilt from ``summary_file`` where it exists."""
     storage.mkdir(parents=True, exist_ok=True)
     database = storage / f"{settings['env']}__{settings['name']}.db"
-    lost = not database.exists() and summary_file is not None and summary_file.exists()
-    pruner = optuna.pruners.MedianPruner(
-        n_startup_trials=settings["startup_trials"],
-        n_warmup_steps=settings["warmup_evaluations"] * settings["evaluation"]["every_steps"],
+    summary_file = summary_file if summary_file is not None and summary_file.exists() else None
+    the_study = open_study(settings, database)
+    if change := space_change(the_study, settings["algo"]):
+        if summary_file is None:
+            raise SystemExit(f"{database}: {change}; there is no summary to rebuild it from: move the file away")
+        kept = database.with_name(f"{database.name}.before-space-change-{time.strftime('%Y%m%dT%H%M%S')}")
+        database.rename(kept)
+        print(f"{change}: the study is rebuilt on the search space now ({database.name} kept as {kept.name})", flush=True)
+        the_study = open_study(settings, database)
+    if summary_file is not None and not the_study.trials:  # a new machine, or the space changed
+        rebuild(the_study, settings["algo"], json.loads(summary_file.read_text()))
+    # a sampler seeded by the trials so far: seeded alike at every start, it would draw the same parameters again
+    the_study.sampler = optuna.samplers.TPESampler(
+        n_startup_trials=settings["startup_trials"], seed=len(the_study.trials), multivariate=True
     )
-    the_study = optuna.create_study(
+    return the_study
+
+
+def open_study(settings: dict, database: Path) -> optuna.Study:
+    return optuna.create_study(
         study_name=f"{settings['env']}__{settings['name']}",
         storage=f"sqlite:///{database}",
         load_if_exists=True,
         direction="maximize",
-        sampler=optuna.samplers.TPESampler(n_startup_trials=settings["startup_trials"], seed=0, multivariate=True),
-        pruner=pruner,
+        pruner=optuna.pruners.MedianPruner(
+            n_startup_trials=settings["startup_trials"],
+            n_warmup_steps=settings["warmup_evaluations"] * settings["evaluation"]["every_steps"],
+        ),
     )
-    if lost:
-        rebuild(the_study, settings["algo"], json.loads(summary_file.read_text()))
-    return the_study
+
+
+def space_change(the_study: optuna.Study, algo: str) -> str | None:
+    """Where a trial of the study drew a parameter from a distribution that the search space no longer has (other
+    choices of a categorical, another kind): which; None where the space still holds every trial's."""
+    for trial in the_study.get_trials(deepcopy=False):
+        try:
+            now = search_space_distributions(algo, with_added_params(trial.params))
+        except ValueError:  # a trial that failed before it drew every parameter
+            continue
+        for name, drawn in trial.distributions.items():
+            try:
+                if name in now:
+                    optuna.distributions.check_distribution_compatibility(drawn, now[name])
+            except ValueError as error:
+                return f"trial {trial.number} drew {name} from {drawn}, the space now from {now[name]} ({error})"
+    return None
 
 
 def search_space_distributions(algo: str, params: dict) -> dict[str, optuna.distributions.BaseDistribution]:
@@ -218,13 +251,19 @@ def rebuild(the_study: optuna.Study, algo: str, record: dict) -> None:
             value=trial["value"] if finished else None,  # a pruned one: its last report
             params=params,
             distributions=search_space_distributions(algo, params) if finished else {},
-            user_attrs={key: trial[key] for key in TRIAL_ATTRS if trial.get(key) is not None},
+            user_attrs={key: trial[key] for key in TRIAL_ATTRS if trial.get(key) is not None} | raised_with(trial),
             intermediate_values=reports(trial),
         )
         the_study.add_trial(frozen)
         if trial["confirmation"]:
             the_study.set_user_attr(f"confirmation-{trial['number']}", trial["confirmation"])
     print(f"study rebuilt from its summary: {len(record['trials'])} trials", flush=True)
+
+
+def raised_with(trial: dict) -> dict:
+    """A failed trial's parameters, as a user attribute, so that it counts as tried (a first trial is not enqueued
+    again where it raised); a trial that was running or waiting was killed, and is tried again."""
+    return {"given_params": trial["params"]} if trial["state"] == "FAIL" and trial["params"] else {}
 
 
 def search(the_study: optuna.Study, settings: dict, n_trials: int, after_each=lambda: None) -> None:
@@ -245,8 +284,9 @@ def search(the_study: optuna.Study, settings: dict, n_trials: int, after_each=la
 
 
 def given_params(trial: optuna.trial.FrozenTrial) -> dict:
-    """A trial's parameters; those it was enqueued with where it has none (waiting, or failed before it drew them)."""
-    return trial.params or trial.system_attrs.get("fixed_params", {})
+    """A trial's parameters; those it was enqueued with where it has none (waiting, or failed before it drew them), or
+    those it raised with before its study was rebuilt."""
+    return trial.params or trial.system_attrs.get("fixed_params") or trial.user_attrs.get("given_params", {})
 
 
 # ------------------------------------------------------------------------------------------------ confirmation
@@ -327,7 +367,7 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
             {
                 "number": trial.number,
                 "state": trial.state.name,
-                "params": trial.params,
+                "params": given_params(trial),
                 "seed": attrs.get("seed"),
                 "value": trial.value,
                 "final_std": attrs.get("final_std"),
@@ -472,6 +512,9 @@ def main() -> None:
     parser.add_argument("--storage", type=Path, default=Path("/work/bench-state/tune"), help="folder of the studies")
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args()
+    for name in ("trials", "confirm"):
+        if getattr(args, name) is not None and getattr(args, name) < 0:
+            parser.error(f"--{name} is a count of trials, 0 or more, not {getattr(args, name)}")
     optuna.logging.set_verbosity(optuna.logging.INFO)
     settings = load_settings(args.config, args.env, args.algo, args.budget_steps)
     folder = args.out / args.env

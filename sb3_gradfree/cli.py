@@ -8,7 +8,7 @@ import functools
 import inspect
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, cast
 
 import gymnasium as gym
@@ -23,11 +23,13 @@ from sb3_gradfree.algorithms import ALGORITHMS
 from sb3_gradfree.common.base import PopulationBasedAlgorithm
 from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
 from sb3_gradfree.engine import registry
-from sb3_gradfree.hyperparams import auto_preset, load_preset, preset_names, shipped_presets
+from sb3_gradfree.hyperparams import auto_preset, load_preset, preset_names, schedule_value, shipped_presets
 from sb3_gradfree.population_es import PopulationES
 
 #: seed offset of the final evaluation envs, so they never replay a training seed's episodes
 EVAL_SEED_OFFSET = 1_000_000
+#: the SubprocVecEnv's envs of ``train --subproc`` without ``--n-envs``
+SUBPROC_ENVS = 8
 
 
 def algorithm_class(name: str) -> type[PopulationBasedAlgorithm]:
@@ -45,6 +47,19 @@ def load_saved(args: argparse.Namespace) -> PopulationBasedAlgorithm:
         return algorithms.load_model(args.path, device="cpu")
     except ValueError as error:
         raise SystemExit(f"sb3-gradfree {args.command}: {error}; e.g. --algo {next(iter(ALGORITHMS))}") from None
+
+
+def at_least(minimum: int) -> Callable[[str], int]:
+    """An argparse type: an integer of at least ``minimum`` (argparse names the option in its error)."""
+
+    def count(text: str) -> int:
+        value = int(text)
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"an integer >= {minimum}, not {value}")
+        return value
+
+    count.__name__ = f"integer >= {minimum}"  # argparse's word for a text that is no integer
+    return count
 
 
 def annealing_value(text: str) -> int | float:
@@ -66,7 +81,7 @@ def parse_hyperparameters(pairs: Sequence[str], algo: type[PopulationBasedAlgori
         if not sep or name not in accepted:
             raise SystemExit(f"--hp {pair!r}: expected NAME=VALUE with NAME one of {', '.join(accepted)}")
         try:
-            hyperparameters[name] = ast.literal_eval(text)
+            hyperparameters[name] = schedule_value(ast.literal_eval(text))  # "lin_X": a linear schedule, as in a preset
         except (ValueError, SyntaxError):
             raise SystemExit(f"--hp {pair!r}: VALUE must be a Python literal (number, list, dict, string)") from None
     return hyperparameters
@@ -107,22 +122,7 @@ def train(args: argparse.Namespace) -> None:
     evaluator = "vecenv" if args.subproc else args.evaluator
     # The model's own VecEnv (for SB3's API) has one env, or the SubprocVecEnv to step through. The engine builds its
     # envs with gym.make: SB3's make_vec_env uses render_mode="rgb_array", which makes LunarLander steps much dearer.
-    env = make_vec_env(
-        args.env,
-        n_envs=args.n_envs if args.subproc else 1,
-        seed=args.seed,
-        vec_env_cls=SubprocVecEnv if args.subproc else DummyVecEnv,
-    )
-    evaluator_kwargs: dict[str, Any] = {}
-    if evaluator == "envpool" or args.simulator == "envpool":
-        env = args.env  # EnvPool makes its envs from the id
-        evaluator_kwargs = {"simulator": "envpool"} if evaluator != "envpool" else {}
-    elif evaluator != "vecenv":
-        evaluator_kwargs = {"env_factory": functools.partial(gym.make, args.env), "envs_per_worker": args.n_envs}
-    if args.n_workers is not None:
-        evaluator_kwargs["n_workers"] = args.n_workers
-    if args.ray_address is not None:
-        evaluator_kwargs["address"] = args.ray_address
+    env, evaluator_kwargs = engine_arguments(args, evaluator)
     try:
         callbacks = [SigmaAnnealingCallback(*args.anneal)] if args.anneal else []
         model = make_model(
@@ -152,6 +152,31 @@ def train(args: argparse.Namespace) -> None:
     if args.eval_episodes:
         mean, std = evaluate(model, args.env, args.eval_episodes, EVAL_SEED_OFFSET + (args.seed or 0))
         print(f"evaluation over {args.eval_episodes} episodes: mean return {mean:.1f} +/- {std:.1f}")
+
+
+def engine_arguments(args: argparse.Namespace, evaluator: str) -> tuple[Any, dict[str, Any]]:
+    """The env to give the model and its ``evaluator_kwargs``: the engine's own defaults (32 env copies in this
+    process, 8 per worker) unless ``--n-envs`` is given."""
+    env: Any = make_vec_env(
+        args.env,
+        n_envs=(args.n_envs or SUBPROC_ENVS) if args.subproc else 1,
+        seed=args.seed,
+        vec_env_cls=SubprocVecEnv if args.subproc else DummyVecEnv,
+    )
+    evaluator_kwargs: dict[str, Any] = {}
+    if evaluator == "envpool" or args.simulator == "envpool":
+        env.close()
+        env = args.env  # EnvPool makes its envs from the id
+        evaluator_kwargs = {"simulator": "envpool"} if evaluator != "envpool" else {}
+    elif evaluator != "vecenv":
+        evaluator_kwargs = {"env_factory": functools.partial(gym.make, args.env)}
+        if args.n_envs is not None:
+            evaluator_kwargs["envs_per_worker"] = args.n_envs
+    if args.n_workers is not None:
+        evaluator_kwargs["n_workers"] = args.n_workers
+    if args.ray_address is not None:
+        evaluator_kwargs["address"] = args.ray_address
+    return env, evaluator_kwargs
 
 
 def evaluate_command(args: argparse.Namespace) -> None:
@@ -206,7 +231,7 @@ def build_parser() -> argparse.ArgumentParser:
     train_parser = commands.add_parser("train", help="train a model, save it, and print a final evaluation")
     train_parser.add_argument("--algo", type=algorithm_class, default=PopulationES, help=", ".join(ALGORITHMS))
     train_parser.add_argument("--env", default="LunarLanderContinuous-v3", help="gymnasium env id")
-    train_parser.add_argument("--timesteps", type=int, default=1_000_000, help="training budget in env steps")
+    train_parser.add_argument("--timesteps", type=at_least(1), default=1_000_000, help="training budget in env steps")
     train_parser.add_argument("--seed", type=int, default=0)
     train_parser.add_argument(
         "--evaluator", choices=list(registry.EVALUATORS), default="auto", help="where candidate episodes run"
@@ -214,8 +239,14 @@ def build_parser() -> argparse.ArgumentParser:
     train_parser.add_argument(
         "--simulator", choices=["gymnasium", "envpool"], default="gymnasium", help="what processes / ray workers step"
     )
-    train_parser.add_argument("--n-envs", type=int, default=8, help="env copies each process steps in lockstep")
-    train_parser.add_argument("--n-workers", type=int, default=None, help="worker processes / Ray actors")
+    train_parser.add_argument(
+        "--n-envs",
+        type=at_least(1),
+        default=None,
+        help=f"env copies each process steps in lockstep (default: the engine's, 32 in this process, 8 per worker; "
+        f"{SUBPROC_ENVS} with --subproc)",
+    )
+    train_parser.add_argument("--n-workers", type=at_least(1), default=None, help="worker processes / Ray actors")
     train_parser.add_argument("--ray-address", default=None, help="Ray cluster address (default: RAY_ADDRESS or local)")
     train_parser.add_argument("--subproc", action="store_true", help="step a SubprocVecEnv of --n-envs envs instead")
     train_parser.add_argument(
@@ -229,7 +260,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     train_parser.add_argument("--tensorboard-log", default=None, help="TensorBoard log directory")
     train_parser.add_argument("--output", default=None, help="path of the saved model (.zip)")
-    train_parser.add_argument("--eval-episodes", type=int, default=100, help="episodes of the final evaluation (0: none)")
+    train_parser.add_argument(
+        "--eval-episodes", type=at_least(0), default=100, help="episodes of the final evaluation (0: none)"
+    )
     train_parser.add_argument("--log-interval", type=int, default=10, help="iterations between log dumps")
     train_parser.add_argument("--no-progress-bar", dest="progress_bar", action="store_false")
     train_parser.add_argument("--verbose", type=int, default=1, help="0: silent, 1: log table every --log-interval iterations")
@@ -239,7 +272,7 @@ def build_parser() -> argparse.ArgumentParser:
     eval_parser.add_argument("path", help="saved model (.zip)")
     eval_parser.add_argument("--algo", type=algorithm_class, default=None, help=SAVED_ALGO_HELP)
     eval_parser.add_argument("--env", default="LunarLanderContinuous-v3")
-    eval_parser.add_argument("--episodes", type=int, default=100)
+    eval_parser.add_argument("--episodes", type=at_least(1), default=100)
     eval_parser.add_argument("--seed", type=int, default=EVAL_SEED_OFFSET)
     eval_parser.set_defaults(func=evaluate_command)
 

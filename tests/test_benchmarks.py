@@ -534,12 +534,16 @@ def test_suite_runs_the_env_presets_and_reports_beside_the_zoo(tmp_path):
     assert not list(temp.glob("SB3-*"))
     pgpe = read_record(tmp_path / "CartPole-v1.pgpe__seed0.json.gz")
     assert pgpe["env"] == "CartPole-v1" and len(pgpe["final_returns"]) == 3
+    assert pgpe["preset_hyperparams"] == load_preset("pgpe", "CartPole-v1")  # what ran, not only "preset: auto"
     zoo = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "zoo_ars.yml").read_text())
     lines = report.suite_lines(report.load(tmp_path), config, zoo, report.planned_seeds(config))
     rows = [line for line in lines if line.startswith("| CartPole-v1 |")]
     assert rows[0].startswith("| CartPole-v1 | zeroth_order (recommended) | 1 |")  # the recommended algorithm first
     assert "ARS, the zoo's settings (run here)" in rows[2] and "the zoo's published run" in rows[3]
     assert all(("met:" in row) for row in rows[:2]) and "CPU share" in rows[0]
+    write_record(tmp_path / "CartPole-v1.pgpe__seed0.json.gz", {**pgpe, "run_key": "of a preset since changed"})
+    stale = run(str(COMPARE), "--quick", "--config", str(SUITE), "--out", str(tmp_path), "--only", "CartPole-v1.pgpe")
+    assert "0 runs to do" in stale.stdout and "was made by other settings than the config's now" in stale.stdout
 
 
 def test_a_run_keeps_its_key_when_seeds_are_added():
@@ -644,3 +648,49 @@ def test_a_record_says_whether_tracked_files_differed_from_its_commit(tmp_path):
     with (tmp_path / "provenance.py").open("a") as module:
         module.write("\n# changed\n")
     assert subprocess.run(read, cwd=tmp_path, capture_output=True, text=True, check=True).stdout.strip() == "True"
+
+
+def test_a_resumed_search_draws_anew_and_a_study_of_an_older_space_is_rebuilt(tmp_path):
+    """tune.py's study: each start seeds its sampler by the trials so far (seeded alike, a restarted search drew its
+    first start's parameters again); trials drawn from a space that has changed since are rebuilt from the summary
+    onto today's space (Optuna refuses new trials beside them), the old file kept; a failed first trial stays tried."""
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import optuna
+    import tune
+
+    from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
+
+    settings = tune.load_settings(tune.DEFAULT_CONFIG, "CartPole-v1", "zeroth_order")
+
+    def draw(the_study: optuna.Study) -> dict:
+        trial = the_study.ask()
+        SEARCH_SPACES["zeroth_order"](trial)
+        the_study.tell(trial, 1.0)
+        return trial.params
+
+    starts = [draw(tune.study(settings, tmp_path / "resumed")) for _ in range(2)]  # two starts, one trial each
+    assert starts[0] != starts[1]
+
+    older = tmp_path / "older"
+    older.mkdir()
+    the_study = tune.open_study(settings, older / "CartPole-v1__zeroth_order.db")
+    params = {**starts[0], "n_directions": 8}
+    drawn = tune.search_space_distributions("zeroth_order", params)
+    drawn["n_directions"] = optuna.distributions.CategoricalDistribution([4, 8, 16])  # the space's choices before
+    the_study.add_trial(optuna.trial.create_trial(params=params, distributions=drawn, value=1.0, user_attrs={"seed": 100}))
+    first = {**starts[1], "n_directions": 16}
+    the_study.enqueue_trial(first)
+    the_study.tell(the_study.ask(), state=optuna.trial.TrialState.FAIL)  # it raised
+    tune.write_summary(tune.summary(the_study, settings), tmp_path / "out")
+    with pytest.raises(SystemExit, match=r"drew n_directions from .* there is no summary to rebuild it from"):
+        tune.study(settings, older)
+    rebuilt = tune.study(settings, older, tmp_path / "out" / "zeroth_order.json")
+    assert len(list(older.glob("CartPole-v1__zeroth_order.db.before-space-change-*"))) == 1
+    assert [trial.params for trial in rebuilt.trials[:1]] == [params]
+    assert (
+        rebuilt.trials[0].distributions["n_directions"]
+        == tune.search_space_distributions("zeroth_order", params)["n_directions"]
+    )
+    draw(rebuilt)  # a new trial beside the rebuilt ones
+    tune.search(rebuilt, {**settings, "first_trials": [first]}, n_trials=0)
+    assert not rebuilt.get_trials(states=(optuna.trial.TrialState.WAITING,))  # the first trial that raised is not redone

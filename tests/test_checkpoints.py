@@ -226,3 +226,18 @@ def test_finished_record_comes_back_from_the_checkpoint_folder(tmp_path):
     output = finish(driver(config, out))
     assert "was made by other settings: running it again" in output and "restored" not in output
     assert record(out, "population_es")["settings"]["hyperparams"]["sigma"] == 0.2
+
+
+def test_a_manifest_of_the_wrong_shape_is_skipped_not_a_crash(tmp_path):
+    from benchmarks.checkpoints import CheckpointStore
+
+    messages: list[str] = []
+    store = CheckpointStore(tmp_path / "run", key="k", report=messages.append)
+    good = store.save(lambda folder: (folder / "model.zip").write_bytes(b"model"))
+    for number, manifest in [(7, []), (8, {"key": "k"}), (9, {"key": "k", "files": {"model.zip": "abc"}})]:
+        bad = tmp_path / "run" / f"ckpt-{number}"
+        bad.mkdir()
+        (bad / "model.zip").write_bytes(b"model")
+        (bad / "manifest.json").write_text(json.dumps(manifest))
+    assert store.candidates() == [good]
+    assert len(messages) == 3 and all("(corrupt)" in message for message in messages), messages

@@ -10,7 +10,7 @@ import pytest
 from PIL import Image
 
 from sb3_gradfree import ALGORITHMS
-from sb3_gradfree.cli import main
+from sb3_gradfree.cli import build_parser, engine_arguments, main
 from sb3_gradfree.hyperparams import NoPresetWarning
 
 
@@ -120,3 +120,20 @@ def test_train_on_other_evaluators(flags):
 def test_anneal_is_refused_for_algorithms_that_adapt_sigma(capsys):
     with pytest.raises(SystemExit, match="--anneal works with zeroth_order, population_es; PGPE adapts its sigma itself"):
         main(["train", "--algo", "pgpe", "--anneal", "3", "0.9", "100", "--timesteps", "100"])
+
+
+def test_counts_are_checked_and_the_engine_keeps_its_own_defaults(capsys):
+    for argv, error in [
+        (["train", "--n-envs", "0"], "argument --n-envs: an integer >= 1, not 0"),
+        (["train", "--eval-episodes", "-1"], "argument --eval-episodes: an integer >= 0, not -1"),
+        (["evaluate", "lander.zip", "--episodes", "0"], "argument --episodes: an integer >= 1, not 0"),
+    ]:
+        with pytest.raises(SystemExit):
+            main(argv)
+        assert error in capsys.readouterr().err
+    env, kwargs = engine_arguments(build_parser().parse_args(["train"]), "batched")
+    env.close()
+    assert "envs_per_worker" not in kwargs and "env_factory" in kwargs  # the engine's default: 32 in this process
+    env, kwargs = engine_arguments(build_parser().parse_args(["train", "--n-envs", "4"]), "processes")
+    env.close()
+    assert kwargs["envs_per_worker"] == 4

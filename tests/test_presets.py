@@ -96,6 +96,9 @@ def test_a_zoo_style_linear_schedule_in_a_preset_decays_to_zero():
     model._current_progress_remaining = 0.5
     assert model.current_learning_rate == pytest.approx(0.1)
     assert schedule_value("linear") == "linear" and schedule_value(0.3) == 0.3  # other values are themselves
+    with pytest.warns(NoPresetWarning):  # an env without a preset: the override is a schedule all the same
+        bare = PGPE.from_preset("auto", "MountainCar-v0", learning_rate="lin_0.2")
+    assert bare.lr_schedule(0.5) == pytest.approx(0.1)
     with pytest.raises(ValueError, match="lin_X with X a number"):
         schedule_value("lin_fast")
 

@@ -107,7 +107,7 @@ def preset_kwargs(algorithm: str, name: str, env: Any, overrides: dict[str, Any]
             raise ValueError('from_preset("auto", env) needs env as an env id (str) to pick the preset by')
         found = auto_preset(algorithm, env)
         if found is None:
-            return dict(overrides)
+            return {key: schedule_value(value) for key, value in overrides.items()}
         name = found
     hyperparameters = load_preset(algorithm, name)
     hyperparameters.pop("n_timesteps", None)  # the preset's budget (rl-baselines3-zoo's key), not a constructor argument

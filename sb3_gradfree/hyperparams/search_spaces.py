@@ -48,6 +48,7 @@ def common(trial: Any, episodes: tuple[int, ...] = (1, 2, 3)) -> dict[str, Any]:
 #: first 20 trials on MountainCarContinuous-v0): there only large perturbations find the flag, smaller ones settle on
 #: standing still. ZerothOrder's n_directions from 1 and learning_rate up to 5.0 (from 4 and up to 2.0 before the
 #: Swimmer-v5 search), so that the zoo's ARS on Swimmer (one direction, step 0.02 over delta_std 0.01) lies inside
+#: the space
 def zeroth_order(trial: Any) -> dict[str, Any]:
     n_directions = trial.suggest_categorical("n_directions", [1, 2, 4, 8, 16, 32, 64])
     top_fraction = trial.suggest_categorical("top_fraction", [0.25, 0.5, 1.0])

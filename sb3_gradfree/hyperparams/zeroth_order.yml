@@ -91,9 +91,10 @@ LunarLander-v3:
   reward_offset: 0.0
   policy_kwargs: {bias: false, normalize_obs: true}
 
-# Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 20 Optuna trials of 2,000,000 env steps
-# on search seeds [100, 101, 102], the best rerun on every search seed; trial 10, finals -166.4, -208.1, -169.7;
-# benchmarks/results/tune/Pendulum-v1/zeroth_order-2000000steps.md). n_timesteps: the zoo's ARS budget for the env.
+# Pendulum-v1: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 26 Optuna trials of 2,000,000 env
+# steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 10,
+# finals -166.4, -208.1, -169.7; benchmarks/results/tune/Pendulum-v1/zeroth_order-2000000steps.md). n_timesteps: the
+# env's preset budget in configs/tune.yml.
 Pendulum-v1:
   n_timesteps: 2000000
   policy: MlpPolicy
