@@ -581,7 +581,8 @@ def train(protocol: Protocol, model: Any, spec: dict) -> int:
         callbacks = [*protocol.callbacks, protocol_callback(protocol, spec.get("budget_iterations"))]
         from stable_baselines3.common.logger import Logger
 
-        model.set_logger(Logger(folder=None, output_formats=[]))  # SB3's own makes an empty /tmp/SB3-<time> per learn
+        if hasattr(model, "set_logger"):  # an SB3 model (a peer may be none); SB3's own logger makes /tmp/SB3-<time>
+            model.set_logger(Logger(folder=None, output_formats=[]))
         model.learn(budget - model.num_timesteps, callback=callbacks, reset_num_timesteps=model.num_timesteps == 0)
     if model is None or budget == 0:
         return 0
