@@ -189,8 +189,8 @@ def record_command(args: argparse.Namespace) -> None:
     """Play the saved model's deterministic policy and write the frames as an animated GIF."""
     from PIL import Image
 
-    if args.episodes < 1 or args.frame_skip < 1 or not args.scale > 0:
-        raise SystemExit("sb3-gradfree record: --episodes and --frame-skip must be >= 1 and --scale > 0")
+    if not args.scale > 0:
+        raise SystemExit(f"sb3-gradfree record: --scale must be > 0, not {args.scale}")
     model = load_saved(args)
     env = gym.make(args.env, render_mode="rgb_array")
     frames: list[Image.Image] = []
@@ -281,9 +281,9 @@ def build_parser() -> argparse.ArgumentParser:
     record_parser.add_argument("--algo", type=algorithm_class, default=None, help=SAVED_ALGO_HELP)
     record_parser.add_argument("--env", default="LunarLanderContinuous-v3")
     record_parser.add_argument("--output", default="lander.gif", help="path of the GIF")
-    record_parser.add_argument("--episodes", type=int, default=1)
+    record_parser.add_argument("--episodes", type=at_least(1), default=1)
     record_parser.add_argument("--seed", type=int, default=EVAL_SEED_OFFSET, help="env seed of the first episode")
-    record_parser.add_argument("--frame-skip", type=int, default=2, help="keep every n-th frame (smaller GIF)")
+    record_parser.add_argument("--frame-skip", type=at_least(1), default=2, help="keep every n-th frame (smaller GIF)")
     record_parser.add_argument("--scale", type=float, default=0.5, help="size of the frames relative to the env's render")
     record_parser.set_defaults(func=record_command)
     return parser

@@ -127,6 +127,7 @@ def test_counts_are_checked_and_the_engine_keeps_its_own_defaults(capsys):
         (["train", "--n-envs", "0"], "argument --n-envs: an integer >= 1, not 0"),
         (["train", "--eval-episodes", "-1"], "argument --eval-episodes: an integer >= 0, not -1"),
         (["evaluate", "lander.zip", "--episodes", "0"], "argument --episodes: an integer >= 1, not 0"),
+        (["record", "lander.zip", "--frame-skip", "0"], "argument --frame-skip: an integer >= 1, not 0"),
     ]:
         with pytest.raises(SystemExit):
             main(argv)
