@@ -7,10 +7,14 @@ import time
 import gymnasium as gym
 import numpy as np
 import pytest
+import torch
 from stable_baselines3.common.callbacks import BaseCallback
 
 from sb3_gradfree import ALGORITHMS, CEM, CMAES, PGPE, PopulationES, ZerothOrder
 from tests.scenarios.settings import KillAtRandomPoints
+
+# pytest -n 2 runs two test processes on two cores: one torch thread each (as every benchmark run has), not two each
+torch.set_num_threads(1)
 
 ENV_ID = "LunarLanderContinuous-v3"
 #: every algorithm of the package (the registry): the program-level tests run on each
@@ -29,6 +33,13 @@ FAST_KWARGS = {
 
 def make_model(algo, env=ENV_ID, **kwargs):
     return algo("MlpPolicy", env, **{**FAST_KWARGS.get(algo, {}), **kwargs})
+
+
+@pytest.fixture(autouse=True, scope="session")
+def sb3_log_folder(tmp_path_factory):
+    """SB3's loggers (a model's, without tensorboard_log) write into this run's temporary folder, not a new
+    /tmp/SB3-<time> each; the runs started in other processes inherit it."""
+    os.environ["SB3_LOGDIR"] = str(tmp_path_factory.mktemp("sb3-logs"))
 
 
 @pytest.fixture(params=ALGOS, ids=lambda algo: algo.__name__)

@@ -39,6 +39,7 @@ QUICK_PRESET_RUNS = [
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.timeout(1800)  # about 40 runs, each in its own process: 5 minutes here, three times that on slow machines
 def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
     records, report = tmp_path / "records", tmp_path / "report"
@@ -101,6 +102,7 @@ def test_quick_mode_runs_every_algorithm_resumes_and_reports(tmp_path):
         assert (report / figure).stat().st_size > 1_000
 
 
+@pytest.mark.slow
 def test_two_drivers_share_a_results_folder_without_running_a_run_twice(tmp_path):
     names = ["random", "zeroth_order-seed", "zeroth_order-best", "population_es-seed", "population_es-best"]
     command = [sys.executable, str(COMPARE), "--quick", "--out", str(tmp_path), "--only", *names]
@@ -123,6 +125,7 @@ def test_records_are_read_gzipped_or_plain(tmp_path):
     assert (tmp_path / "run__seed0.json.gz").read_bytes() == first  # the same record, the same bytes
 
 
+@pytest.mark.slow
 def test_main_comparison_runs_the_new_strategies_and_the_evotorch_peer(tmp_path):
     names = ["cem", "pgpe", "cmaes", "evotorch-pgpe"]
     done = run(str(COMPARE), "--quick", "--config", str(MAIN), "--out", str(tmp_path), "--only", *names)
@@ -134,6 +137,7 @@ def test_main_comparison_runs_the_new_strategies_and_the_evotorch_peer(tmp_path)
     assert read_record(tmp_path / "evotorch-pgpe__seed0.json.gz")["versions"]["evotorch"]
 
 
+@pytest.mark.slow
 def test_envpool_config_trains_on_envpool_and_evaluates_on_gymnasium(tmp_path):
     done = run(str(COMPARE), "--quick", "--jobs", "2", "--config", str(ENVPOOL), "--out", str(tmp_path))
     assert done.returncode == 0, done.stdout + done.stderr
@@ -224,6 +228,7 @@ def test_every_first_trial_of_the_searches_is_a_point_of_its_search_space():
             raise AssertionError("a value outside the space must be refused")
 
 
+@pytest.mark.slow
 def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     """benchmarks/tune.py on CartPole with tiny budgets: trials, Optuna's pruner, the confirmation on every search seed,
     the summary; started again it adds no trial (the study is resumed from its SQLite file); with the SQLite file gone,

@@ -29,11 +29,11 @@ EVALUATION = {
 }
 SMALL_NET = {"net_arch": [32, 32]}
 RUNS = {
-    "sac": {
+    "sac": {  # 9 episodes, so 9 checkpoints at checkpoint_every_seconds 0; gradient steps from the second episode on
         "algo": "sac",
-        "budget_steps": 1500,
+        "budget_steps": 800,
         "hyperparams": {
-            "learning_starts": 300,
+            "learning_starts": 100,
             "batch_size": 32,
             "buffer_size": 5000,
             "learning_rate": "lin_7.3e-4",
@@ -68,6 +68,11 @@ RUNS = {
         "hyperparams": {"n_perturbations": 4, "sigma": 0.1},
     },
 }
+
+
+def slow_but_sac(names) -> list:
+    """SAC's runs are in the default test run; those of the other algorithms, a minute each, are marked slow."""
+    return [name if name == "sac" else pytest.param(name, marks=pytest.mark.slow) for name in names]
 
 
 def write_config(folder: Path, name: str, checkpoint_every_seconds: float = 0) -> Path:
@@ -125,7 +130,7 @@ def learned(record: dict) -> tuple:
     )
 
 
-@pytest.mark.parametrize("name", list(RUNS))
+@pytest.mark.parametrize("name", slow_but_sac(RUNS))
 def test_killed_run_resumes_bit_identical(tmp_path, name):
     config = write_config(tmp_path, name)
     plain, killed = tmp_path / "plain", tmp_path / "killed"
@@ -145,7 +150,7 @@ def test_killed_run_resumes_bit_identical(tmp_path, name):
     assert not list((killed / "checkpoints" / f"{name}__seed0").glob("ckpt-*"))  # the finished run's checkpoints go
 
 
-@pytest.mark.parametrize("name", ["sac", "population_es"])
+@pytest.mark.parametrize("name", slow_but_sac(["sac", "population_es"]))
 def test_paused_run_checkpoints_exits_and_resumes_bit_identical(tmp_path, name):
     """SIGTERM to the driver: it passes the pause on to its run, which writes a checkpoint at its next safe point and
     exits; the driver exits with status 75 and no record. Started again, the run resumes from that checkpoint. The pause
@@ -199,6 +204,7 @@ def test_corrupt_and_half_written_checkpoints_are_skipped(tmp_path):
     assert learned(resumed) == learned(record(plain, "sac"))
 
 
+@pytest.mark.slow
 def test_checkpoint_of_other_settings_is_not_resumed(tmp_path):
     config = write_config(tmp_path, "population_es")
     out = tmp_path / "out"
@@ -211,6 +217,7 @@ def test_checkpoint_of_other_settings_is_not_resumed(tmp_path):
     assert record(out, "population_es")["resumes"] == 0
 
 
+@pytest.mark.slow
 def test_finished_record_comes_back_from_the_checkpoint_folder(tmp_path):
     config = write_config(tmp_path, "population_es")
     out = tmp_path / "out"

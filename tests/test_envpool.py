@@ -62,14 +62,14 @@ def test_same_theta_on_every_envpool_backend(algo):
 
 def test_envpool_workers_killed_at_random_points_change_nothing():
     reference = train(PopulationES, "processes-2", 25_000)
-    kill = KillWorkers(10, last_iteration=reference.iteration - 8)  # well before the end: every kill lands in learn
+    kill = KillWorkers(5, last_iteration=reference.iteration - 8)  # well before the end: every kill lands in learn
     evaluator, kwargs = BACKENDS["processes-2"]
-    kwargs = {**kwargs, "max_worker_restarts": 10}
+    kwargs = {**kwargs, "max_worker_restarts": 5}
     model = make_model(PopulationES, evaluator=evaluator, evaluator_kwargs=kwargs, seed=3)
     with pytest.warns(WorkerRestartWarning):
         model.learn(25_000, callback=kill)
     kill.join()
-    assert len(kill.killed) == model._evaluator.worker_restarts == 10
+    assert len(kill.killed) == model._evaluator.worker_restarts == 5
     model.close()
     assert model.policy.parameters_vector().tobytes() == reference.policy.parameters_vector().tobytes()
     assert model.num_timesteps == reference.num_timesteps

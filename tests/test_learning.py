@@ -1,6 +1,6 @@
 """Learning regression: with a fixed seed and a fixed env-step budget, the shipped presets (the constructor defaults)
 solve LunarLanderContinuous-v3, the seed's plain algorithms still clearly improve, and a linear policy learns
-CartPole-v1 and MuJoCo's Swimmer-v5.
+CartPole-v1 and MuJoCo's Swimmer-v5. All but CartPole-v1's take minutes: marked slow (CI runs them, `pytest -m slow`).
 
 Deterministic (fixed seeds for the policy, the noise, the training envs and the evaluation envs), so it cannot flake;
 a change that breaks solving or learning makes it fail.
@@ -71,8 +71,7 @@ def test_seed_algorithm_improves_clearly(algo):
 OTHER_ENV_RUNS = {"CartPole-v1": (ZerothOrder, 0, 50_000, 400.0), "Swimmer-v5": (ZerothOrder, 0, 150_000, 25.0)}
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("env_id", list(OTHER_ENV_RUNS))
+@pytest.mark.parametrize("env_id", ["CartPole-v1", pytest.param("Swimmer-v5", marks=pytest.mark.slow)])  # CartPole: seconds
 def test_other_envs_learn(env_id):
     algo, seed, budget, target = OTHER_ENV_RUNS[env_id]
     model = algo("LinearPolicy", env_id, seed=seed)

@@ -13,7 +13,7 @@ import os
 import pytest
 
 from tests.netns import loopback_namespace, run_in_namespace
-from tests.scenarios.settings import TIMESTEPS, make_reference_model
+from tests.scenarios.settings import KILLS, TIMESTEPS, make_reference_model
 
 #: the whole cluster scenario (start, runs, node removal, actor kills): about 4 minutes on a slow machine here
 pytestmark = pytest.mark.timeout(1200)
@@ -69,7 +69,7 @@ def test_ray_node_failure_changes_nothing(ray_result, reference):
 
 def test_ray_actors_killed_at_random_points_change_nothing(ray_result, reference):
     killed = ray_result["actors_killed"]
-    assert (killed["lost_actors"], killed["worker_restarts"], killed["restart_warnings"]) == (0, 10, 10)
+    assert (killed["lost_actors"], killed["worker_restarts"], killed["restart_warnings"]) == (0, KILLS, KILLS)
     assert {key: killed[key] for key in reference} == reference
 
 

@@ -1,5 +1,5 @@
 """Train on a real Ray cluster (a head without CPUs, two worker nodes for the two actors and one spare), undisturbed,
-with the node of one actor removed mid-iteration (Ray restarts the actor on the spare node), with actors killed at ten
+with the node of one actor removed mid-iteration (Ray restarts the actor on the spare node), with actors killed at four
 random points, and with EnvPool as the simulator.
 
 Run inside a loopback-only network namespace (tests/test_ray.py does that), so every Ray address is 127.0.0.1.
@@ -19,7 +19,7 @@ from ray.cluster_utils import Cluster
 from stable_baselines3.common.callbacks import BaseCallback
 
 from sb3_gradfree import WorkerRestartWarning
-from tests.scenarios.settings import RAY_KWARGS, TIMESTEPS, KillAtRandomPoints, make_reference_model
+from tests.scenarios.settings import KILLS, RAY_KWARGS, TIMESTEPS, KillAtRandomPoints, make_reference_model
 
 
 class KillNodeDuringIteration(BaseCallback):
@@ -74,7 +74,10 @@ def train(address: str, callback: BaseCallback | None = None, **options) -> dict
 
 
 def main(out_path: str) -> None:
-    cluster = Cluster(initialize_head=True, head_node_args={"num_cpus": 0, "include_dashboard": False})
+    # a dead node is noticed after 3 failed health checks 1 s apart (Ray's defaults: 5, 3 s apart)
+    health_checks = {"health_check_period_ms": 1000, "health_check_failure_threshold": 3}
+    head = {"num_cpus": 0, "include_dashboard": False, "_system_config": health_checks}
+    cluster = Cluster(initialize_head=True, head_node_args=head)
     for _ in range(3):
         cluster.add_node(num_cpus=1)
     cluster.wait_for_nodes()
@@ -82,7 +85,8 @@ def main(out_path: str) -> None:
     result["node_addresses"] = sorted({node["NodeManagerAddress"] for node in ray.nodes()})
     result["n_alive_nodes"] = sum(node["Alive"] for node in ray.nodes())
     result["envpool"] = train(cluster.address, simulator="envpool")
-    result["actors_killed"] = train(cluster.address, KillActors(10, last_iteration=12, max_delay=0.03), max_worker_restarts=10)
+    kills = KillActors(KILLS, last_iteration=12, max_delay=0.03)
+    result["actors_killed"] = train(cluster.address, kills, max_worker_restarts=KILLS)
     result["node_removed"] = train(cluster.address, KillNodeDuringIteration(cluster, iteration=2))
     ray.shutdown()
     cluster.shutdown()

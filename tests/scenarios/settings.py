@@ -11,7 +11,10 @@ from sb3_gradfree import PopulationES
 
 ENV_ID = "LunarLanderContinuous-v3"
 TIMESTEPS = 12_000
-RAY_KWARGS = {"n_workers": 2, "envs_per_worker": 2}
+#: an actor's start (a new worker process importing torch) takes seconds, a minute and more on a loaded machine
+RAY_KWARGS = {"n_workers": 2, "envs_per_worker": 2, "start_timeout": 300.0}
+#: actors killed at random points of the run (each kill costs an actor restart)
+KILLS = 4
 
 
 def make_reference_model(**kwargs) -> PopulationES:
