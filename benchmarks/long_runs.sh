@@ -10,7 +10,7 @@
 #           reaches a search the other one runs finds its study locked and goes on with the next (logged as failed),
 #           and a finished one only rewrites its summary.
 #           Shipping a search's choice stays a step by hand (tune.py --summary --write-preset, then its suite runs
-#           into SUITE_RUNS).
+#           into configs/suite.yml).
 # Records and search summaries go into the checkout (commit them); checkpoints and Optuna's SQLite files go to STATE,
 # outside it (a search whose SQLite file is lost is rebuilt from its committed summary). Each lane imports the package
 # from a worktree of the commit it was started at (STATE/tree-a, STATE/tree-b), so editing the checkout meanwhile
@@ -21,7 +21,9 @@
 #   benchmarks/long_runs.sh plan [a|b]    # the commands each lane would run, one a line; starts nothing
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SUITE_RUNS=${SUITE_RUNS:-"LunarLander-v3.zeroth_order LunarLander-v3.population_es LunarLander-v3.cem Pendulum-v1.population_es Pendulum-v1.ars-zoo Swimmer-v5.ars-zoo Hopper-v5.ars-zoo"}
+# the suite runs to do (names in configs/suite.yml; left empty: all of them, in the config's order: compare.py skips
+# every run that has its record)
+SUITE_RUNS=${SUITE_RUNS:-}
 # the preset searches still to run (ENV:ALGO, tune.yml's plan: those whose env has no preset of the algorithm yet), in
 # order (a failed search is logged and the lane goes on with the next; tune.py's lock keeps a study to one process).
 # ZerothOrder's and PopulationES's first, env by env (every env then has presets of both), then the strategies'.

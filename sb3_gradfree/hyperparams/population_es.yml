@@ -184,3 +184,25 @@ Hopper-v5:
     net_arch: [64]
     normalize_obs: true
     zero_output: true
+
+# Walker2d-v5: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 10 Optuna trials of 1,000,000 env
+# steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 2,
+# finals 1119.7, 1474.2, 1670.6; benchmarks/results/tune/Walker2d-v5/population_es.md). n_timesteps: the env's preset
+# budget in configs/tune.yml.
+Walker2d-v5:
+  n_timesteps: 5000000
+  policy: MlpPolicy
+  n_perturbations: 64
+  sigma: 0.114
+  n_eval_episodes: 3
+  elitism: true
+  top_k: 4
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: -1.0
+  policy_kwargs:
+    net_arch: [64]
+    normalize_obs: true
+    zero_output: true
