@@ -76,10 +76,10 @@ case "${1:-status}" in
       searches+=("{ $search_command; }")
     done
     lane a "$python ${main[*]} --only population_es zeroth_order" "$python ${main[*]} --only ddpg-zoo" \
-      "$python ${suite[*]} --only $SUITE_RUNS" "${searches[@]}"
+      "$python ${suite[*]}${SUITE_RUNS:+ --only $SUITE_RUNS}" "${searches[@]}"
     lane b "$python ${main[*]} --only zeroth_order population_es" "$python ${main[*]} --only sac-zoo" \
       "$python ${main[*]} --only population_es-seed-report zeroth_order-seed-report" \
-      "$python ${suite[*]} --only $SUITE_RUNS" "${searches[@]}"
+      "$python ${suite[*]}${SUITE_RUNS:+ --only $SUITE_RUNS}" "${searches[@]}"
     ;;
   stop)
     # SIGTERM: each benchmark run checkpoints at its next safe point (SAC and DDPG: the end of an episode) and exits, a

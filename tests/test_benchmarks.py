@@ -677,8 +677,18 @@ def test_the_long_runs_queue_every_search_still_to_run_once_in_both_lanes(tmp_pa
     unshipped = {(env, algo) for env in tune_envs for algo in SEARCH_SPACES if env not in env_presets(algo)}
     assert set(queue) == unshipped and ("Walker2d-v5", "cmaes") in unshipped
     suite_names = set(yaml.safe_load(SUITE.read_text())["runs"])
-    queued = {name for line in planned if "--only" in line for name in line.split("--only")[1].split() if "." in name}
-    assert queued and queued <= suite_names  # every suite run a lane queues is one of suite.yml's
+    suite_lines = [line for line in planned if "configs/suite.yml" in line]
+    assert sorted(line.split()[1] for line in suite_lines) == ["a:", "b:"]
+    assert not any("--only" in line for line in suite_lines)  # by default the whole suite: compare.py skips finished runs
+    named = subprocess.run(
+        ["bash", str(script), "plan", "a"],
+        capture_output=True,
+        text=True,
+        check=True,
+        env={"STATE": str(tmp_path), "PATH": "/usr/bin:/bin", "SUITE_RUNS": "Hopper-v5.ars-zoo Swimmer-v5.cem"},
+    ).stdout.splitlines()
+    queued = {word for line in named if "configs/suite.yml" in line for word in line.split("--only")[1].split()}
+    assert queued == {"Hopper-v5.ars-zoo", "Swimmer-v5.cem"} and queued <= suite_names
     wrong = subprocess.run(["bash", str(script), "frob"], capture_output=True, text=True, env={"STATE": str(tmp_path)})
     assert wrong.returncode == 2 and "start, stop, status or plan, not 'frob'" in wrong.stderr
 
