@@ -224,3 +224,24 @@ Walker2d-v5:
   weight_decay: 0.0
   reward_offset: -1.0
   policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}
+
+# BipedalWalker-v3: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 10 Optuna trials of 1,000,000
+# env steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial
+# 2, finals -79.4, -43.5, 169.9; benchmarks/results/tune/BipedalWalker-v3/zeroth_order.md). n_timesteps: the env's
+# preset budget in configs/tune.yml.
+BipedalWalker-v3:
+  n_timesteps: 5000000
+  policy: LinearPolicy
+  learning_rate: 0.343
+  sigma: 0.202
+  n_eval_episodes: 1
+  n_directions: 4
+  top_directions: 2
+  normalize_step: true
+  fitness_shaping: none
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: -0.1
+  policy_kwargs: {bias: false, normalize_obs: false, zero_output: true}
