@@ -142,12 +142,21 @@ envs:
     hyperparams: {reward_offset: -0.1}
     # the zoo's ARS: MLP [16], 64 directions, the best 32, delta_std 0.0075, step 0.02 (learning_rate 5.33 here,
     # capped at the space's 5.0; hidden 16 -> mlp32)
+    # Then ZerothOrder's choice (trial 2: linear without a bias on raw observations from a zero output layer, 4 pairs,
+    # sigma 0.20; the only trial of its search that learned to walk in 1M env steps, where every other one of both
+    # searches fell or stood still), carried over as the others' second first trial: its 8 candidates (the space's
+    # nearest) and its sigma; PopulationES its top 2, PGPE a step of 0.03 (its LunarLanderContinuous-v3 preset's 0.15
+    # for sigma 1.06, scaled to 0.20). PopulationES's ran after its 10 trials (--trials 11 --confirm 3).
     first_trials:
       zeroth_order: [{n_directions: 64, top_fraction: 0.5, sigma: 0.0075, learning_rate: 5.0, <<: *mlp-normalised}]
-      population_es: [{n_perturbations: 64, sigma: 0.0075, top_k: 8, elitism: false, <<: *mlp-normalised}]
-      cem: [{n_perturbations: 128, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *mlp-normalised}]
-      pgpe: [{n_directions: 50, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *mlp-normalised}]
-      cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *mlp-normalised}]
+      population_es: [{n_perturbations: 64, sigma: 0.0075, top_k: 8, elitism: false, <<: *mlp-normalised},
+                      {n_perturbations: 8, sigma: 0.2023, top_k: 2, elitism: false, <<: *nobias-raw}]
+      cem: [{n_perturbations: 128, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *mlp-normalised},
+            {n_perturbations: 16, elite_fraction: 0.25, sigma: 0.2023, extra_noise: 0.01, <<: *nobias-raw}]
+      pgpe: [{n_directions: 50, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *mlp-normalised},
+             {n_directions: 8, learning_rate: 0.03, sigma: 0.2023, stdev_learning_rate: 0.1, <<: *nobias-raw}]
+      cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *mlp-normalised},
+              {n_perturbations: 8, sigma: 0.2023, separable: false, <<: *nobias-raw}]
   Swimmer-v5:
     n_timesteps: 1000000
     budget_steps: 1000000
