@@ -32,6 +32,7 @@ recommended:
   Hopper-v5: zeroth_order
   HalfCheetah-v5: zeroth_order
   Walker2d-v5: population_es
+  BipedalWalker-v3: zeroth_order
 
 x-recommended: &recommended [0, 1, 2, 3, 4]
 x-ten: &ten [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]   # LunarLander-v3's goal: solved on >= 9 of 10 seeds by each seed algorithm
@@ -100,8 +101,10 @@ runs:
   Walker2d-v5.population_es: {env: Walker2d-v5, algo: population_es, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
   Walker2d-v5.zeroth_order: {env: Walker2d-v5, algo: zeroth_order, preset: auto, evaluation: {every_steps: 100000}}
   # BipedalWalker-v3's runs of ours train on EnvPool's env, as their search's trials did (evaluations on gymnasium's)
-  BipedalWalker-v3.zeroth_order: {env: BipedalWalker-v3, algo: zeroth_order, preset: auto, hyperparams: {evaluator: envpool},
-                                  evaluation: {every_steps: 100000}}
+  BipedalWalker-v3.zeroth_order: {env: BipedalWalker-v3, algo: zeroth_order, preset: auto, seeds: *recommended,
+                                  hyperparams: {evaluator: envpool}, evaluation: {every_steps: 100000}}
+  BipedalWalker-v3.population_es: {env: BipedalWalker-v3, algo: population_es, preset: auto, hyperparams: {evaluator: envpool},
+                                   evaluation: {every_steps: 100000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare

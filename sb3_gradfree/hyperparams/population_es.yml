@@ -206,3 +206,25 @@ Walker2d-v5:
     net_arch: [64]
     normalize_obs: true
     zero_output: true
+
+# BipedalWalker-v3: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 11 Optuna trials of 1,000,000
+# env steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial
+# 5, finals -89.0, -77.2, -88.5; benchmarks/results/tune/BipedalWalker-v3/population_es.md). n_timesteps: the env's
+# preset budget in configs/tune.yml.
+BipedalWalker-v3:
+  n_timesteps: 5000000
+  policy: MlpPolicy
+  n_perturbations: 32
+  sigma: 0.0489
+  n_eval_episodes: 1
+  elitism: false
+  top_k: 8
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: -0.1
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: true
+    zero_output: true
