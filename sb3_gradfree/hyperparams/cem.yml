@@ -127,3 +127,22 @@ Swimmer-v5:
   weight_decay: 0.0
   reward_offset: 0.0
   policy_kwargs: {bias: false, normalize_obs: false}
+
+# BipedalWalker-v3: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 6 Optuna trials of 1,000,000 env
+# steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 1,
+# finals 203.7, -76.9, -92.9; benchmarks/results/tune/BipedalWalker-v3/cem.md). n_timesteps: the env's preset budget
+# in configs/tune.yml.
+BipedalWalker-v3:
+  n_timesteps: 5000000
+  policy: LinearPolicy
+  n_perturbations: 16
+  sigma: 0.202
+  elite_fraction: 0.25
+  extra_noise: 0.01
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: -0.1
+  policy_kwargs: {bias: false, normalize_obs: false, zero_output: true}
