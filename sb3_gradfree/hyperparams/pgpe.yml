@@ -157,3 +157,26 @@ Swimmer-v5:
   weight_decay: 0.0
   reward_offset: 0.0
   policy_kwargs: {bias: false, normalize_obs: false, zero_output: true}
+
+# BipedalWalker-v3: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 6 Optuna trials of 1,000,000 env
+# steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 4,
+# finals -62.3, -78.5, -87.4; benchmarks/results/tune/BipedalWalker-v3/pgpe.md). n_timesteps: the env's preset budget
+# in configs/tune.yml.
+BipedalWalker-v3:
+  n_timesteps: 5000000
+  policy: LinearPolicy
+  learning_rate: 0.0247
+  sigma: 0.139
+  n_directions: 8
+  max_speed: null
+  momentum: 0.9
+  stdev_learning_rate: 0.0621
+  stdev_max_change: 0.2
+  fitness_shaping: centered_ranks
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: -0.1
+  policy_kwargs: {bias: false, normalize_obs: false, zero_output: true}
