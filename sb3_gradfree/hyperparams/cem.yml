@@ -146,3 +146,22 @@ BipedalWalker-v3:
   weight_decay: 0.0
   reward_offset: -0.1
   policy_kwargs: {bias: false, normalize_obs: false, zero_output: true}
+
+# HalfCheetah-v5: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 6 Optuna trials of 1,000,000 env
+# steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 1,
+# finals 682.7, 650.5, 412.5; benchmarks/results/tune/HalfCheetah-v5/cem.md). n_timesteps: the env's preset budget in
+# configs/tune.yml.
+HalfCheetah-v5:
+  n_timesteps: 5000000
+  policy: LinearPolicy
+  n_perturbations: 32
+  sigma: 0.542
+  elite_fraction: 0.269
+  extra_noise: 0.0075
+  n_eval_episodes: 3
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: false, normalize_obs: false}
