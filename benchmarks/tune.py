@@ -113,8 +113,10 @@ def engine_settings(engine: dict, env_id: str) -> dict:
 
 # ------------------------------------------------------------------------------------------------ one trial
 def train_trial(settings: dict, kwargs: dict, seed: int, trial: optuna.Trial | None = None) -> dict:
-    """One training run under the benchmark protocol; with ``trial``, its periodic evaluations are reported to the
-    pruner, which may stop it (``optuna.TrialPruned``)."""
+    """One training run under the benchmark protocol; with ``trial``, its periodic evaluations before the budget's
+    end are reported to the pruner, which may stop it (``optuna.TrialPruned``). The evaluation at the end is not:
+    the run is over, its held-out final ranks it, and at that step (past the budget by a batch) other trials may
+    have no report to compare with."""
     spec = {
         "algo": settings["algo"],
         "budget_steps": settings["budget_steps"],
@@ -123,7 +125,7 @@ def train_trial(settings: dict, kwargs: dict, seed: int, trial: optuna.Trial | N
     config = {"env": settings["env"], "evaluation": settings["evaluation"], "runs": {"trial": spec}}
 
     def report(entry: dict) -> None:
-        if trial is None or entry["steps"] == 0:
+        if trial is None or entry["steps"] == 0 or entry["steps"] >= settings["budget_steps"]:
             return
         trial.report(entry["mean"], step=entry["steps"])
         if trial.should_prune():

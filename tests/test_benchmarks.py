@@ -382,6 +382,27 @@ def test_a_search_may_train_its_trials_on_another_engine(tmp_path):
         tune.load_settings(tmp_path / "tune.yml", "CartPole-v1", "zeroth_order")
 
 
+def test_a_trial_is_not_pruned_at_the_end_of_its_budget(tmp_path):
+    """The pruner sees a trial's periodic evaluations before its budget's end, not the one at the end: a pruner that
+    prunes every report after the first stops no trial of two evaluations, and one of three at its second."""
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    import optuna
+    import tune
+
+    config = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())
+    config["evaluation"].update(every_steps=1000, episodes=1, final_episodes=1)
+    config["envs"] = {"CartPole-v1": {"n_timesteps": 2000, "budget_steps": 2000}}
+    (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
+    settings = tune.load_settings(tmp_path / "tune.yml", "CartPole-v1", "zeroth_order")
+    kwargs = {"n_directions": 2, "top_directions": None, "policy": "LinearPolicy", "policy_kwargs": {}}
+    study = optuna.create_study(direction="maximize", pruner=optuna.pruners.ThresholdPruner(lower=1e9, n_warmup_steps=1500))
+    result = tune.train_trial(settings, kwargs, seed=100, trial=study.ask())
+    assert result["env_steps"] >= 2000 and list(study.trials[0].intermediate_values) == [1000]
+    settings["budget_steps"] = 3000
+    with pytest.raises(optuna.TrialPruned, match="pruned at 2000 env steps"):
+        tune.train_trial(settings, kwargs, seed=100, trial=study.ask())
+
+
 def test_mujoco_cost_measures_training_and_estimates_the_suites_cpu_hours():
     sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
     import mujoco_cost

@@ -191,11 +191,15 @@ envs:
     startup_trials: 3
     engine: {evaluator: envpool}
     # the zoo's ARS: linear, 32 directions, the best 4 (the space's nearest: the best 8), delta_std 0.03, step 0.02
+    # PGPE's second: its trial 5's settings (rounded), which the pruner had stopped at the evaluation at its budget's
+    # end (2308.0 there; that evaluation is no longer the pruner's), run after its 6 trials (--trials 7 --confirm 2).
     first_trials:
       zeroth_order: [{n_directions: 32, top_fraction: 0.25, sigma: 0.03, learning_rate: 1.33, <<: *nobias-normalised}]
       population_es: [{n_perturbations: 64, sigma: 0.03, top_k: 4, elitism: false, <<: *nobias-normalised}]
       cem: [{n_perturbations: 64, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *nobias-normalised}]
-      pgpe: [{n_directions: 25, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *nobias-normalised}]
+      pgpe: [{n_directions: 25, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *nobias-normalised},
+             {n_directions: 8, learning_rate: 0.102, sigma: 0.2029, stdev_learning_rate: 0.0968, <<: *nobias-normalised,
+              zero_output: false}]
       cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *nobias-normalised}]
   Walker2d-v5:
     n_timesteps: 5000000
