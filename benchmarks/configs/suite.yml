@@ -111,6 +111,8 @@ runs:
                         evaluation: {every_steps: 100000}}
   BipedalWalker-v3.pgpe: {env: BipedalWalker-v3, algo: pgpe, preset: auto, hyperparams: {evaluator: envpool},
                          evaluation: {every_steps: 100000}}
+  BipedalWalker-v3.cmaes: {env: BipedalWalker-v3, algo: cmaes, preset: auto, hyperparams: {evaluator: envpool},
+                          evaluation: {every_steps: 100000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare

@@ -114,3 +114,19 @@ Swimmer-v5:
   common_random_numbers: false
   reward_offset: 0.0
   policy_kwargs: {bias: false, normalize_obs: false, zero_output: true}
+
+# BipedalWalker-v3: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 6 Optuna trials of 1,000,000 env
+# steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 1,
+# finals -81.2, -96.7, -98.0; benchmarks/results/tune/BipedalWalker-v3/cmaes.md). n_timesteps: the env's preset budget
+# in configs/tune.yml.
+BipedalWalker-v3:
+  n_timesteps: 5000000
+  policy: LinearPolicy
+  n_perturbations: 8
+  sigma: 0.202
+  separable: false
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: false
+  reward_offset: -0.1
+  policy_kwargs: {bias: false, normalize_obs: false, zero_output: true}
