@@ -98,6 +98,8 @@ runs:
                                  hyperparams: {evaluator: envpool}, evaluation: {every_steps: 100000}}
   HalfCheetah-v5.cem: {env: HalfCheetah-v5, algo: cem, preset: auto, hyperparams: {evaluator: envpool},
                       evaluation: {every_steps: 100000}}
+  HalfCheetah-v5.cmaes: {env: HalfCheetah-v5, algo: cmaes, preset: auto, hyperparams: {evaluator: envpool},
+                        evaluation: {every_steps: 100000}}
   Hopper-v5.zeroth_order: {env: Hopper-v5, algo: zeroth_order, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
   Hopper-v5.population_es: {env: Hopper-v5, algo: population_es, preset: auto, evaluation: {every_steps: 100000}}
   Walker2d-v5.population_es: {env: Walker2d-v5, algo: population_es, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
