@@ -98,6 +98,8 @@ runs:
                                  hyperparams: {evaluator: envpool}, evaluation: {every_steps: 100000}}
   HalfCheetah-v5.cem: {env: HalfCheetah-v5, algo: cem, preset: auto, hyperparams: {evaluator: envpool},
                       evaluation: {every_steps: 100000}}
+  HalfCheetah-v5.pgpe: {env: HalfCheetah-v5, algo: pgpe, preset: auto, hyperparams: {evaluator: envpool},
+                       evaluation: {every_steps: 100000}}
   HalfCheetah-v5.cmaes: {env: HalfCheetah-v5, algo: cmaes, preset: auto, hyperparams: {evaluator: envpool},
                         evaluation: {every_steps: 100000}}
   Hopper-v5.zeroth_order: {env: Hopper-v5, algo: zeroth_order, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}

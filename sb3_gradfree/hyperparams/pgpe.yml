@@ -180,3 +180,26 @@ BipedalWalker-v3:
   weight_decay: 0.0
   reward_offset: -0.1
   policy_kwargs: {bias: false, normalize_obs: false, zero_output: true}
+
+# HalfCheetah-v5: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 7 Optuna trials of 1,000,000 env
+# steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 4,
+# finals 2687.5, 1206.3, 941.4; benchmarks/results/tune/HalfCheetah-v5/pgpe.md). n_timesteps: the env's preset budget
+# in configs/tune.yml.
+HalfCheetah-v5:
+  n_timesteps: 5000000
+  policy: LinearPolicy
+  learning_rate: 0.0435
+  sigma: 0.197
+  n_directions: 8
+  max_speed: null
+  momentum: 0.9
+  stdev_learning_rate: 0.215
+  stdev_max_change: 0.2
+  fitness_shaping: centered_ranks
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: 0.0
+  policy_kwargs: {bias: false, normalize_obs: true}
