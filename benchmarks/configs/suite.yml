@@ -113,8 +113,9 @@ runs:
                                    hyperparams: {evaluator: envpool}, evaluation: {every_steps: 100000}}
   BipedalWalker-v3.cem: {env: BipedalWalker-v3, algo: cem, preset: auto, hyperparams: {evaluator: envpool},
                         evaluation: {every_steps: 100000}}
-  BipedalWalker-v3.pgpe: {env: BipedalWalker-v3, algo: pgpe, preset: auto, hyperparams: {evaluator: envpool},
-                         evaluation: {every_steps: 100000}}
+  # PGPE's seeds 0-1 ended above ZerothOrder's (270.6 and 230.1): all five benchmark seeds, to rank them on those
+  BipedalWalker-v3.pgpe: {env: BipedalWalker-v3, algo: pgpe, preset: auto, seeds: *recommended,
+                         hyperparams: {evaluator: envpool}, evaluation: {every_steps: 100000}}
   BipedalWalker-v3.cmaes: {env: BipedalWalker-v3, algo: cmaes, preset: auto, hyperparams: {evaluator: envpool},
                           evaluation: {every_steps: 100000}}
   # the zoo's ARS on the MuJoCo envs

@@ -1,0 +1,19 @@
+# BipedalWalker-v3's stretch goal (>= 300 on some seeds): its PGPE preset's suite runs still climb at the preset's 5M
+# env steps (seeds 0-1: 270.6 and 230.1 over 100 held-out episodes; 284.5 at seed 1's 5M evaluation, its best
+# episode 287.4). Does it reach 300 with three times the budget? The suite's protocol and benchmark seed 1, trained
+# on EnvPool's env as the suite's runs (evaluations on gymnasium's).
+#   python benchmarks/compare.py --config benchmarks/configs/bipedal_long.yml --out benchmarks/results/bipedal_long \
+#     --checkpoints /work/bench-state/bipedal-long-checkpoints
+#   python benchmarks/summary.py benchmarks/results/bipedal_long     # -> SUMMARY.md
+env: BipedalWalker-v3
+seeds: [1]
+checkpoint_every_seconds: 600
+evaluation:
+  every_steps: 250000
+  episodes: 10
+  final_episodes: 100       # env seeds final_seed_offset + i: disjoint from every training and periodic-eval seed
+  final_seed_offset: 10000000
+  periodic_seed_offset: 20000000
+
+runs:
+  pgpe-15M: {algo: pgpe, preset: auto, budget_steps: 15000000, hyperparams: {evaluator: envpool}}
