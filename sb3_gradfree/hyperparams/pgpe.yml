@@ -203,3 +203,26 @@ HalfCheetah-v5:
   weight_decay: 0.0
   reward_offset: 0.0
   policy_kwargs: {bias: false, normalize_obs: true}
+
+# Hopper-v5: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 6 Optuna trials of 1,000,000 env steps,
+# each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 0, finals
+# 3080.7, 1819.7, 2609.1; benchmarks/results/tune/Hopper-v5/pgpe.md). n_timesteps: the env's preset budget in
+# configs/tune.yml.
+Hopper-v5:
+  n_timesteps: 3000000
+  policy: LinearPolicy
+  learning_rate: 0.01
+  sigma: 0.05
+  n_directions: 8
+  max_speed: null
+  momentum: 0.9
+  stdev_learning_rate: 0.1
+  stdev_max_change: 0.2
+  fitness_shaping: centered_ranks
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: -1.0
+  policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}
