@@ -6,8 +6,9 @@
 #     --checkpoints /work/bench-state/bipedal-long-checkpoints
 #   python benchmarks/summary.py benchmarks/results/bipedal_long     # -> SUMMARY.md
 # Measured (2026-12-23, beside one benchmark job): 278.9 +- 76.6 over the 100 held-out episodes after 15M env steps, 86
-# of them >= 300 (best 307.3; the others fall), so not solved by gymnasium's rule (the mean >= 300); its periodic
-# evaluations' mean first >= 300 at 11.25M env steps (687 training CPU s), 271.7-304.4 from 8.75M on (a fall in some); 902 training CPU s in all.
+# of them >= 300 (best 307.3), 5 at 299.2-299.9, 9 falls (-42.4 to 150.0), so not solved by gymnasium's rule (the
+# mean >= 300); its periodic evaluations' mean first >= 300 at 11.25M env steps (687 training CPU s), 271.7-304.4
+# from 8.75M on (a fall in some); 902 training CPU s in all.
 env: BipedalWalker-v3
 seeds: [1]
 checkpoint_every_seconds: 600
