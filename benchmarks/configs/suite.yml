@@ -21,7 +21,7 @@ evaluation:
   periodic_seed_offset: 20000000
 
 #: README's recommendation per env (5 seeds; the others 2): the best mean final of the search's confirmation, or of
-#: the benchmark seeds where those ranked the algorithms the other way (HalfCheetah-v5)
+#: the benchmark seeds where those ranked the algorithms the other way (HalfCheetah-v5, BipedalWalker-v3)
 recommended:
   CartPole-v1: zeroth_order
   Acrobot-v1: population_es
@@ -32,7 +32,7 @@ recommended:
   Hopper-v5: zeroth_order
   HalfCheetah-v5: zeroth_order
   Walker2d-v5: population_es
-  BipedalWalker-v3: zeroth_order
+  BipedalWalker-v3: pgpe
 
 x-recommended: &recommended [0, 1, 2, 3, 4]
 x-ten: &ten [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]   # LunarLander-v3's goal: solved on >= 9 of 10 seeds by each seed algorithm
@@ -114,7 +114,7 @@ runs:
                                    hyperparams: {evaluator: envpool}, evaluation: {every_steps: 100000}}
   BipedalWalker-v3.cem: {env: BipedalWalker-v3, algo: cem, preset: auto, hyperparams: {evaluator: envpool},
                         evaluation: {every_steps: 100000}}
-  # PGPE's seeds 0-1 ended above ZerothOrder's (270.6 and 230.1): all five benchmark seeds, to rank them on those
+  # PGPE's seeds 0-1 ended above ZerothOrder's (270.6 and 230.1): all five benchmark seeds, which ranked it first
   BipedalWalker-v3.pgpe: {env: BipedalWalker-v3, algo: pgpe, preset: auto, seeds: *recommended,
                          hyperparams: {evaluator: envpool}, evaluation: {every_steps: 100000}}
   BipedalWalker-v3.cmaes: {env: BipedalWalker-v3, algo: cmaes, preset: auto, hyperparams: {evaluator: envpool},
