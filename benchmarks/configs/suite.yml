@@ -105,6 +105,8 @@ runs:
   Hopper-v5.zeroth_order: {env: Hopper-v5, algo: zeroth_order, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
   Hopper-v5.population_es: {env: Hopper-v5, algo: population_es, preset: auto, evaluation: {every_steps: 100000}}
   Hopper-v5.pgpe: {env: Hopper-v5, algo: pgpe, preset: auto, evaluation: {every_steps: 100000}}
+  Hopper-v5.cem: {env: Hopper-v5, algo: cem, preset: auto, evaluation: {every_steps: 100000}}
+  Hopper-v5.cmaes: {env: Hopper-v5, algo: cmaes, preset: auto, evaluation: {every_steps: 100000}}
   Walker2d-v5.population_es: {env: Walker2d-v5, algo: population_es, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
   Walker2d-v5.zeroth_order: {env: Walker2d-v5, algo: zeroth_order, preset: auto, evaluation: {every_steps: 100000}}
   # BipedalWalker-v3's runs of ours train on EnvPool's env, as their search's trials did (evaluations on gymnasium's)

@@ -146,3 +146,22 @@ HalfCheetah-v5:
   common_random_numbers: false
   reward_offset: 0.0
   policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}
+
+# Hopper-v5: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 6 Optuna trials of 1,000,000 env steps,
+# each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 5, finals
+# 3031.5, 2411.0, 1246.8; benchmarks/results/tune/Hopper-v5/cmaes.md). n_timesteps: the env's preset budget in
+# configs/tune.yml.
+Hopper-v5:
+  n_timesteps: 3000000
+  policy: MlpPolicy
+  n_perturbations: 8
+  sigma: 0.17
+  separable: false
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: false
+  reward_offset: -1.0
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: true
+    zero_output: true
