@@ -105,7 +105,8 @@ runs:
   Hopper-v5.zeroth_order: {env: Hopper-v5, algo: zeroth_order, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
   Hopper-v5.population_es: {env: Hopper-v5, algo: population_es, preset: auto, evaluation: {every_steps: 100000}}
   Hopper-v5.pgpe: {env: Hopper-v5, algo: pgpe, preset: auto, evaluation: {every_steps: 100000}}
-  Hopper-v5.cem: {env: Hopper-v5, algo: cem, preset: auto, evaluation: {every_steps: 100000}}
+  # CEM's seeds 0-1 ended above ZerothOrder's (3147.6 and 3254.5, both solved): all five benchmark seeds
+  Hopper-v5.cem: {env: Hopper-v5, algo: cem, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
   Hopper-v5.cmaes: {env: Hopper-v5, algo: cmaes, preset: auto, evaluation: {every_steps: 100000}}
   Walker2d-v5.population_es: {env: Walker2d-v5, algo: population_es, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
   Walker2d-v5.zeroth_order: {env: Walker2d-v5, algo: zeroth_order, preset: auto, evaluation: {every_steps: 100000}}
