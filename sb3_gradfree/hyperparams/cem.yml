@@ -186,3 +186,24 @@ Hopper-v5:
   policy_kwargs:
     net_arch: [32]
     normalize_obs: true
+
+# Walker2d-v5: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 6 Optuna trials of 1,000,000 env
+# steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 3,
+# finals 942.7, 385.0, 400.6; benchmarks/results/tune/Walker2d-v5/cem.md). n_timesteps: the env's preset budget in
+# configs/tune.yml.
+Walker2d-v5:
+  n_timesteps: 5000000
+  policy: MlpPolicy
+  n_perturbations: 16
+  sigma: 0.165
+  elite_fraction: 0.396
+  extra_noise: 0.00127
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: true
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: -1.0
+  policy_kwargs:
+    net_arch: [32]
+    normalize_obs: true
