@@ -111,6 +111,7 @@ runs:
   Walker2d-v5.population_es: {env: Walker2d-v5, algo: population_es, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
   Walker2d-v5.zeroth_order: {env: Walker2d-v5, algo: zeroth_order, preset: auto, evaluation: {every_steps: 100000}}
   Walker2d-v5.cem: {env: Walker2d-v5, algo: cem, preset: auto, evaluation: {every_steps: 100000}}
+  Walker2d-v5.pgpe: {env: Walker2d-v5, algo: pgpe, preset: auto, evaluation: {every_steps: 100000}}
   # BipedalWalker-v3's runs of ours train on EnvPool's env, as their search's trials did (evaluations on gymnasium's)
   BipedalWalker-v3.zeroth_order: {env: BipedalWalker-v3, algo: zeroth_order, preset: auto, seeds: *recommended,
                                   hyperparams: {evaluator: envpool}, evaluation: {every_steps: 100000}}

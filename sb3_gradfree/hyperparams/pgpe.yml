@@ -226,3 +226,29 @@ Hopper-v5:
   weight_decay: 0.0
   reward_offset: -1.0
   policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}
+
+# Walker2d-v5: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 6 Optuna trials of 1,000,000 env
+# steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 5,
+# finals 410.0, 296.2, 310.3; benchmarks/results/tune/Walker2d-v5/pgpe.md). n_timesteps: the env's preset budget in
+# configs/tune.yml.
+Walker2d-v5:
+  n_timesteps: 5000000
+  policy: MlpPolicy
+  learning_rate: 0.0139
+  sigma: 0.0624
+  n_directions: 25
+  max_speed: null
+  momentum: 0.9
+  stdev_learning_rate: 0.0215
+  stdev_max_change: 0.2
+  fitness_shaping: centered_ranks
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: false
+  noise_correlation: 0.0
+  weight_decay: 0.0
+  reward_offset: -1.0
+  policy_kwargs:
+    net_arch: [64]
+    normalize_obs: true
+    zero_output: true
