@@ -21,7 +21,7 @@ evaluation:
   periodic_seed_offset: 20000000
 
 #: README's recommendation per env (5 seeds; the others 2): the best mean final of the search's confirmation, or of
-#: the benchmark seeds where those ranked the algorithms the other way (HalfCheetah-v5, BipedalWalker-v3)
+#: the benchmark seeds where those ranked the algorithms the other way (Hopper-v5, HalfCheetah-v5, BipedalWalker-v3)
 recommended:
   CartPole-v1: zeroth_order
   Acrobot-v1: population_es
@@ -29,9 +29,9 @@ recommended:
   Pendulum-v1: zeroth_order
   LunarLander-v3: zeroth_order
   Swimmer-v5: zeroth_order
-  Hopper-v5: zeroth_order
+  Hopper-v5: cem
   HalfCheetah-v5: zeroth_order
-  Walker2d-v5: population_es
+  Walker2d-v5: population_es   # CMAES's search confirmation ranks it first: its five seeds decide (below)
   BipedalWalker-v3: pgpe
 
 x-recommended: &recommended [0, 1, 2, 3, 4]
@@ -112,6 +112,8 @@ runs:
   Walker2d-v5.zeroth_order: {env: Walker2d-v5, algo: zeroth_order, preset: auto, evaluation: {every_steps: 100000}}
   Walker2d-v5.cem: {env: Walker2d-v5, algo: cem, preset: auto, evaluation: {every_steps: 100000}}
   Walker2d-v5.pgpe: {env: Walker2d-v5, algo: pgpe, preset: auto, evaluation: {every_steps: 100000}}
+  # CMAES's search confirmation (1889.1, 627.2, 2197.4: mean 1571.2) is above PopulationES's (1421.5): all five seeds
+  Walker2d-v5.cmaes: {env: Walker2d-v5, algo: cmaes, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
   # BipedalWalker-v3's runs of ours train on EnvPool's env, as their search's trials did (evaluations on gymnasium's)
   BipedalWalker-v3.zeroth_order: {env: BipedalWalker-v3, algo: zeroth_order, preset: auto, seeds: *recommended,
                                   hyperparams: {evaluator: envpool}, evaluation: {every_steps: 100000}}

@@ -165,3 +165,19 @@ Hopper-v5:
     net_arch: [32]
     normalize_obs: true
     zero_output: true
+
+# Walker2d-v5: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 6 Optuna trials of 1,000,000 env
+# steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 0,
+# finals 1889.1, 627.2, 2197.4; benchmarks/results/tune/Walker2d-v5/cmaes.md). n_timesteps: the env's preset budget in
+# configs/tune.yml.
+Walker2d-v5:
+  n_timesteps: 5000000
+  policy: LinearPolicy
+  n_perturbations: 48
+  sigma: 0.05
+  separable: false
+  n_eval_episodes: 1
+  n_center_episodes: 0
+  common_random_numbers: false
+  reward_offset: -1.0
+  policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}
