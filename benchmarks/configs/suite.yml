@@ -31,7 +31,7 @@ recommended:
   Swimmer-v5: zeroth_order
   Hopper-v5: cem
   HalfCheetah-v5: zeroth_order
-  Walker2d-v5: population_es   # CMAES's search confirmation ranks it first: its five seeds decide (below)
+  Walker2d-v5: population_es   # until CEM's and CMAES's five seeds are in (below): they decide
   BipedalWalker-v3: pgpe
 
 x-recommended: &recommended [0, 1, 2, 3, 4]
@@ -110,7 +110,8 @@ runs:
   Hopper-v5.cmaes: {env: Hopper-v5, algo: cmaes, preset: auto, evaluation: {every_steps: 100000}}
   Walker2d-v5.population_es: {env: Walker2d-v5, algo: population_es, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
   Walker2d-v5.zeroth_order: {env: Walker2d-v5, algo: zeroth_order, preset: auto, evaluation: {every_steps: 100000}}
-  Walker2d-v5.cem: {env: Walker2d-v5, algo: cem, preset: auto, evaluation: {every_steps: 100000}}
+  # CEM's seeds 0-1 ended above PopulationES's (2181.3 and 2144.6 against 1732.6 and 2007.2): all five benchmark seeds
+  Walker2d-v5.cem: {env: Walker2d-v5, algo: cem, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
   Walker2d-v5.pgpe: {env: Walker2d-v5, algo: pgpe, preset: auto, evaluation: {every_steps: 100000}}
   # CMAES's search confirmation (1889.1, 627.2, 2197.4: mean 1571.2) is above PopulationES's (1421.5): all five seeds
   Walker2d-v5.cmaes: {env: Walker2d-v5, algo: cmaes, preset: auto, seeds: *recommended, evaluation: {every_steps: 100000}}
