@@ -674,42 +674,46 @@ def test_a_suite_run_without_a_preset_is_refused(tmp_path):
 def test_the_long_runs_queue_every_search_still_to_run_once_in_both_lanes(tmp_path):
     """Both lanes take the searches from one queue: each lane lists every search whose env has no preset yet once, in
     the same order (tune.py's lock keeps a study to the lane that reached it first), ZerothOrder's and PopulationES's
-    before the other algorithms'."""
-    script = REPO_ROOT / "benchmarks" / "long_runs.sh"
-    planned = subprocess.run(
-        ["bash", str(script), "plan"],
-        capture_output=True,
-        text=True,
-        check=True,
-        env={"STATE": str(tmp_path), "PATH": "/usr/bin:/bin"},
-    ).stdout.splitlines()
-    queues: dict[str, list[tuple[str, str]]] = {}
-    for words in (line.split() for line in planned if "benchmarks/tune.py" in line):
-        queues.setdefault(words[1], []).append((words[words.index("--env") + 1], words[words.index("--algo") + 1]))
-    assert set(queues) == {"a:", "b:"} and queues["a:"] == queues["b:"]
-    queue = queues["a:"]
-    assert len(set(queue)) == len(queue)
-    seed_algorithms = [i for i, (_, algo) in enumerate(queue) if algo in ("zeroth_order", "population_es")]
-    assert seed_algorithms == list(range(len(seed_algorithms)))
+    before the other algorithms'. Every search of the shipped package has run; a checkout whose preset files lack
+    three of them queues those three."""
     from sb3_gradfree.hyperparams import env_presets
     from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
 
+    def plan(checkout: Path, *lane: str, **env: str) -> list[str]:
+        environment = {"STATE": str(tmp_path / "state"), "PATH": "/usr/bin:/bin", **env}
+        command = ["bash", str(checkout / "benchmarks" / "long_runs.sh"), "plan", *lane]
+        return subprocess.run(command, capture_output=True, text=True, check=True, env=environment).stdout.splitlines()
+
+    def search_queues(planned: list[str]) -> dict[str, list[tuple[str, str]]]:
+        queues: dict[str, list[tuple[str, str]]] = {}
+        for words in (line.split() for line in planned if "benchmarks/tune.py" in line):
+            queues.setdefault(words[1], []).append((words[words.index("--env") + 1], words[words.index("--algo") + 1]))
+        return queues
+
     tune_envs = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())["envs"]
-    unshipped = {(env, algo) for env in tune_envs for algo in SEARCH_SPACES if env not in env_presets(algo)}
-    assert set(queue) == unshipped and ("Walker2d-v5", "cmaes") in unshipped
+    assert all(env in env_presets(algo) for env in tune_envs for algo in SEARCH_SPACES)
+    planned = plan(REPO_ROOT)
+    assert search_queues(planned) == {}
+    # a checkout whose preset files lack three searches' envs (the script reads only their top-level keys)
+    missing = [("Walker2d-v5", "cmaes"), ("Hopper-v5", "population_es"), ("Walker2d-v5", "cem")]
+    checkout = tmp_path / "checkout"
+    (checkout / "benchmarks").mkdir(parents=True)
+    shutil.copy(REPO_ROOT / "benchmarks" / "long_runs.sh", checkout / "benchmarks")
+    (checkout / "sb3_gradfree" / "hyperparams").mkdir(parents=True)
+    for algo in SEARCH_SPACES:
+        shipped = [env for env in env_presets(algo) if (env, algo) not in missing]
+        (checkout / "sb3_gradfree" / "hyperparams" / f"{algo}.yml").write_text("".join(f"{env}:\n" for env in shipped))
+    queues = search_queues(plan(checkout))
+    assert set(queues) == {"a:", "b:"} and queues["a:"] == queues["b:"]
+    assert queues["a:"] == [("Hopper-v5", "population_es"), ("Walker2d-v5", "cem"), ("Walker2d-v5", "cmaes")]
     suite_names = set(yaml.safe_load(SUITE.read_text())["runs"])
     suite_lines = [line for line in planned if "configs/suite.yml" in line]
     assert sorted(line.split()[1] for line in suite_lines) == ["a:", "b:"]
     assert not any("--only" in line for line in suite_lines)  # by default the whole suite: compare.py skips finished runs
-    named = subprocess.run(
-        ["bash", str(script), "plan", "a"],
-        capture_output=True,
-        text=True,
-        check=True,
-        env={"STATE": str(tmp_path), "PATH": "/usr/bin:/bin", "SUITE_RUNS": "Hopper-v5.ars-zoo Swimmer-v5.cem"},
-    ).stdout.splitlines()
+    named = plan(REPO_ROOT, "a", SUITE_RUNS="Hopper-v5.ars-zoo Swimmer-v5.cem")
     queued = {word for line in named if "configs/suite.yml" in line for word in line.split("--only")[1].split()}
     assert queued == {"Hopper-v5.ars-zoo", "Swimmer-v5.cem"} and queued <= suite_names
+    script = REPO_ROOT / "benchmarks" / "long_runs.sh"
     wrong = subprocess.run(["bash", str(script), "frob"], capture_output=True, text=True, env={"STATE": str(tmp_path)})
     assert wrong.returncode == 2 and "start, stop, status or plan, not 'frob'" in wrong.stderr
 
