@@ -1293,12 +1293,13 @@ def write_report(
         (record for records in record_sets for group in records.values() for record in group), key=lambda r: r.get("date", "")
     )
     lines: list[str] = [
-        "# Benchmark report: LunarLanderContinuous-v3",
+        "# Benchmark report: LunarLanderContinuous-v3 and the env suite",
         "",
         f"Produced by `{command}` from the records of `benchmarks/compare.py` (one gzip'd JSON per run).  ",
         machines_line(*record_sets) + "  ",
         "Versions of the newest record: " + ", ".join(f"{k} {v}" for k, v in newest["versions"].items()) + "  ",
-        f"Solved = mean return >= {SOLVED:.0f}. Energy assumes {WATTS_PER_CORE:.0f} W per busy core (not measured).",
+        f"Solved on LunarLanderContinuous-v3 = mean return >= {SOLVED:.0f} (the suite's thresholds: its section). "
+        f"Energy assumes {WATTS_PER_CORE:.0f} W per busy core (not measured).",
         "",
     ]
     if main_runs:
