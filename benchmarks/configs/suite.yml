@@ -31,7 +31,7 @@ recommended:
   Swimmer-v5: zeroth_order
   Hopper-v5: cem
   HalfCheetah-v5: zeroth_order
-  Walker2d-v5: population_es   # until CEM's and CMAES's five seeds are in (below): they decide
+  Walker2d-v5: cmaes   # first by its search's confirmation and by the benchmark seeds' mean (CEM's 12 below)
   BipedalWalker-v3: pgpe
 
 x-recommended: &recommended [0, 1, 2, 3, 4]
