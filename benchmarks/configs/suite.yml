@@ -3,7 +3,8 @@
 # its preset's n_timesteps (at most the zoo's ARS budget for the env; below it for Swimmer-v5, Hopper-v5,
 # HalfCheetah-v5, Walker2d-v5 and BipedalWalker-v3: configs/tune.yml), and sb3-contrib ARS with the zoo's settings
 # (rl_zoo3 2.9.2, hyperparams/ars.yml; its v4 MuJoCo settings on the v5 tasks) under the same protocol. Per env: at
-# least 5 seeds for the algorithm README recommends there, 2 for the others. A run of ours names no budget: it trains for its preset's n_timesteps.
+# least 5 seeds for the algorithm README recommends there, 2 for the others. A run of ours names no budget: it trains
+# for its preset's n_timesteps.
 # Thresholds and the zoo's published numbers: benchmarks/report.py, benchmarks/configs/zoo_ars.yml.
 #   python benchmarks/compare.py --config benchmarks/configs/suite.yml --out benchmarks/results/suite --jobs 2 \
 #     --checkpoints /work/bench-state/suite-checkpoints
