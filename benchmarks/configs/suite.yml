@@ -128,6 +128,15 @@ runs:
                          hyperparams: {evaluator: envpool}, evaluation: {every_steps: 100000}}
   BipedalWalker-v3.cmaes: {env: BipedalWalker-v3, algo: cmaes, preset: auto, hyperparams: {evaluator: envpool},
                           evaluation: {every_steps: 100000}}
+  # the recommended presets at the zoo's ARS budgets (Swimmer-v5 2M, Hopper-v5 7M, HalfCheetah-v5 12.5M): the same
+  # presets, trained for longer
+  Swimmer-v5.zeroth_order.zoo-budget: {env: Swimmer-v5, algo: zeroth_order, preset: auto, budget_steps: 2000000,
+                                       seeds: *recommended, evaluation: {every_steps: 50000}}
+  Hopper-v5.cem.zoo-budget: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: *recommended,
+                             evaluation: {every_steps: 100000}}
+  HalfCheetah-v5.zeroth_order.zoo-budget: {env: HalfCheetah-v5, algo: zeroth_order, preset: auto, budget_steps: 12500000,
+                                           seeds: *recommended, hyperparams: {evaluator: envpool},
+                                           evaluation: {every_steps: 250000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare
