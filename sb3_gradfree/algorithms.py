@@ -1,6 +1,6 @@
 """Every algorithm of the package, by name: what the CLI, the benchmarks, the callbacks and the tests read.
 
-Adding an algorithm is its folder (a :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm` subclass with an
+Adding an algorithm is its folder (a :class:`~sb3_gradfree.common.population.PopulationBasedAlgorithm` subclass with an
 ``algorithm_name``), one entry here, and optionally ``sb3_gradfree/hyperparams/<algorithm_name>.yml`` for presets.
 """
 
@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from sb3_gradfree.cem import CEM
 from sb3_gradfree.cmaes import CMAES
-from sb3_gradfree.common.base import PopulationBasedAlgorithm
-from sb3_gradfree.common.utils import saved_algorithm
+from sb3_gradfree.common.population import PopulationBasedAlgorithm
+from sb3_gradfree.common.saved import saved_algorithm
 from sb3_gradfree.pgpe import PGPE
 from sb3_gradfree.population_es import PopulationES
 from sb3_gradfree.zeroth_order import ZerothOrder

@@ -20,8 +20,8 @@ from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
 from sb3_gradfree import algorithms
 from sb3_gradfree.algorithms import ALGORITHMS
-from sb3_gradfree.common.base import PopulationBasedAlgorithm
 from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
+from sb3_gradfree.common.population import PopulationBasedAlgorithm
 from sb3_gradfree.engine import registry
 from sb3_gradfree.hyperparams import (
     DEFAULT_TIMESTEPS,

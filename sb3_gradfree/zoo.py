@@ -27,7 +27,7 @@ from typing import Any
 import yaml
 
 from sb3_gradfree.algorithms import ALGORITHMS
-from sb3_gradfree.common.base import PopulationBasedAlgorithm
+from sb3_gradfree.common.population import PopulationBasedAlgorithm
 from sb3_gradfree.hyperparams import DEFAULT_TIMESTEPS, env_presets, load_preset, schedule_value
 from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES, trial_kwargs
 

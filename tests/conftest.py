@@ -86,7 +86,7 @@ class Recorder(BaseCallback):
 
     def _on_rollout_end(self) -> None:
         self.rewards.append(self.model.last_iteration_reward)
-        self.factors.append(self.model.sigma_factor)
+        self.factors.append(getattr(self.model, "sigma_factor", None))  # a Gaussian algorithm's (annealing)
         self.learning_rates.append(self.logger.name_to_value.get("train/learning_rate"))
 
     def _on_step(self) -> bool:

@@ -151,7 +151,7 @@ def test_sigma_annealing_uses_the_rolling_mean(annealed_algo):
 def test_sigma_annealing_rejects_other_models():
     from stable_baselines3 import PPO
 
-    with pytest.raises(TypeError, match="ZerothOrder and PopulationES"):
+    with pytest.raises(TypeError, match="PopulationES, ZerothOrder"):
         PPO("MlpPolicy", "Pendulum-v1", n_steps=64, batch_size=64).learn(64, callback=SigmaAnnealingCallback())
 
 

@@ -15,7 +15,7 @@ from stable_baselines3.common.logger import configure
 from stable_baselines3.common.vec_env import VecNormalize
 
 from sb3_gradfree import PopulationES, SigmaAnnealingCallback, ZerothOrder
-from sb3_gradfree.common.utils import shape_fitness
+from sb3_gradfree.common.fitness import shape_fitness
 from sb3_gradfree.engine import GaussianCandidates
 from tests.conftest import ANNEALED_ALGOS, ENV_ID, Recorder, make_model
 from tests.test_backends import BACKENDS, train

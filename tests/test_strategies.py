@@ -138,7 +138,7 @@ def test_cmaes_options_are_checked():
 # ------------------------------------------------------------------------------------------------ adaptive sigma
 @pytest.mark.parametrize("algo", [CEM, PGPE, CMAES], ids=lambda algo: algo.__name__)
 def test_sigma_annealing_is_refused_where_the_algorithm_adapts_sigma(algo):
-    with pytest.raises(TypeError, match=r"works with ZerothOrder and PopulationES models, got .*adapts"):
+    with pytest.raises(TypeError, match=r"works with PopulationES, ZerothOrder models, got .*adapts"):
         make_model(algo, seed=0).learn(100, callback=SigmaAnnealingCallback())
     with pytest.raises(TypeError, match="no Schedule"):
         algo("MlpPolicy", ENV_ID, sigma=lambda progress: 0.1)

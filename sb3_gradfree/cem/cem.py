@@ -9,15 +9,11 @@ import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 from stable_baselines3.common.utils import FloatSchedule
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm, Update
+from sb3_gradfree.checks import check_constant_positive_float, check_finite_state, check_open_unit_interval, check_positive_int
+from sb3_gradfree.common.fitness import best_indices
+from sb3_gradfree.common.gaussian import GaussianAlgorithm
 from sb3_gradfree.common.policies import MlpPolicy
-from sb3_gradfree.common.utils import (
-    best_indices,
-    check_constant_positive_float,
-    check_finite_state,
-    check_open_unit_interval,
-    check_positive_int,
-)
+from sb3_gradfree.common.population import Update
 from sb3_gradfree.engine.candidates import Candidates, GaussianCandidates
 
 
@@ -27,7 +23,7 @@ def check_extra_noise(value: float | Schedule, name: str = "extra_noise") -> Non
         raise ValueError(f"{name} must be a finite number >= 0 or a Schedule of such numbers, got {constant!r}")
 
 
-class CEM(PopulationBasedAlgorithm):
+class CEM(GaussianAlgorithm):
     """Noisy cross-entropy method (Szita & Lőrincz, 2006, https://doi.org/10.1162/neco.2006.18.12.2936).
 
     The search distribution is a diagonal Gaussian N(theta, diag(s^2)). Each iteration samples ``n_perturbations``
@@ -49,7 +45,7 @@ class CEM(PopulationBasedAlgorithm):
     :param elite_fraction: the fraction of the candidates the distribution is refitted to (at least 2 elites)
     :param extra_noise: variance added to every parameter's refitted variance (float or Schedule, >= 0)
     :param n_eval_episodes: m, episodes per candidate
-    The other parameters are those of :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`.
+    The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 
     algorithm_name = "cem"

@@ -9,9 +9,9 @@ import numpy as np
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm, Update
+from sb3_gradfree.checks import check_bool, check_constant_positive_float, check_positive_int
 from sb3_gradfree.common.policies import MlpPolicy
-from sb3_gradfree.common.utils import check_bool, check_constant_positive_float, check_positive_int
+from sb3_gradfree.common.population import PopulationBasedAlgorithm, Update
 from sb3_gradfree.engine.candidates import Candidates, ExplicitCandidates
 
 
@@ -62,12 +62,10 @@ class CMAES(PopulationBasedAlgorithm):
     :param separable: keep C diagonal (sep-CMA-ES)
     :param cma_options: more pycma options (``cma.CMAOptions()`` lists them), e.g. ``{"CMA_elitist": True}``
     :param n_eval_episodes: m, episodes per candidate
-    The other parameters are those of :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm` (CMA-ES adapts its
-    distribution itself: there is no ``noise_correlation`` and no ``weight_decay``).
+    The other parameters are those of :class:`~sb3_gradfree.common.population.PopulationBasedAlgorithm`.
     """
 
     algorithm_name = "cmaes"
-    supports_sigma_annealing = False
     #: a linear policy (on normalised observations): small enough for a full covariance
     default_policy_kwargs = {"net_arch": []}
 
@@ -107,13 +105,13 @@ class CMAES(PopulationBasedAlgorithm):
                 f"cma_options {reserved} are set by CMAES itself: use n_perturbations, seed (set_random_seed), separable"
             )
         self.n_perturbations, self.separable, self.cma_options = n_perturbations, bool(separable), dict(cma_options or {})
+        self.sigma = sigma
         #: pycma's strategy (with its RNG) and the solutions it sent that were not told yet, saved with the model
         self.strategy: Any = None
         self.asked: list[np.ndarray] | None = None
         super().__init__(
             policy,
             env,
-            sigma=sigma,
             n_eval_episodes=n_eval_episodes,
             n_center_episodes=n_center_episodes,
             common_random_numbers=common_random_numbers,
@@ -147,6 +145,11 @@ class CMAES(PopulationBasedAlgorithm):
                 "randn": SeededNormal(self.noise_seed),
             }
             self.strategy = import_cma().CMAEvolutionStrategy(self.policy.parameters_vector(), self.sigma, options)
+
+    @property
+    def current_sigma(self) -> float:
+        """CMA's step size sigma of the next iteration."""
+        return float(self.strategy.sigma) if self.strategy is not None else float(self.sigma)
 
     def set_random_seed(self, seed: int | None = None) -> None:
         """As every algorithm's; also reseeds the RNG pycma samples from."""

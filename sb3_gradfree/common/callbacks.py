@@ -8,8 +8,10 @@ from collections import deque
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm
-from sb3_gradfree.common.utils import check_choice, check_positive_int
+from sb3_gradfree.checks import check_choice, check_positive_int
+from sb3_gradfree.common.base_class import algorithm_classes
+from sb3_gradfree.common.gaussian import GaussianAlgorithm
+from sb3_gradfree.common.population import PopulationBasedAlgorithm
 
 
 class SigmaAnnealingCallback(BaseCallback):
@@ -67,10 +69,9 @@ class SigmaAnnealingCallback(BaseCallback):
         self.rewards: deque[float] = deque(maxlen=window)
 
     def _init_callback(self) -> None:
-        if not (isinstance(self.model, PopulationBasedAlgorithm) and self.model.supports_sigma_annealing):
-            from sb3_gradfree.algorithms import ALGORITHMS
-
-            names = " and ".join(algo.__name__ for algo in ALGORITHMS.values() if algo.supports_sigma_annealing)
+        if not (isinstance(self.model, GaussianAlgorithm) and self.model.supports_sigma_annealing):
+            annealed = [algo for algo in algorithm_classes(PopulationBasedAlgorithm) if algo.supports_sigma_annealing]
+            names = ", ".join(algo.__name__ for algo in annealed)
             adapts = isinstance(self.model, PopulationBasedAlgorithm)
             reason = " (it adapts its search distribution itself)" if adapts else ""
             raise TypeError(f"SigmaAnnealingCallback works with {names} models, got {type(self.model).__name__}{reason}")
@@ -86,7 +87,7 @@ class SigmaAnnealingCallback(BaseCallback):
 
     def _on_rollout_end(self) -> None:
         model = self.model
-        assert isinstance(model, PopulationBasedAlgorithm)
+        assert isinstance(model, GaussianAlgorithm)
         rewards = {
             "iteration": model.last_iteration_reward,
             "center": model.last_center_return,

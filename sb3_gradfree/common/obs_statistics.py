@@ -6,27 +6,23 @@ from __future__ import annotations
 import contextlib
 import copy
 from collections.abc import Iterator
-from typing import TYPE_CHECKING
 
 import numpy as np
 from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize, unwrap_vec_normalize
 
+from sb3_gradfree.common.policies import MlpPolicy
 from sb3_gradfree.engine.forward import ObsNormalization
 from sb3_gradfree.engine.jobs import IterationTask, JobResults
 
-if TYPE_CHECKING:
-    from sb3_gradfree.common.base import PopulationBasedAlgorithm
 
-
-def obs_normalization(model: PopulationBasedAlgorithm) -> ObsNormalization | None:
-    """The policy's observation normalisation (``normalize_obs``), else VecNormalize's, done by the engine (a
-    VecEnv path applies VecNormalize's by itself)."""
-    own = model.policy.obs_normalization(update=True)
+def obs_normalization(policy: MlpPolicy, normalizer: VecNormalize | None, uses_vec_env_steps: bool) -> ObsNormalization | None:
+    """The policy's observation normalisation (``normalize_obs``), else the VecNormalize ``normalizer``'s, done by the
+    engine (a backend that steps the VecEnv itself, ``uses_vec_env_steps``, gets VecNormalize's from the VecEnv)."""
+    own = policy.obs_normalization(update=True)
     if own is not None:
         return own
-    normalizer = model.get_vec_normalize_env()
-    if normalizer is None or not normalizer.norm_obs or model.uses_vec_env_steps:
+    if normalizer is None or not normalizer.norm_obs or uses_vec_env_steps:
         return None
     obs_rms = normalizer.obs_rms
     assert isinstance(obs_rms, RunningMeanStd)  # Box observations (check_spaces); the engine works on flat ones
@@ -34,13 +30,15 @@ def obs_normalization(model: PopulationBasedAlgorithm) -> ObsNormalization | Non
     return ObsNormalization(mean, var, normalizer.epsilon, normalizer.clip_obs, normalizer.training)
 
 
-def update_obs_statistics(model: PopulationBasedAlgorithm, task: IterationTask, results: JobResults) -> None:
+def update_obs_statistics(
+    policy: MlpPolicy, normalizer: VecNormalize | None, task: IterationTask, results: JobResults
+) -> None:
     """Merge the observations of the iteration's episodes into the running statistics (the policy's own, else
     VecNormalize's), in job order."""
     if task.obs_normalization is None or not task.obs_normalization.update:
         return
     assert results.obs_sum is not None and results.obs_sq_sum is not None
-    with running_statistics(model) as statistics:
+    with running_statistics(policy, normalizer) as statistics:
         shape = statistics.mean.shape
         for count, obs_sum, obs_sq_sum in zip(results.lengths, results.obs_sum, results.obs_sq_sum):
             mean, var = obs_sum / count, np.maximum(obs_sq_sum / count - (obs_sum / count) ** 2, 0.0)
@@ -48,13 +46,12 @@ def update_obs_statistics(model: PopulationBasedAlgorithm, task: IterationTask, 
 
 
 @contextlib.contextmanager
-def running_statistics(model: PopulationBasedAlgorithm) -> Iterator[RunningMeanStd]:
+def running_statistics(policy: MlpPolicy, normalizer: VecNormalize | None) -> Iterator[RunningMeanStd]:
     """The running observation statistics that the engine's observations update: the policy's own, else VecNormalize's."""
-    if model.policy.normalize_obs:
-        with model.policy.obs_statistics() as statistics:
+    if policy.normalize_obs:
+        with policy.obs_statistics() as statistics:
             yield statistics
         return
-    normalizer = model.get_vec_normalize_env()
     assert normalizer is not None and isinstance(normalizer.obs_rms, RunningMeanStd)
     yield normalizer.obs_rms
 

@@ -8,7 +8,7 @@ from abc import ABC, abstractmethod
 from collections import deque
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import gymnasium as gym
 import numpy as np
@@ -16,10 +16,22 @@ import numpy as np
 from sb3_gradfree.engine.forward import BatchedMlp
 from sb3_gradfree.engine.jobs import IterationTask, JobResults, collected_obs_dim
 
-if TYPE_CHECKING:  # SB3 imports torch, which the worker processes need not load
-    from stable_baselines3.common.vec_env import VecEnv
-
 EnvFactory = Callable[[], gym.Env]
+
+
+class VecEnv(Protocol):
+    """What the engine uses of an SB3 VecEnv (the engine does not import SB3, which imports torch: worker processes
+    and Ray actors start without either)."""
+
+    num_envs: int
+    observation_space: gym.Space
+    action_space: gym.Space
+
+    def reset(self) -> Any: ...
+
+    def step(self, actions: np.ndarray) -> tuple[Any, np.ndarray, np.ndarray, list[dict]]: ...
+
+    def seed(self, seed: int | None = None) -> Any: ...
 
 
 #: lost workers (processes or Ray actors) replaced per ``learn`` call before a loss raises :class:`WorkerError`
@@ -114,6 +126,8 @@ class EngineSetup:
     :param env_factory: builds one env (None: the backend steps the envs of ``vec_env``)
     :param vec_env: the model's training VecEnv
     :param env_id: the env id the model was given (None: it was given an env object)
+    :param raw_envs: the raw envs the engine may step in place of ``vec_env`` (those of a DummyVecEnv, optionally
+        under VecNormalize, whose observation normalisation the engine reproduces); None when there are none
     """
 
     forward: BatchedMlp
@@ -121,13 +135,14 @@ class EngineSetup:
     env_factory: EnvFactory | None
     vec_env: VecEnv | None
     env_id: str | None = None
+    raw_envs: list[gym.Env] | None = None
 
 
 def no_check(options: dict[str, Any], env_id: str | None) -> None:
     """A backend without checks of its own."""
 
 
-def fits_any(env_factory: EnvFactory | None, env: VecEnv, env_id: str | None) -> None:
+def fits_any(env_factory: EnvFactory | None, env: VecEnv, env_id: str | None, raw_envs: list[gym.Env] | None) -> None:
     """A backend that serves any env."""
 
 
@@ -142,8 +157,8 @@ class Backend:
     :param steps_vec_env: it steps the model's VecEnv through the VecEnv API (a VecNormalize then normalises itself)
     :param check: checks of its own options and the env id (None: the env is not an id); raise ``ValueError`` naming
         the option; run at construction
-    :param fits: checks that it can serve the given env factory, VecEnv and env id (raise ``ValueError`` saying what
-        to change)
+    :param fits: checks that it can serve the given env factory, VecEnv, env id and raw envs (raise ``ValueError``
+        saying what to change)
     """
 
     name: str
@@ -152,4 +167,4 @@ class Backend:
     workers_build_envs: bool = False
     steps_vec_env: bool = False
     check: Callable[[dict[str, Any], str | None], None] = field(default=no_check)
-    fits: Callable[[EnvFactory | None, VecEnv, str | None], None] = field(default=fits_any)
+    fits: Callable[[EnvFactory | None, VecEnv, str | None, list[gym.Env] | None], None] = field(default=fits_any)

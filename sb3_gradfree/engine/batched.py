@@ -4,21 +4,10 @@ from __future__ import annotations
 
 import gymnasium as gym
 import numpy as np
-from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecEnvWrapper, VecNormalize
 
-from sb3_gradfree.engine.base import DEFAULT_BATCHED_ENVS, Backend, EngineSetup, EnvFactory, Evaluator
+from sb3_gradfree.engine.base import DEFAULT_BATCHED_ENVS, Backend, EngineSetup, EnvFactory, Evaluator, VecEnv
 from sb3_gradfree.engine.forward import BatchedMlp
 from sb3_gradfree.engine.jobs import IterationTask, JobResults, run_jobs
-
-
-def raw_envs(env: VecEnv | None) -> list[gym.Env] | None:
-    """The raw envs the engine can step in place of ``env``: those of a DummyVecEnv, optionally under VecNormalize
-    (whose observation normalisation the engine reproduces); None for any other VecEnv."""
-    while isinstance(env, VecEnvWrapper):
-        if not isinstance(env, VecNormalize):
-            return None
-        env = env.venv
-    return list(env.envs) if isinstance(env, DummyVecEnv) else None
 
 
 class BatchedEvaluator(Evaluator):
@@ -35,13 +24,12 @@ def build(setup: EngineSetup) -> BatchedEvaluator:
     if setup.env_factory is not None:
         count = setup.options.get("envs_per_worker", DEFAULT_BATCHED_ENVS)
         return BatchedEvaluator([setup.env_factory() for _ in range(count)], setup.forward)
-    envs = raw_envs(setup.vec_env)
-    assert envs is not None  # fits() made sure
-    return BatchedEvaluator(envs, setup.forward)
+    assert setup.raw_envs is not None  # fits() made sure
+    return BatchedEvaluator(setup.raw_envs, setup.forward)
 
 
-def fits(env_factory: EnvFactory | None, env: VecEnv, env_id: str | None) -> None:
-    if env_factory is None and raw_envs(env) is None:
+def fits(env_factory: EnvFactory | None, env: VecEnv, env_id: str | None, raw_envs: list[gym.Env] | None) -> None:
+    if env_factory is None and raw_envs is None:
         raise ValueError(
             'evaluator="batched" steps the envs of a DummyVecEnv (optionally wrapped in VecNormalize), '
             f"got {type(env).__name__}: pass evaluator_kwargs={{'env_factory': ...}}, or use evaluator=\"vecenv\" "

@@ -18,12 +18,12 @@ from __future__ import annotations
 import functools
 import math
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
-from sb3_gradfree.engine.base import Backend, EngineSetup, Evaluator
+from sb3_gradfree.engine.base import Backend, EngineSetup, Evaluator, VecEnv
 from sb3_gradfree.engine.forward import BatchedMlp
 from sb3_gradfree.engine.jobs import (
     NON_FINITE_MESSAGE,
@@ -34,9 +34,6 @@ from sb3_gradfree.engine.jobs import (
     NonFiniteError,
     collected_obs_dim,
 )
-
-if TYPE_CHECKING:  # SB3 imports torch, which the worker processes need not load
-    from stable_baselines3.common.vec_env import VecEnv
 
 #: the pool's own settings, which the engine sets: not env kwargs
 POOL_SETTINGS = (
@@ -261,5 +258,5 @@ BACKEND = Backend(
     ("env_kwargs", "pool_threads"),
     build,
     check=check_pool_options,
-    fits=lambda factory, env, env_id: fits(env_id, env),
+    fits=lambda factory, env, env_id, raw_envs: fits(env_id, env),
 )

@@ -11,6 +11,7 @@ of any job. Install with ``pip install "sb3_gradfree[ray]"``.
 from __future__ import annotations
 
 import contextlib
+import sys
 import time
 import warnings
 from collections.abc import Callable, Hashable
@@ -18,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from sb3_gradfree.common.utils import check_positive_float
+from sb3_gradfree.checks import check_positive_float
 from sb3_gradfree.engine import simulators
 from sb3_gradfree.engine.base import (
     DEFAULT_ENVS_PER_WORKER,
@@ -46,10 +47,10 @@ class _RayWorker:
     """Body of a Ray actor: its own envs and the engine loop."""
 
     def __init__(self, make_runner: Callable[[], JobRunner]) -> None:
-        import torch
-
-        torch.set_num_threads(1)
         self.runner = make_runner()
+        torch = sys.modules.get("torch")  # loaded only if the env needs it; an actor has one CPU
+        if torch is not None:
+            torch.set_num_threads(1)
 
     def run(self, task: IterationTask, jobs: np.ndarray) -> JobResults:
         source = ListSource(jobs, collected_obs_dim(task))

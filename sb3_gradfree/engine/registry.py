@@ -5,11 +5,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from stable_baselines3.common.vec_env import VecEnv
+import gymnasium as gym
 
-from sb3_gradfree.common.utils import check_positive_int
+from sb3_gradfree.checks import check_positive_int
 from sb3_gradfree.engine import batched, envpool_batch, processes, ray_actors, vecenv
-from sb3_gradfree.engine.base import Backend, EngineSetup, EnvFactory, Evaluator
+from sb3_gradfree.engine.base import Backend, EngineSetup, EnvFactory, Evaluator, VecEnv
 
 BACKENDS: dict[str, Backend] = {
     backend.name: backend
@@ -58,18 +58,21 @@ def check_evaluator(evaluator: str, options: dict[str, Any], env_id: str | None)
         backend.check(options, env_id)
 
 
-def resolve(evaluator: str, env_factory: EnvFactory | None, vec_env: VecEnv | None) -> Backend:
-    """The backend that ``evaluator`` selects for these envs."""
+def resolve(evaluator: str, env_factory: EnvFactory | None, raw_envs: list[gym.Env] | None) -> Backend:
+    """The backend that ``evaluator`` selects for these envs (``raw_envs``: those the engine may step in place of
+    the model's VecEnv, None when there are none)."""
     if evaluator != AUTO:
         return BACKENDS[evaluator]
-    reachable = env_factory is not None or batched.raw_envs(vec_env) is not None
+    reachable = env_factory is not None or raw_envs is not None
     return BACKENDS["batched" if reachable else "vecenv"]
 
 
-def check_fits(evaluator: str, env_factory: EnvFactory | None, env: VecEnv, env_id: str | None) -> None:
+def check_fits(
+    evaluator: str, env_factory: EnvFactory | None, env: VecEnv, env_id: str | None, raw_envs: list[gym.Env] | None
+) -> None:
     """Raise a ``ValueError`` if the selected backend cannot serve this env."""
-    resolve(evaluator, env_factory, env).fits(env_factory, env, env_id)
+    resolve(evaluator, env_factory, raw_envs).fits(env_factory, env, env_id, raw_envs)
 
 
 def make_evaluator(evaluator: str, setup: EngineSetup) -> Evaluator:
-    return resolve(evaluator, setup.env_factory, setup.vec_env).build(setup)
+    return resolve(evaluator, setup.env_factory, setup.raw_envs).build(setup)

@@ -6,9 +6,8 @@ from __future__ import annotations
 from typing import cast
 
 import numpy as np
-from stable_baselines3.common.vec_env import VecEnv
 
-from sb3_gradfree.engine.base import Backend, EngineSetup, Evaluator
+from sb3_gradfree.engine.base import Backend, EngineSetup, Evaluator, VecEnv
 from sb3_gradfree.engine.forward import BatchedMlp
 from sb3_gradfree.engine.jobs import NON_FINITE_MESSAGE, IterationTask, JobResults, NonFiniteError, collected_obs_dim
 

@@ -10,17 +10,17 @@ import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 from stable_baselines3.common.utils import LinearSchedule
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm, Update
-from sb3_gradfree.common.policies import MlpPolicy
-from sb3_gradfree.common.utils import (
+from sb3_gradfree.checks import (
     check_constant_positive_float,
     check_finite_state,
-    check_fitness_shaping,
     check_positive_float,
     check_positive_int,
     check_unit_interval,
-    shape_fitness,
 )
+from sb3_gradfree.common.fitness import check_fitness_shaping, shape_fitness
+from sb3_gradfree.common.gaussian import GaussianAlgorithm
+from sb3_gradfree.common.policies import MlpPolicy
+from sb3_gradfree.common.population import Update
 from sb3_gradfree.engine.candidates import Candidates, GaussianCandidates
 
 #: the preset's ClipUp step size: 0.15 at the start of ``learn``, decaying linearly to 0 at its end
@@ -39,7 +39,7 @@ def clipup_velocity(
     return velocity * (max_speed / speed) if speed > max_speed else velocity
 
 
-class PGPE(PopulationBasedAlgorithm):
+class PGPE(GaussianAlgorithm):
     """Policy gradients with parameter-based exploration (Sehnke et al., 2010,
     https://doi.org/10.1016/j.neunet.2009.12.004), with symmetric sampling, per-parameter sigma learning, centred-rank
     fitness shaping and the ClipUp optimiser (Toklu et al., 2020, https://arxiv.org/abs/2008.02387), as EvoTorch's
@@ -71,7 +71,7 @@ class PGPE(PopulationBasedAlgorithm):
     :param stdev_max_change: the largest relative change of a component of s per iteration (None: no limit)
     :param fitness_shaping: ``"centered_ranks"`` (default), ``"none"``, or a function of the returns
     :param n_eval_episodes: m, episodes per candidate
-    The other parameters are those of :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`.
+    The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 
     algorithm_name = "pgpe"

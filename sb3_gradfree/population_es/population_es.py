@@ -8,13 +8,15 @@ import numpy as np
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm, Update
+from sb3_gradfree.checks import check_bool, check_positive_int
+from sb3_gradfree.common.fitness import best_indices
+from sb3_gradfree.common.gaussian import GaussianAlgorithm
 from sb3_gradfree.common.policies import MlpPolicy
-from sb3_gradfree.common.utils import best_indices, check_bool, check_positive_int
+from sb3_gradfree.common.population import Update
 from sb3_gradfree.engine.candidates import Candidates, GaussianCandidates
 
 
-class PopulationES(PopulationBasedAlgorithm):
+class PopulationES(GaussianAlgorithm):
     """Population-based random search: theta moves to the best of n perturbed candidates.
 
     Each iteration samples n perturbations delta_j ~ N(0, sigma^2), evaluates theta + delta_j on ``n_eval_episodes``
@@ -42,7 +44,7 @@ class PopulationES(PopulationBasedAlgorithm):
     :param n_eval_episodes: m, episodes per candidate
     :param elitism: theta competes with the candidates, re-evaluated each iteration, and stays if none beats it
     :param top_k: k, the step is the mean of the k best perturbations (1: the best one, the seed report)
-    The other parameters are those of :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`.
+    The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 
     algorithm_name = "population_es"

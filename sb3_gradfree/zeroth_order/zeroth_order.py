@@ -9,20 +9,15 @@ import numpy as np
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
-from sb3_gradfree.common.base import PopulationBasedAlgorithm, Update
+from sb3_gradfree.checks import check_bool, check_positive_float, check_positive_int
+from sb3_gradfree.common.fitness import best_indices, check_fitness_shaping, shape_fitness
+from sb3_gradfree.common.gaussian import GaussianAlgorithm
 from sb3_gradfree.common.policies import MlpPolicy
-from sb3_gradfree.common.utils import (
-    best_indices,
-    check_bool,
-    check_fitness_shaping,
-    check_positive_float,
-    check_positive_int,
-    shape_fitness,
-)
+from sb3_gradfree.common.population import Update
 from sb3_gradfree.engine.candidates import Candidates, GaussianCandidates
 
 
-class ZerothOrder(PopulationBasedAlgorithm):
+class ZerothOrder(GaussianAlgorithm):
     """Zeroth-order optimisation with one antithetic pair of perturbations per iteration.
 
     Each iteration samples delta ~ N(0, sigma^2) shaped like theta, evaluates theta + delta and theta - delta on
@@ -53,7 +48,7 @@ class ZerothOrder(PopulationBasedAlgorithm):
         (None: all N)
     :param normalize_step: divide the step by the standard deviation of the returns it uses (ARS)
     :param fitness_shaping: ``"none"`` (raw returns), ``"centered_ranks"``, or a function of the returns
-    The other parameters are those of :class:`~sb3_gradfree.common.base.PopulationBasedAlgorithm`.
+    The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 
     algorithm_name = "zeroth_order"
