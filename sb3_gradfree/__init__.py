@@ -8,53 +8,27 @@ from __future__ import annotations
 
 import importlib
 import os
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
-if TYPE_CHECKING:
-    from sb3_gradfree.algorithms import ALGORITHMS
-    from sb3_gradfree.cem import CEM
-    from sb3_gradfree.cmaes import CMAES
-    from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
-    from sb3_gradfree.common.policies import LinearPolicy, MlpPolicy
-    from sb3_gradfree.engine import NonFiniteError, WorkerError, WorkerRestartWarning
-    from sb3_gradfree.pgpe import PGPE
-    from sb3_gradfree.population_es import PopulationES
-    from sb3_gradfree.zeroth_order import ZerothOrder
+from sb3_gradfree.algorithms import REGISTRY
 
 with open(os.path.join(os.path.dirname(__file__), "version.txt")) as file_handler:
     __version__ = file_handler.read().strip()
 
-#: public name -> the module that defines it
+#: public name -> the module that defines it (every algorithm of the registry, and the rest)
 _MODULES = {
+    **REGISTRY,
     "ALGORITHMS": "sb3_gradfree.algorithms",
-    "CEM": "sb3_gradfree.cem",
-    "CMAES": "sb3_gradfree.cmaes",
-    "PGPE": "sb3_gradfree.pgpe",
     "LinearPolicy": "sb3_gradfree.common.policies",
     "MlpPolicy": "sb3_gradfree.common.policies",
     "NonFiniteError": "sb3_gradfree.engine",
-    "PopulationES": "sb3_gradfree.population_es",
     "SigmaAnnealingCallback": "sb3_gradfree.common.callbacks",
     "WorkerError": "sb3_gradfree.engine",
     "WorkerRestartWarning": "sb3_gradfree.engine",
-    "ZerothOrder": "sb3_gradfree.zeroth_order",
+    "load_model": "sb3_gradfree.algorithms",
 }
 
-__all__ = [
-    "ALGORITHMS",
-    "CEM",
-    "CMAES",
-    "PGPE",
-    "LinearPolicy",
-    "MlpPolicy",
-    "NonFiniteError",
-    "PopulationES",
-    "SigmaAnnealingCallback",
-    "WorkerError",
-    "WorkerRestartWarning",
-    "ZerothOrder",
-    "__version__",
-]
+__all__ = [*sorted(_MODULES), "__version__"]
 
 
 def __getattr__(name: str) -> Any:

@@ -29,7 +29,7 @@ import yaml
 from sb3_gradfree.algorithms import ALGORITHMS
 from sb3_gradfree.common.population import PopulationBasedAlgorithm
 from sb3_gradfree.hyperparams import DEFAULT_TIMESTEPS, env_presets, load_preset, schedule_value
-from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES, trial_kwargs
+from sb3_gradfree.hyperparams.search_spaces import search_space, trial_kwargs
 
 #: the zoo's scripts that this entry point runs
 SCRIPTS = ("train", "enjoy", "plot_train", "plot_from_file", "all_plots")
@@ -68,7 +68,7 @@ def zoo_algorithm(algorithm: type[PopulationBasedAlgorithm]) -> type[PopulationB
 
 def zoo_sampler(algorithm: str) -> Any:
     def sample(trial: Any, n_actions: int, n_envs: int, additional_args: dict) -> dict[str, Any]:
-        return SEARCH_SPACES[algorithm](trial)
+        return search_space(algorithm)(trial)
 
     return sample
 

@@ -31,16 +31,22 @@ FAST_KWARGS = {
 }
 
 
+#: markers whose tests the default run leaves out: the long learning and pipeline tests, and the tests of the
+#: repository's committed results (records, searches, generated README and REPORT blocks), which CI runs on their own
+LEFT_OUT_BY_DEFAULT = ("slow", "results")
+
+
 def pytest_collection_modifyitems(config, items):
-    """The default run leaves out the tests marked slow, unless a ``-m`` expression selects, or the command line names
-    them (``pytest tests/test_learning.py::test_preset_solves`` runs it)."""
+    """The default run leaves out the tests marked slow or results, unless a ``-m`` expression selects, or the command
+    line names them (``pytest tests/test_learning.py::test_preset_solves`` runs it)."""
     if config.option.markexpr:
         return
     named = [arg for arg in config.args if "::" in arg]
     slow = [
         item
         for item in items
-        if item.get_closest_marker("slow") and not any(item.nodeid.startswith(arg.split("[")[0]) for arg in named)
+        if any(item.get_closest_marker(marker) for marker in LEFT_OUT_BY_DEFAULT)
+        and not any(item.nodeid.startswith(arg.split("[")[0]) for arg in named)
     ]
     if slow:
         config.hook.pytest_deselected(items=slow)

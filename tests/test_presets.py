@@ -35,10 +35,15 @@ def same_setting(actual, preset_value) -> bool:
     return actual == expected
 
 
-def test_every_algorithm_ships_presets():
-    assert shipped_presets() == sorted(ALGORITHMS)
+def test_every_presets_file_is_an_algorithms():
+    assert set(shipped_presets()) <= set(ALGORITHMS)
 
 
+@pytest.mark.parametrize(
+    "algo",
+    [algo for algo in ALGORITHMS.values() if ENV_ID in preset_names(algo.algorithm_name)],
+    ids=lambda algo: algo.__name__,
+)
 def test_the_defaults_are_the_lunar_lander_continuous_preset(algo):
     preset = load_preset(algo.algorithm_name, ENV_ID)
     defaults = {name: p.default for name, p in inspect.signature(algo.__init__).parameters.items()}

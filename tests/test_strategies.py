@@ -136,7 +136,7 @@ def test_cmaes_options_are_checked():
 
 
 # ------------------------------------------------------------------------------------------------ adaptive sigma
-@pytest.mark.parametrize("algo", [CEM, PGPE, CMAES], ids=lambda algo: algo.__name__)
+@pytest.mark.parametrize("algo", [algo for algo in ALGOS if not algo.supports_sigma_annealing], ids=lambda algo: algo.__name__)
 def test_sigma_annealing_is_refused_where_the_algorithm_adapts_sigma(algo):
     with pytest.raises(TypeError, match=r"works with PopulationES, ZerothOrder models, got .*adapts"):
         make_model(algo, seed=0).learn(100, callback=SigmaAnnealingCallback())

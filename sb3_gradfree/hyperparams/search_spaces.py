@@ -102,7 +102,8 @@ def cmaes(trial: Any) -> dict[str, Any]:
     }
 
 
-#: algorithm name (``ALGORITHMS``' keys) -> search space
+#: algorithm name (``ALGORITHMS``' keys) -> its own search space (an algorithm without one searches the shared
+#: settings only: :func:`search_space`)
 SEARCH_SPACES: dict[str, Callable[[Any], dict[str, Any]]] = {
     "zeroth_order": zeroth_order,
     "population_es": population_es,
@@ -110,6 +111,11 @@ SEARCH_SPACES: dict[str, Callable[[Any], dict[str, Any]]] = {
     "pgpe": pgpe,
     "cmaes": cmaes,
 }
+
+
+def search_space(algorithm: str) -> Callable[[Any], dict[str, Any]]:
+    """The search space of ``algorithm``: its own, else the settings every algorithm shares (:func:`common`)."""
+    return SEARCH_SPACES.get(algorithm, common)
 
 
 def with_added_params(params: dict[str, Any]) -> dict[str, Any]:
@@ -121,4 +127,4 @@ def trial_kwargs(algorithm: str, params: dict[str, Any]) -> dict[str, Any]:
     """The keyword arguments of a finished trial from its ``trial.params``."""
     import optuna
 
-    return SEARCH_SPACES[algorithm](optuna.trial.FixedTrial(with_added_params(params)))
+    return search_space(algorithm)(optuna.trial.FixedTrial(with_added_params(params)))
