@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import inspect
 import os
 import signal
 import time
@@ -21,7 +22,8 @@ ENV_ID = "LunarLanderContinuous-v3"
 ALGOS = list(ALGORITHMS.values())
 #: those whose sigma SigmaAnnealingCallback may scale (the others adapt their distribution themselves)
 ANNEALED_ALGOS = [algo for algo in ALGOS if algo.supports_sigma_annealing]
-#: small, fast settings on top of the defaults: 2 to 4 candidates (an algorithm without an entry runs its defaults)
+#: small, fast settings on top of the defaults: 2 to 4 candidates (an algorithm without an entry gets
+#: :data:`GENERIC_FAST_KWARGS` for the parameters its constructor has)
 FAST_KWARGS = {
     ZerothOrder: dict(sigma=0.1, n_directions=2, top_directions=None),
     PopulationES: dict(sigma=0.1, n_perturbations=2, top_k=1),
@@ -53,8 +55,19 @@ def pytest_collection_modifyitems(config, items):
         items[:] = [item for item in items if item not in slow]
 
 
+#: the fast settings of an algorithm without an entry in FAST_KWARGS, by constructor parameter
+GENERIC_FAST_KWARGS = {"sigma": 0.1, "n_perturbations": 4, "n_directions": 2, "n_eval_episodes": 1}
+
+
+def fast_kwargs(algo) -> dict:
+    if algo in FAST_KWARGS:
+        return FAST_KWARGS[algo]
+    accepted = inspect.signature(algo.__init__).parameters
+    return {name: value for name, value in GENERIC_FAST_KWARGS.items() if name in accepted}
+
+
 def make_model(algo, env=ENV_ID, **kwargs):
-    return algo("MlpPolicy", env, **{**FAST_KWARGS.get(algo, {}), **kwargs})
+    return algo("MlpPolicy", env, **{**fast_kwargs(algo), **kwargs})
 
 
 @pytest.fixture(autouse=True, scope="session")

@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 
 from sb3_gradfree import LinearPolicy, MlpPolicy, PopulationES, ZerothOrder
-from tests.conftest import ENV_ID, FAST_KWARGS
+from tests.conftest import ENV_ID, fast_kwargs
 
 
 def linear_model(algo, env=ENV_ID, bias=True, **kwargs):
-    kwargs = {**FAST_KWARGS.get(algo, {}), **kwargs}
+    kwargs = {**fast_kwargs(algo), **kwargs}
     return algo("LinearPolicy", env, policy_kwargs={"bias": bias, "normalize_obs": True}, **kwargs)
 
 
@@ -68,7 +68,7 @@ def test_zero_output_starts_every_seed_from_the_zero_action_and_saves(algo, poli
     """``zero_output``: the output layer starts at zero (the midpoint action for every observation and seed, where the
     default starts elsewhere), and a trained and saved model keeps the setting."""
     obs = np.stack([gym.make(ENV_ID).observation_space.sample() for _ in range(10)])
-    kwargs = {**FAST_KWARGS.get(algo, {}), "policy_kwargs": {"zero_output": True}}
+    kwargs = {**fast_kwargs(algo), "policy_kwargs": {"zero_output": True}}
     models = [algo(policy, ENV_ID, seed=seed, **kwargs) for seed in (0, 1)]
     for model in models:
         np.testing.assert_array_equal(model.predict(obs, deterministic=True)[0], np.zeros((10, 2), dtype=np.float32))

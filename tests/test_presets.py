@@ -83,14 +83,16 @@ def test_from_preset_overrides_and_merges_policy_kwargs(algo):
 
 
 def test_unknown_preset_names_the_accepted_ones(algo):
-    with pytest.raises(ValueError, match=r"unknown preset 'fast' .*accepted: .*LunarLanderContinuous-v3"):
+    accepted = ".*LunarLanderContinuous-v3" if preset_names(algo.algorithm_name) else r"none \(it ships no presets\)"
+    with pytest.raises(ValueError, match=rf"unknown preset 'fast' .*accepted: {accepted}"):
         algo.from_preset("fast", ENV_ID)
     with pytest.raises(ValueError, match="needs env as an env id"):
         algo.from_preset("auto", None)
 
 
 def test_auto_without_a_preset_warns_and_uses_the_defaults(algo):
-    with pytest.warns(NoPresetWarning, match=r"no preset for MountainCar-v0.*shipped for: .*LunarLanderContinuous-v3"):
+    shipped = ".*LunarLanderContinuous-v3" if preset_names(algo.algorithm_name) else "no env"
+    with pytest.warns(NoPresetWarning, match=rf"no preset for MountainCar-v0.*shipped for: {shipped}"):
         model = algo.from_preset("auto", "MountainCar-v0", seed=0)
     defaults = algo("MlpPolicy", "MountainCar-v0", seed=0)
     assert model.policy.layer_sizes == defaults.policy.layer_sizes and model.sigma == defaults.sigma

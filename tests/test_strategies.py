@@ -15,7 +15,7 @@ from sb3_gradfree.cli import main
 from sb3_gradfree.cmaes.cmaes import SeededNormal
 from sb3_gradfree.engine import ExplicitCandidates, GaussianCandidates
 from sb3_gradfree.pgpe.pgpe import clipup_velocity
-from tests.conftest import ENV_ID, make_model
+from tests.conftest import ALGOS, ENV_ID, make_model
 from tests.test_backends import train
 
 

@@ -92,10 +92,10 @@ def fixed_params(name: str) -> dict:
     """One random point of the algorithm's search space (its trial.params)."""
     import optuna
 
-    from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
+    from sb3_gradfree.hyperparams.search_spaces import search_space
 
     trial = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=0)).ask()
-    SEARCH_SPACES[name](trial)
+    search_space(name)(trial)
     return trial.params
 
 

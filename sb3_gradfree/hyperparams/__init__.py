@@ -45,8 +45,8 @@ def shipped_presets() -> list[str]:
 def _presets(algorithm: str) -> dict[str, dict[str, Any]]:
     name = f"{algorithm}.yml"
     files = resources.files(__package__)
-    if not files.joinpath(name).is_file():
-        raise ValueError(f"no presets for algorithm {algorithm!r}; presets exist for: {', '.join(shipped_presets())}")
+    if not files.joinpath(name).is_file():  # presets are optional: an algorithm may ship none
+        return {}
     presets = yaml.safe_load(files.joinpath(name).read_text())
     return dict(presets)
 
@@ -60,7 +60,9 @@ def load_preset(algorithm: str, name: str) -> dict[str, Any]:
     """The keyword arguments of preset ``name`` of ``algorithm`` (a fresh copy: change it freely)."""
     presets = _presets(algorithm)
     if name not in presets:
-        raise ValueError(f"unknown preset {name!r} of {algorithm}; accepted: {', '.join(presets)}")
+        raise ValueError(
+            f"unknown preset {name!r} of {algorithm}; accepted: {', '.join(presets) or 'none (it ships no presets)'}"
+        )
     return copy.deepcopy(presets[name])
 
 
@@ -105,9 +107,10 @@ def auto_preset(algorithm: str, env_id: str) -> str | None:
     if env_id in preset_names(algorithm):
         return env_id
     shipped = ", ".join(env_presets(algorithm))
+    tuned = " (tuned for LunarLanderContinuous-v3)" if "LunarLanderContinuous-v3" in shipped else ""
     warnings.warn(
-        f"{algorithm} has no preset for {env_id}: using the constructor defaults (tuned for LunarLanderContinuous-v3); "
-        f"presets are shipped for: {shipped}",
+        f"{algorithm} has no preset for {env_id}: using the constructor defaults{tuned}; "
+        f"presets are shipped for: {shipped or 'no env'}",
         NoPresetWarning,
         stacklevel=4,
     )
