@@ -1,59 +1,11 @@
-"""One table of the records in a results folder (report.py's statistics per run name), as SUMMARY.md in that folder.
+"""One results folder's SUMMARY.md (benchmarks/harness/summary.py).
 
-Usage::
+Usage (from the repository root)::
 
-    python benchmarks/summary.py benchmarks/results/envpool
+    python -m benchmarks.summary benchmarks/results/suite
 """
 
-from __future__ import annotations
-
-import argparse
-from pathlib import Path
-
-from report import MACHINE_NOTE, load, machine_cell, machines_line, split_by_machine, summary_row, threshold
-
-
-def number(value: float | None, digits: int = 1) -> str:
-    return "-" if value is None else f"{value:,.{digits}f}"
-
-
-def table(folder: Path) -> list[str]:
-    lines = [
-        "| run | env | threshold | seeds | solved | final (mean ± std over seeds) | held-out ≥ threshold | "
-        "first ≥ threshold: env steps | wall s | CPU s | machine: kernel build: Python ms / load¹ |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
-    ]
-    runs = load(folder)
-    for name, records in sorted(split_by_machine(runs).items()):
-        env_id = records[0]["env"]
-        solved = threshold(env_id)
-        row = summary_row(name, records, solved)
-        share = "-" if row["success_rate"] is None else f"{row['success_rate']:.1%}"
-        lines.append(
-            f"| {name} | {env_id} | {number(solved, 0)} | {row['seeds']} | {row['solved'] if solved is not None else '-'} | "
-            f"{row['final_mean']:.1f} ± {row['final_std']:.1f} | {share} | {number(row['solve_steps'], 0)} | "
-            f"{number(row['solve_wall_s'])} | {number(row['solve_cpu_s'])} | {machine_cell(row)} |"
-        )
-    return [*lines, "", MACHINE_NOTE, "", machines_line(runs) + " A run measured on several has a row per machine."]
-
-
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("folder", type=Path)
-    args = parser.parse_args()
-    lines = [
-        f"# Summary of {args.folder}",
-        "",
-        f"Command: `python benchmarks/summary.py {args.folder}`. Threshold: gymnasium's `reward_threshold` of the env, "
-        "the ARS paper's for the MuJoCo tasks. Medians over the seeds that reached an evaluation ≥ the threshold; "
-        "seconds of training only (evaluations excluded). CPU seconds count worker processes only once they have "
-        "exited: read wall seconds for runs with worker backends.",
-        "",
-        *table(args.folder),
-    ]
-    (args.folder / "SUMMARY.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
-
+from benchmarks.harness.summary import main
 
 if __name__ == "__main__":
     main()

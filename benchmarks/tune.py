@@ -1,5 +1,5 @@
 """Preset search with Optuna: for one env and one algorithm, trials drawn from the algorithm's search space
-(sb3_gradfree/hyperparams/search_spaces.py), each trained under the benchmark protocol (benchmarks/compare.py) on one
+(sb3_gradfree/hyperparams/search_spaces.py), each trained under the benchmark protocol (benchmarks/harness) on one
 search seed, pruned on its periodic evaluations; then the best trials again on every search seed.
 
 Read top to bottom: settings (benchmarks/configs/tune.yml), one trial, the search, the confirmation, the summary.
@@ -21,13 +21,18 @@ Read top to bottom: settings (benchmarks/configs/tune.yml), one trial, the searc
   trial's parameters, value, steps, CPU seconds, and the confirmation) goes to
   ``benchmarks/results/tune/<env>/<algo>.json``, a table of the trials to ``<algo>.md``.
 
-Usage::
+- ``--rank FOLDER``: the grid searches that came before Optuna (benchmarks/configs/search*.yml, whose candidates
+  ``python -m benchmarks.compare`` trained): their candidates ranked into the folder's SEARCH.md
+  (benchmarks/report/ranking.py).
 
-    python benchmarks/tune.py --env Swimmer-v5 --algo zeroth_order                   # tune.yml's plan: resumable
-    python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30        # a plan of its own
-    python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --confirm 3       # then the best 3 on all seeds
-    python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --summary         # rewrite the summary only
-    python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --summary --write-preset  # ship the choice
+Usage (from the repository root)::
+
+    python -m benchmarks.tune --env Swimmer-v5 --algo zeroth_order                   # tune.yml's plan: resumable
+    python -m benchmarks.tune --env Pendulum-v1 --algo zeroth_order --trials 30        # a plan of its own
+    python -m benchmarks.tune --env Pendulum-v1 --algo zeroth_order --confirm 3       # then the best 3 on all seeds
+    python -m benchmarks.tune --env Pendulum-v1 --algo zeroth_order --summary         # rewrite the summary only
+    python -m benchmarks.tune --env Pendulum-v1 --algo zeroth_order --summary --write-preset  # ship the choice
+    python -m benchmarks.tune --rank benchmarks/results/search/stage1                # a grid search's SEARCH.md
 """
 
 from __future__ import annotations
@@ -44,10 +49,11 @@ from typing import Any
 
 import optuna
 import yaml
-from compare import run_one
-from provenance import provenance
-from records import write_atomically
 
+from benchmarks.harness.provenance import provenance
+from benchmarks.harness.records import write_atomically
+from benchmarks.harness.run import run_one
+from benchmarks.report.ranking import search_markdown
 from sb3_gradfree import ALGORITHMS
 from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES, trial_kwargs, with_added_params
 
@@ -384,7 +390,7 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
     confirmed = [trial for trial in the_study.get_trials(deepcopy=False) if confirmation(the_study, trial)]
     chosen = max(confirmed, key=lambda trial: preference(the_study, trial, settings["seeds"]), default=None)
     return {
-        "command": f"python benchmarks/tune.py --env {settings['env']} --algo {settings['algo']}"
+        "command": f"python -m benchmarks.tune --env {settings['env']} --algo {settings['algo']}"
         + ("" if settings["name"] == settings["algo"] else f" --budget-steps {settings['budget_steps']}"),
         "settings": settings,
         "trials": trials,
@@ -480,7 +486,7 @@ def write_preset(record: dict, presets: Path) -> None:
     trial_seeds = sorted({trial["seed"] for trial in counted})  # an env's seeds may have grown during its search
     comment = (
         textwrap.fill(
-            f"{env}: the preset search's choice (benchmarks/tune.py, configs/tune.yml: {len(counted)} Optuna trials of "
+            f"{env}: the preset search's choice (python -m benchmarks.tune, configs/tune.yml: {len(counted)} Optuna trials of "
             f"{settings['budget_steps']:,} env steps, each on one of search seeds {trial_seeds}, the best rerun on every "
             f"search seed {settings['seeds']}; trial {chosen['number']}, finals {finals}; "
             f"benchmarks/results/tune/{env}/{settings['name']}.md). "
@@ -500,11 +506,11 @@ def write_preset(record: dict, presets: Path) -> None:
     path.write_text("\n\n".join(blocks) + "\n")
 
 
-def main() -> None:
+def parse_args() -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
-    parser.add_argument("--env", required=True)
-    parser.add_argument("--algo", required=True)
+    parser.add_argument("--env")
+    parser.add_argument("--algo")
     parser.add_argument("--budget-steps", type=int, help="env steps per trial, in place of the env's (a search of its own)")
     parser.add_argument("--trials", type=int, help="finished or pruned trials the study should have")
     parser.add_argument("--confirm", type=int, help="the best K trials on every search seed")
@@ -513,10 +519,28 @@ def main() -> None:
     parser.add_argument("--presets", type=Path, default=PRESETS, help="folder of the presets files")
     parser.add_argument("--storage", type=Path, default=Path("/work/bench-state/tune"), help="folder of the studies")
     parser.add_argument("--out", type=Path, default=RESULTS)
+    parser.add_argument("--rank", nargs="+", type=Path, metavar="FOLDER", help="rank a grid search's records (no study)")
     args = parser.parse_args()
+    if args.rank is None and (args.env is None or args.algo is None):
+        parser.error("--env and --algo name the search (or --rank FOLDER ranks a grid search)")
     for name in ("trials", "confirm"):
         if getattr(args, name) is not None and getattr(args, name) < 0:
             parser.error(f"--{name} is a count of trials, 0 or more, not {getattr(args, name)}")
+    return args
+
+
+def rank_grid_searches(folders: list[Path]) -> None:
+    for folder in folders:
+        text = search_markdown(folder)
+        (folder / "SEARCH.md").write_text(text)
+        print(text)
+
+
+def main() -> None:
+    args = parse_args()
+    if args.rank:
+        rank_grid_searches(args.rank)
+        return
     optuna.logging.set_verbosity(optuna.logging.INFO)
     settings = load_settings(args.config, args.env, args.algo, args.budget_steps)
     folder = args.out / args.env

@@ -1,6 +1,6 @@
-"""Peer implementations run by compare.py under its protocol, beside ours and SB3's: EvoTorch's PGPE.
+"""Peer implementations run by the benchmark harness under its protocol, beside ours and SB3's: EvoTorch's PGPE.
 
-An adapter gives compare.py what it uses of an SB3 model: ``num_timesteps``, ``learn(total, callback)`` (the protocol's
+An adapter gives the harness what it uses of an SB3 model: ``num_timesteps``, ``learn(total, callback)`` (the protocol's
 SB3 callbacks are called once per generation: its evaluations then fall on generation boundaries) and ``predict``.
 EvoTorch's GymNE takes no seed for its envs: its episodes draw their own start states, so a run is not reproducible
 bit for bit (torch and numpy are seeded). Runs are short (about a minute): no mid-run checkpoints.

@@ -13,7 +13,7 @@
 
 The policies: ``a = clip(tanh(W obs + b))``, W and b drawn N(0, 0.3^2) from seeds 0, 1, 2 (b makes Swimmer move).
 
-    python benchmarks/envpool_parity.py --out benchmarks/results/envpool
+    python -m benchmarks.studies.envpool_parity --out benchmarks/results/envpool
 """
 
 from __future__ import annotations
@@ -26,10 +26,11 @@ from pathlib import Path
 import envpool
 import gymnasium as gym
 import numpy as np
-from provenance import provenance
-from records import write_atomically
 
-ROOT = Path(__file__).resolve().parent
+from benchmarks.harness.provenance import provenance
+from benchmarks.harness.records import write_atomically
+
+ROOT = Path(__file__).resolve().parents[1]
 MUJOCO = ["Swimmer-v5", "Hopper-v5", "HalfCheetah-v5", "Walker2d-v5"]
 ENVS = [*MUJOCO, "BipedalWalker-v3"]
 POLICY_SEEDS = [0, 1, 2]
@@ -193,7 +194,7 @@ def main() -> None:
     args = parser.parse_args()
     started = time.time()
     record = {
-        "command": f"python benchmarks/envpool_parity.py --episodes {args.episodes} --resets {args.resets}",
+        "command": f"python -m benchmarks.studies.envpool_parity --episodes {args.episodes} --resets {args.resets}",
         "episodes": args.episodes,
         "resets": args.resets,
         "same_start": {env_id: [same_start(env_id, seed) for seed in POLICY_SEEDS] for env_id in MUJOCO},

@@ -14,8 +14,8 @@ with the command, versions and machine. Run it on an idle machine (pause the lon
 - ``random-<env>-<simulator>``: the simulator alone, random actions (gymnasium: one env; EnvPool: 16 envs on one
   thread), episodes reset as they end.
 
-    python benchmarks/mujoco_cost.py
-    python benchmarks/mujoco_cost.py --summary     # the tables again from the record (e.g. after a change here)
+    python -m benchmarks.studies.mujoco_cost
+    python -m benchmarks.studies.mujoco_cost --summary     # the tables again from the record (e.g. after a change here)
 """
 
 from __future__ import annotations
@@ -30,10 +30,11 @@ import time
 from pathlib import Path
 
 import yaml
-from provenance import provenance
-from records import write_atomically
 
-ROOT = Path(__file__).resolve().parent
+from benchmarks.harness.provenance import provenance
+from benchmarks.harness.records import write_atomically
+
+ROOT = Path(__file__).resolve().parents[1]
 ENVS = ["Swimmer-v5", "Hopper-v5", "HalfCheetah-v5", "Walker2d-v5", "BipedalWalker-v3"]
 SIMULATORS = ["gymnasium", "envpool"]
 POOL_ENVS = 16
@@ -107,7 +108,7 @@ def measurement_names() -> list[str]:
 
 
 def run_child(name: str, n_steps: int) -> dict:
-    command = [sys.executable, __file__, "--measure", name, "--steps", str(n_steps)]
+    command = [sys.executable, "-m", "benchmarks.studies.mujoco_cost", "--measure", name, "--steps", str(n_steps)]
     completed = subprocess.run(command, capture_output=True, text=True, check=False)
     if completed.returncode != 0:
         raise RuntimeError(f"{name} failed:\n{completed.stderr[-4000:]}")
@@ -117,8 +118,7 @@ def run_child(name: str, n_steps: int) -> dict:
 def search_runs(env_id: str) -> int:
     """The training runs of the env's searches under tune.yml's plan: every algorithm's trials and the confirmation
     of its best on the other search seeds (none pruned)."""
-    from tune import load_plan
-
+    from benchmarks.tune import load_plan
     from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
 
     other_seeds = len(tune_config()["envs"][env_id].get("seeds", tune_config()["seeds"])) - 1
@@ -245,7 +245,7 @@ def main() -> None:
                 flush=True,
             )
     record = {
-        "command": f"python benchmarks/mujoco_cost.py --repeats {args.repeats} --steps {args.steps}",
+        "command": f"python -m benchmarks.studies.mujoco_cost --repeats {args.repeats} --steps {args.steps}",
         "environment": {"date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **provenance()},
         "steps": args.steps,
         "repeats": args.repeats,

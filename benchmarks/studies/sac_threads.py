@@ -3,7 +3,7 @@ wall and CPU milliseconds per env step (one gradient step each) on one and on tw
 
 Usage::
 
-    python benchmarks/sac_threads.py --out benchmarks/results/sac_threads.md   # about 3 minutes; nothing else running
+    python -m benchmarks.studies.sac_threads --out benchmarks/results/sac_threads.md   # about 3 minutes; nothing else running
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ import sys
 import time
 from pathlib import Path
 
-from provenance import provenance
+from benchmarks.harness.provenance import provenance
 
 STEPS = 2_000  # timed env steps, after 600 untimed ones (learning_starts 500: gradient steps from there on)
 
@@ -50,7 +50,11 @@ def main() -> None:
     times: dict[int, list[tuple[float, float]]] = {1: [], 2: []}
     for _ in range(args.repeats):
         for threads in times:  # each in a fresh process, interleaved
-            output = subprocess.run([sys.executable, __file__, "--child", str(threads)], capture_output=True, text=True)
+            output = subprocess.run(
+                [sys.executable, "-m", "benchmarks.studies.sac_threads", "--child", str(threads)],
+                capture_output=True,
+                text=True,
+            )
             times[threads].append(tuple(float(value) for value in output.stdout.split()))
     lines = [
         f"# {' '.join(sys.argv)}",

@@ -6,7 +6,7 @@ writes ``benchmarks/results/throughput.{json,md}`` with the command, versions an
 
 Run it inside a loopback-only network namespace (the Ray measurements start a local Ray cluster)::
 
-    bash benchmarks/throughput.sh            # = ip netns exec <ns> python benchmarks/throughput.py
+    bash benchmarks/studies/throughput.sh    # = ip netns exec <ns> python -m benchmarks.studies.throughput
 
 Measurements (all on gymnasium's ``gym.make("LunarLanderContinuous-v3")``, render_mode None):
 
@@ -55,7 +55,8 @@ from time import perf_counter
 
 import gymnasium as gym
 import numpy as np
-from provenance import provenance
+
+from benchmarks.harness.provenance import provenance
 
 ENV_ID = "LunarLanderContinuous-v3"
 SEED = 0
@@ -70,7 +71,7 @@ LEARN_BACKENDS = {
     "processes-2": ("processes", {"n_workers": 2}),
     "ray-2": ("ray", {"n_workers": 2}),
 }
-RESULTS = Path(__file__).resolve().parent / "results"
+RESULTS = Path(__file__).resolve().parents[1] / "results"
 #: the presets suite: both algorithms with their shipped defaults, on each backend
 PRESET_ALGOS = ("population_es", "zeroth_order")
 PRESET_BACKENDS = {
@@ -447,7 +448,7 @@ def preset_measurement_names() -> list[str]:
 
 
 def run_child(name: str, args: argparse.Namespace) -> dict:
-    command = [sys.executable, __file__, "--measure", name]
+    command = [sys.executable, "-m", "benchmarks.studies.throughput", "--measure", name]
     for option in ("steps", "ars_steps", "memory_iterations", "preset_steps", "soak_iterations", "soak_cycles"):
         command += [f"--{option.replace('_', '-')}", str(getattr(args, option))]
     completed = subprocess.run(command, capture_output=True, text=True, check=False, env={**os.environ, "RAY_ADDRESS": ""})
@@ -592,7 +593,7 @@ def main_presets(args: argparse.Namespace) -> None:
         return
     soak = {name: run_child(name, args) for name in ("soak-iterations", "soak-cycles", "soak-box2d-env")}
     record = {
-        "command": "bash benchmarks/throughput.sh " + " ".join(sys.argv[1:]),
+        "command": "bash benchmarks/studies/throughput.sh " + " ".join(sys.argv[1:]),
         "environment": environment(),
         "settings": {
             "env": ENV_ID,
@@ -636,7 +637,7 @@ def main() -> None:
         return
     memory = {name: run_child(name, args) for name in ("memory-batched-8", "memory-processes-2")}
     record = {
-        "command": "bash benchmarks/throughput.sh " + " ".join(sys.argv[1:]),
+        "command": "bash benchmarks/studies/throughput.sh " + " ".join(sys.argv[1:]),
         "environment": environment(),
         "settings": {
             "env": ENV_ID,

@@ -5,7 +5,7 @@ benchmark seeds 0-4 and the fresh seeds 200-204, each run evaluated on 20 fixed-
 Read top to bottom: settings, one run, the driver that writes ``benchmarks/results/zero_output/mcc.{json,md}`` with
 the command, versions and machine. It times nothing.
 
-    python benchmarks/zero_output.py
+    python -m benchmarks.studies.zero_output
 """
 
 from __future__ import annotations
@@ -16,9 +16,9 @@ import time
 from pathlib import Path
 
 import gymnasium as gym
-from provenance import provenance
-from records import write_atomically
 
+from benchmarks.harness.provenance import provenance
+from benchmarks.harness.records import write_atomically
 from sb3_gradfree import CEM
 from sb3_gradfree.hyperparams import load_preset
 
@@ -26,7 +26,7 @@ ENV_ID = "MountainCarContinuous-v0"
 SEEDS = [0, 1, 2, 3, 4, 200, 201, 202, 203, 204]
 EPISODES, EVAL_SEED_OFFSET = 20, 10_000_000
 FLAG = 90.0  # gymnasium's reward_threshold: a run that ends below it has not learnt to reach the flag
-OUT = Path(__file__).resolve().parent / "results" / "zero_output"
+OUT = Path(__file__).resolve().parents[1] / "results" / "zero_output"
 
 
 def run(seed: int, zero_output: bool) -> float:
@@ -54,7 +54,7 @@ def main() -> None:
             finals[variant][seed] = run(seed, variant == "zero_output")
             print(f"seed {seed} {variant}: {finals[variant][seed]:.1f}", flush=True)
     record = {
-        "command": "python benchmarks/zero_output.py",
+        "command": "python -m benchmarks.studies.zero_output",
         "environment": {"date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **provenance()},
         "settings": {"env": ENV_ID, "algo": "cem", "preset": ENV_ID, "seeds": SEEDS, "episodes": EPISODES},
         "finals": finals,

@@ -1,10 +1,6 @@
-"""Preset search: rank candidate settings by how reliably and how fast they solve, from compare.py records.
-
-The search itself is compare.py run on a search config (each candidate is a run, trained on the search seeds under
-the benchmark protocol); this script ranks the candidates and writes a Markdown table. Stages::
-
-    python benchmarks/compare.py --jobs 2 --config benchmarks/configs/search.yml --out benchmarks/results/search/stage1
-    python benchmarks/search.py benchmarks/results/search/stage1            # -> stage1/SEARCH.md
+"""The ranking of an earlier grid search (``python -m benchmarks.tune --rank FOLDER``): the candidate settings of a
+search config (benchmarks/configs/search*.yml, each candidate a run of ``python -m benchmarks.compare`` on the search
+seeds) ranked by how reliably and how fast they solve, as a Markdown table (the folder's SEARCH.md).
 
 Ranking: most seeds solved (final 100-episode mean >= 200), then the highest median final return, then the shortest
 median training wall-clock to the first periodic evaluation >= 200. The search seeds (100+) are disjoint from the
@@ -13,14 +9,14 @@ benchmark's (0-9), so a preset is not measured on the seeds that chose it.
 
 from __future__ import annotations
 
-import argparse
 import json
 from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
-from records import read_record, record_files
-from report import SOLVED, first_solve  # the report's definition of solving (benchmarks/report.py)
+
+from benchmarks.harness.records import read_record, record_files
+from benchmarks.report.statistics import SOLVED, first_solve
 
 
 def summarize(records: list[dict]) -> dict:
@@ -73,15 +69,6 @@ def table(rows: list[tuple[str, dict]]) -> str:
     return "\n".join(lines)
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("folders", nargs="+", type=Path, help="results folders of compare.py search runs")
-    args = parser.parse_args()
-    for folder in args.folders:
-        text = f"# Preset search: {folder.name}\n\nMade by `python benchmarks/search.py {folder}`.\n\n{table(rank(folder))}\n"
-        (folder / "SEARCH.md").write_text(text)
-        print(text)
-
-
-if __name__ == "__main__":
-    main()
+def search_markdown(folder: Path) -> str:
+    """The SEARCH.md of a grid search's results folder."""
+    return f"# Preset search: {folder.name}\n\nMade by `python -m benchmarks.tune --rank {folder}`.\n\n{table(rank(folder))}\n"
