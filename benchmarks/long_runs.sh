@@ -2,7 +2,7 @@
 # The long benchmark work in the background, resumable, in two lanes (one per core: a third process inflates the
 # CPU seconds of the others, not only their wall seconds):
 #   lane A: the shipped defaults' seeds of configs/main.yml still to run, SB3 DDPG, the suite runs still to
-#           do (configs/suite.yml), then every preset search still to run (benchmarks/tune.py, tune.yml's plan;
+#           do (configs/suite.yml), then every preset search still to run (python -m benchmarks.tune, tune.yml's plan;
 #           SEARCHES below);
 #   lane B: the same defaults' seeds, SB3 SAC (about 4 hours a seed: it resumes from its checkpoint in the next
 #           session), the seed report's presets, the suite runs, then the same searches. The two lanes' drivers share
@@ -44,7 +44,7 @@ mkdir -p "${STATE:=/work/bench-state}"
 STATE=$(cd "$STATE" && pwd -P)  # as /proc/PID/cwd reads it
 lane_processes() {  # lane_processes NAME: the pids of the lane's shell and runs (working directory: its worktree)
   local pid cwd
-  for pid in $(pgrep -f "long-runs-lane-$1|benchmarks/(compare|tune).py"); do
+  for pid in $(pgrep -f "long-runs-lane-$1|benchmarks[/.](compare|tune)"); do
     cwd=$(readlink "/proc/$pid/cwd" 2>/dev/null) || continue
     [[ $cwd == "$STATE/tree-$1" || $cwd == "$STATE/tree-$1 (deleted)" ]] && echo "$pid"
   done
@@ -67,11 +67,11 @@ case "${1:-status}" in
     [[ $1 == plan ]] && PLAN_ONLY=1
     results=$(pwd)/benchmarks/results
     python=$(pwd)/.venv/bin/python
-    main=(benchmarks/compare.py --config benchmarks/configs/main.yml --out "$results/main" --checkpoints "$STATE/main-checkpoints")
-    suite=(benchmarks/compare.py --config benchmarks/configs/suite.yml --out "$results/suite" --checkpoints "$STATE/suite-checkpoints")
+    main=(-m benchmarks.compare --config benchmarks/configs/main.yml --out "$results/main" --checkpoints "$STATE/main-checkpoints")
+    suite=(-m benchmarks.compare --config benchmarks/configs/suite.yml --out "$results/suite" --checkpoints "$STATE/suite-checkpoints")
     searches=()
     for search in $SEARCHES; do
-      search_command="$python benchmarks/tune.py --env ${search%%:*} --algo ${search#*:} --storage $STATE/tune"
+      search_command="$python -m benchmarks.tune --env ${search%%:*} --algo ${search#*:} --storage $STATE/tune"
       search_command+=" --out $results/tune || echo 'search $search failed'"
       searches+=("{ $search_command; }")
     done
@@ -95,7 +95,7 @@ case "${1:-status}" in
     kill -KILL "${runs[@]}" 2>/dev/null || true
     ;;
   status)
-    pgrep -fa "benchmarks/(compare|tune).py --" || echo "nothing runs"
+    pgrep -fa "benchmarks[/.](compare|tune)(\.py)? --" || echo "nothing runs"
     .venv/bin/python - "$STATE" <<'PY'
 import json, pickle, sys, zipfile
 from pathlib import Path

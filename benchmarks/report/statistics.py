@@ -74,12 +74,21 @@ def bootstrap_bands(
 ) -> tuple[np.ndarray, np.ndarray]:
     """95 % percentile-bootstrap CIs of ``statistic`` per column of ``table`` (seeds x points), each column's seeds
     resampled independently (rliable's stratified bootstrap, a column being its task): a curve's band in one call."""
-    with warnings.catch_warnings():  # arch warns that RandomState is deprecated: rliable 1.2 passes it on
-        warnings.simplefilter("ignore", FutureWarning)
-        _, intervals = library.get_interval_estimates(
-            {"runs": table}, lambda scores: np.asarray(statistic(scores), dtype=float), reps=BOOTSTRAP,
-            random_state=np.random.RandomState(seed),
-        )  # fmt: skip
+    # rliable 1.2's StratifiedBootstrap draws its resamples from numpy's global RNG (not from random_state): seed that,
+    # and give it back as it was, so that a report is the same on every run
+    state = np.random.get_state()
+    np.random.seed(seed)
+    try:
+        with warnings.catch_warnings():  # arch warns that a RandomState is deprecated: rliable 1.2 passes one
+            warnings.simplefilter("ignore", FutureWarning)
+            _, intervals = library.get_interval_estimates(
+                {"runs": table},
+                lambda scores: np.asarray(statistic(scores), dtype=float),
+                reps=BOOTSTRAP,
+                random_state=np.random.RandomState(seed),
+            )
+    finally:
+        np.random.set_state(state)
     return intervals["runs"][0], intervals["runs"][1]
 
 

@@ -1,0 +1,73 @@
+"""What the repository's committed results claim, checked against the records (marker ``results``, not in the default
+run: ``python -m pytest -n 2 -m results``): README's headline block and every SUMMARY.md and SEARCH.md are what the
+code makes of the committed records now, the suite's configs keep their promises, the search queue is empty."""
+
+from __future__ import annotations
+
+import subprocess
+
+import pytest
+import yaml
+
+from benchmarks.harness.settings import load_config
+from benchmarks.harness.summary import summary_text
+from benchmarks.report.ranking import search_markdown
+from benchmarks.report.readme import README_END, README_START, headline_lines
+from benchmarks.report.statistics import load
+from sb3_gradfree.hyperparams import env_presets, load_preset
+from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
+from tests.netns import REPO_ROOT
+
+pytestmark = pytest.mark.results
+
+RESULTS, CONFIGS = REPO_ROOT / "benchmarks" / "results", REPO_ROOT / "benchmarks" / "configs"
+
+
+def test_readme_headline_is_what_the_report_makes_of_the_records():
+    """README's headline block is written by `python -m benchmarks.report --readme README.md`; a record added without
+    rerunning it (or a hand edit inside the block) leaves README stale."""
+    config = yaml.safe_load((CONFIGS / "main.yml").read_text())
+    records = load(RESULTS / "main")
+    runs = {name: records[name] for name in config["runs"] if name in records}
+    readme = (REPO_ROOT / "README.md").read_text()
+    block = readme[readme.index(README_START) : readme.index(README_END) + len(README_END)]
+    assert block == "\n".join(headline_lines(runs)), "run: python -m benchmarks.report --readme README.md"
+
+
+@pytest.mark.parametrize(
+    "folder", sorted(path.parent.relative_to(REPO_ROOT) for path in RESULTS.glob("**/SUMMARY.md")), ids=str
+)
+def test_every_summary_is_what_summary_makes_of_its_records_now(folder, monkeypatch):
+    monkeypatch.chdir(REPO_ROOT)  # the summary names its folder as the command was given: relative to the checkout
+    assert (folder / "SUMMARY.md").read_text() == summary_text(folder), f"run: python -m benchmarks.summary {folder}"
+
+
+@pytest.mark.parametrize(
+    "folder", sorted(path.parent.relative_to(REPO_ROOT) for path in RESULTS.glob("search/*/SEARCH.md")), ids=str
+)
+def test_every_grid_search_table_is_the_ranking_of_its_records_now(folder, monkeypatch):
+    monkeypatch.chdir(REPO_ROOT)
+    assert (folder / "SEARCH.md").read_text() == search_markdown(folder), f"run: python -m benchmarks.tune --rank {folder}"
+
+
+def test_the_suite_trains_each_run_for_its_preset_with_enough_seeds():
+    """A run of ours trains for its preset's n_timesteps; 5 seeds for the algorithm README recommends for the env, at
+    least 2 for every other run."""
+    config = load_config(CONFIGS / "suite.yml", quick=False)
+    for name, spec in config["runs"].items():
+        if spec["algo"] != "ars":
+            assert spec["budget_steps"] == load_preset(spec["algo"], spec["env"])["n_timesteps"], name
+    recommended = config["recommended"]
+    for name, spec in config["runs"].items():
+        seeds = len(spec.get("seeds", config["seeds"]))
+        assert seeds >= (5 if recommended.get(spec["env"]) == spec["algo"] else 2), name
+    assert set(recommended) == set(config["envs"])  # a recommendation, so a preset, for every env of the suite
+
+
+def test_every_search_has_run_so_the_long_runs_queue_none(tmp_path):
+    tune_envs = yaml.safe_load((CONFIGS / "tune.yml").read_text())["envs"]
+    assert all(env in env_presets(algo) for env in tune_envs for algo in SEARCH_SPACES)
+    command = ["bash", str(REPO_ROOT / "benchmarks" / "long_runs.sh"), "plan"]
+    environment = {"STATE": str(tmp_path / "state"), "PATH": "/usr/bin:/bin"}
+    planned = subprocess.run(command, capture_output=True, text=True, check=True, env=environment).stdout.splitlines()
+    assert not [line for line in planned if "benchmarks.tune" in line]
