@@ -2,9 +2,9 @@
 # env steps (seeds 0-1: 270.6 and 230.1 over 100 held-out episodes; 284.5 at seed 1's 5M evaluation, its best
 # episode 287.4). Does it reach 300 with three times the budget? The suite's protocol and benchmark seed 1, trained
 # on EnvPool's env as the suite's runs (evaluations on gymnasium's).
-#   python benchmarks/compare.py --config benchmarks/configs/bipedal_long.yml --out benchmarks/results/bipedal_long \
+#   python -m benchmarks.compare --config benchmarks/configs/bipedal_long.yml --out benchmarks/results/bipedal_long \
 #     --checkpoints /work/bench-state/bipedal-long-checkpoints
-#   python benchmarks/summary.py benchmarks/results/bipedal_long     # -> SUMMARY.md
+#   python -m benchmarks.summary benchmarks/results/bipedal_long     # -> SUMMARY.md
 # Measured (2026-12-23, beside one benchmark job): 278.9 +- 76.6 over the 100 held-out episodes after 15M env steps, 86
 # of them >= 300 (best 307.3), 5 at 299.2-299.9, 9 falls (-42.4 to 150.0), so not solved by gymnasium's rule (the
 # mean >= 300); its periodic evaluations' mean first >= 300 at 11.25M env steps (687 training CPU s), 271.7-304.4

@@ -1,4 +1,4 @@
-# The seed report's claims (../shared/reference/seed-report.txt, sections 2.2-3) and how benchmarks/report.py tests
+# The seed report's claims (../shared/reference/seed-report.txt, sections 2.2-3) and how benchmarks/report tests
 # each on the records of benchmarks/configs/studies.yml (20 seeds; 500 iterations, and 1M steps for *-1M). Metrics,
 # per seed:
 #   final_mean         mean of the 100 held-out episodes of the final (unperturbed) policy

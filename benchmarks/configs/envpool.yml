@@ -5,9 +5,9 @@
 # (evaluator="processes", simulator "envpool"; one run at a time), and one process whose pools step on EnvPool's two
 # C++ threads (pool_threads 2; one run at a time). Against the same presets on gymnasium's env in
 # benchmarks/results/main (population_es, zeroth_order).
-#   python benchmarks/compare.py --jobs 2 --config benchmarks/configs/envpool.yml --out benchmarks/results/envpool --only population_es zeroth_order
-#   python benchmarks/compare.py --jobs 1 --config benchmarks/configs/envpool.yml --out benchmarks/results/envpool --only population_es-2w zeroth_order-2w
-#   python benchmarks/compare.py --jobs 1 --config benchmarks/configs/envpool.yml --out benchmarks/results/envpool --only population_es-2t zeroth_order-2t
+#   python -m benchmarks.compare --jobs 2 --config benchmarks/configs/envpool.yml --out benchmarks/results/envpool --only population_es zeroth_order
+#   python -m benchmarks.compare --jobs 1 --config benchmarks/configs/envpool.yml --out benchmarks/results/envpool --only population_es-2w zeroth_order-2w
+#   python -m benchmarks.compare --jobs 1 --config benchmarks/configs/envpool.yml --out benchmarks/results/envpool --only population_es-2t zeroth_order-2t
 # Training CPU seconds count worker processes only once they exit: read wall seconds for the -2w rows.
 env: LunarLanderContinuous-v3
 seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]

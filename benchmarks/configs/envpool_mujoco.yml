@@ -3,7 +3,7 @@
 # on gymnasium's env (the default engine) and on EnvPool's (evaluator="envpool"), every policy evaluated on gymnasium's
 # env under the suite's protocol: if the finals agree within the seeds' spread, a preset search may train on EnvPool
 # and still choose by gymnasium returns (what each engine costs: benchmarks/results/envpool/mujoco_cost.md).
-#   python benchmarks/compare.py --config benchmarks/configs/envpool_mujoco.yml --out benchmarks/results/envpool_mujoco \
+#   python -m benchmarks.compare --config benchmarks/configs/envpool_mujoco.yml --out benchmarks/results/envpool_mujoco \
 #     --checkpoints /work/bench-state/envpool-mujoco-checkpoints
 seeds: [0, 1]
 checkpoint_every_seconds: 600

@@ -3,7 +3,7 @@
 # every 10k env steps (and at the start and the end); the final policy plays 100 held-out episodes. One torch thread
 # and one core per run, two runs at a time on the 2-core machine. Hyperparameters of DDPG, SAC and ARS: the zoo's
 # tuned ones, as in compare.yml (rl-baselines3-zoo hyperparams/{ddpg,sac,ars}.yml, LunarLanderContinuous).
-#   python benchmarks/compare.py --config benchmarks/configs/main.yml --out benchmarks/results/main --jobs 2
+#   python -m benchmarks.compare --config benchmarks/configs/main.yml --out benchmarks/results/main --jobs 2
 # DDPG and SAC take about 1 and 2.5 CPU-hours a seed: they write checkpoints (keep them outside the checkout with
 # --checkpoints DIR) and resume after a kill.
 env: LunarLanderContinuous-v3

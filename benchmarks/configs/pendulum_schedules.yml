@@ -2,9 +2,9 @@
 # (some of its held-out episodes never swing up): does a step size or a sigma decaying linearly to 0 over the run
 # ("lin_X", a Schedule of SB3's kind) end steadier? On search seeds 100-104 (the suite's benchmark seeds are 0-9),
 # under the suite's protocol.
-#   python benchmarks/compare.py --config benchmarks/configs/pendulum_schedules.yml \
+#   python -m benchmarks.compare --config benchmarks/configs/pendulum_schedules.yml \
 #     --out benchmarks/results/pendulum_schedules --checkpoints /work/bench-state/pendulum-schedules-checkpoints
-#   python benchmarks/summary.py benchmarks/results/pendulum_schedules     # -> SUMMARY.md
+#   python -m benchmarks.summary benchmarks/results/pendulum_schedules     # -> SUMMARY.md
 # Result (SUMMARY.md): sigma linear to 0 ends steadier (-192.3 +/- 12.4 over the seeds against the preset's
 # -198.6 +/- 50.4), the step size linear to 0 or both worse (-353.7 and -360.3): the preset now decays sigma.
 env: Pendulum-v1

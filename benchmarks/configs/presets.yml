@@ -2,7 +2,7 @@
 # Protocol of compare.py (benchmarks/configs/compare.yml): the unperturbed theta is evaluated on 10 fixed-seed episodes
 # every `every_steps` env steps, and the final policy on 100 held-out episodes. Every run uses one core (in-process
 # evaluator), two runs at a time (--jobs 2) on the 2-core machine.
-#   python benchmarks/compare.py --jobs 2 --config benchmarks/configs/presets.yml --out benchmarks/results/presets
+#   python -m benchmarks.compare --jobs 2 --config benchmarks/configs/presets.yml --out benchmarks/results/presets
 # The *-preset runs train 2M env steps (the README's learn(2_000_000)); the ablations and their baseline
 # (*-preset-1M) 1M steps. An ablation turns one option of the preset off (or one the preset leaves off on) and changes
 # nothing else, except zo-no-normalize-step: without the step normalisation the step is in units of return, so it

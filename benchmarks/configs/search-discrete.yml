@@ -1,5 +1,5 @@
 # The discrete LunarLander-v3: the LunarLanderContinuous-v3 presets (the package's, as shipped) on the discrete env,
-# 120 s of training wall-clock (one core per run), 3 search seeds. benchmarks/search.py ranks them.
+# 120 s of training wall-clock (one core per run), 3 search seeds. `python -m benchmarks.tune --rank` ranks them.
 env: LunarLander-v3
 seeds: [100, 101, 102]
 evaluation:

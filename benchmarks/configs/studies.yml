@@ -1,5 +1,5 @@
 # The seed report's studies, run by benchmarks/compare.py with the same protocol as compare.yml:
-#   python benchmarks/compare.py --config benchmarks/configs/studies.yml --out benchmarks/results/studies --jobs 2
+#   python -m benchmarks.compare --config benchmarks/configs/studies.yml --out benchmarks/results/studies --jobs 2
 # Every run trains the seed's budget of 500 iterations ("500 episodes" in the seed: one theta update per episode
 # pair / population). The seed gives these settings: hidden 128, lr 0.01, sigma0 0.5, m 1 episode per candidate,
 # n 10 perturbations (PopulationES), annealing window 3, decay 0.95, target 100, sigma floor sigma0 / 20 = 0.025.

@@ -5,8 +5,8 @@
 # (rl_zoo3 2.9.2, hyperparams/ars.yml; its v4 MuJoCo settings on the v5 tasks) under the same protocol. Per env: at
 # least 5 seeds for the algorithm README recommends there, 2 for the others. A run of ours names no budget: it trains
 # for its preset's n_timesteps.
-# Thresholds and the zoo's published numbers: benchmarks/report.py, benchmarks/configs/zoo_ars.yml.
-#   python benchmarks/compare.py --config benchmarks/configs/suite.yml --out benchmarks/results/suite --jobs 2 \
+# Thresholds and the zoo's published numbers: benchmarks/report, benchmarks/configs/zoo_ars.yml.
+#   python -m benchmarks.compare --config benchmarks/configs/suite.yml --out benchmarks/results/suite --jobs 2 \
 #     --checkpoints /work/bench-state/suite-checkpoints
 # An env's runs are added once its presets are shipped (a run of ours with `preset: auto` and no preset fails to load).
 seeds: [0, 1]

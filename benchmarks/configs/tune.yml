@@ -23,9 +23,9 @@
 # ZerothOrder and PopulationES ones ran 20-62 trials and confirmed 3 (their summaries list them); the others run this
 # plan, so that the suite's MuJoCo and BipedalWalker part fits the CPU lent here (benchmarks/results/envpool/
 # mujoco_cost.md: its estimate), with 3 startup trials (the first trial, 2 random ones, then TPE and the pruner).
-#   python benchmarks/tune.py --env Swimmer-v5 --algo zeroth_order                   # the plan
-#   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 30 --confirm 3
-#   python benchmarks/tune.py --env Pendulum-v1 --algo zeroth_order --trials 20 --confirm 3 --budget-steps 2000000   # a search of its own
+#   python -m benchmarks.tune --env Swimmer-v5 --algo zeroth_order                   # the plan
+#   python -m benchmarks.tune --env Pendulum-v1 --algo zeroth_order --trials 30 --confirm 3
+#   python -m benchmarks.tune --env Pendulum-v1 --algo zeroth_order --trials 20 --confirm 3 --budget-steps 2000000   # a search of its own
 seeds: [100, 101, 102]
 plan:
   trials: {zeroth_order: 10, population_es: 10, cem: 6, pgpe: 6, cmaes: 6}

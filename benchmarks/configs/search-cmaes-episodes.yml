@@ -3,7 +3,7 @@
 # candidates on m episodes, and noisy ranks mislead its step-size and covariance updates. More episodes per candidate
 # (m 4, m 8), a larger population at m 4, and independent episode seeds per candidate. 2M env steps (the main
 # comparison's budget) on the third search's seeds, where the preset (cmaes-p24-m2 there) ended at 238.8, 270.8, 250.4.
-#   python benchmarks/compare.py --jobs 2 --config benchmarks/configs/search-strategies-4.yml --out benchmarks/results/search/strategies-4
+#   python -m benchmarks.compare --jobs 2 --config benchmarks/configs/search-cmaes-episodes.yml --out benchmarks/results/search/strategies-4
 env: LunarLanderContinuous-v3
 seeds: [100, 101, 102]       # search seeds: disjoint from the benchmark's seeds 0-9
 evaluation:

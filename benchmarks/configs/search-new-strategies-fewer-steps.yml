@@ -1,9 +1,9 @@
-# Second search for the presets of CEM, PGPE and CMAES (benchmarks/search.py ranks the results), aimed at the
+# Second search for the presets of CEM, PGPE and CMAES (`python -m benchmarks.tune --rank` ranks the results), aimed at the
 # strategies issue's goal: the first evaluation >= 200 in fewer env steps (and CPU seconds) than the ZerothOrder
 # preset, then steady landings. Each candidate trains for 1.5M env steps on 3 search seeds under compare.py's protocol
 # (evaluations every 25k steps); the ZerothOrder preset runs beside them as the yardstick. This stage ran beside the
 # long baseline runs, so its clocks are not comparable across stages; compare env steps, solved count and finals.
-#   python benchmarks/compare.py --jobs 2 --config benchmarks/configs/search-strategies-2.yml --out benchmarks/results/search/strategies-2
+#   python -m benchmarks.compare --jobs 2 --config benchmarks/configs/search-new-strategies-fewer-steps.yml --out benchmarks/results/search/strategies-2
 env: LunarLanderContinuous-v3
 seeds: [100, 101, 102]      # search seeds: disjoint from the benchmark's seeds 0-9
 evaluation:

@@ -4,7 +4,7 @@
 # to the end. Here its step size decays linearly to 0 over the budget, the speed limit with it (max_speed None:
 # twice the step size), beside the preset; and larger populations for CMAES and CEM. 2M env steps (the main
 # comparison's budget) on 3 search seeds.
-#   python benchmarks/compare.py --jobs 2 --config benchmarks/configs/search-strategies-3.yml --out benchmarks/results/search/strategies-3
+#   python -m benchmarks.compare --jobs 2 --config benchmarks/configs/search-pgpe-decay-larger-populations.yml --out benchmarks/results/search/strategies-3
 env: LunarLanderContinuous-v3
 seeds: [100, 101, 102]       # search seeds: disjoint from the benchmark's seeds 0-9
 evaluation:

@@ -1,4 +1,4 @@
-# Stage 1 of the preset search (benchmarks/search.py ranks the results): candidate settings of the options of ZerothOrder and PopulationES,
+# Stage 1 of the preset search (`python -m benchmarks.tune --rank` ranks the results): candidate settings of the options of ZerothOrder and PopulationES,
 # each trained for 90 s of training wall-clock (one core per run) on 3 seeds, under compare.py's protocol. The stage was
 # stopped after zo-ars-n16-b8-s0.03's first seed (its result: one record), to give the time to stage 2.
 # Every candidate keeps the seed's network (8 -> 128 ReLU -> 2 tanh).

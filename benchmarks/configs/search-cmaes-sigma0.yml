@@ -5,7 +5,7 @@
 # seeds. (cmaes-p24-m4-s1, sigma0 1 at m 4, ended at 197.2 on seed 100 and was dropped.) Stopped after 5 of its 9
 # runs, when the m 8 preset ended >= 200 on 9 of 10 main-comparison seeds; pycma's population at m 8 (3/3, finals
 # 272.9, 261.8, 278.2) and sigma0 2 at m 4 (2/2) are candidates for a steadier preset (SEARCH.md there).
-#   python benchmarks/compare.py --jobs 2 --config benchmarks/configs/search-strategies-5.yml --out benchmarks/results/search/strategies-5
+#   python -m benchmarks.compare --jobs 2 --config benchmarks/configs/search-cmaes-sigma0.yml --out benchmarks/results/search/strategies-5
 env: LunarLanderContinuous-v3
 seeds: [100, 101, 102]       # search seeds: disjoint from the benchmark's seeds 0-9
 evaluation:
