@@ -321,7 +321,7 @@ def confirm(the_study: optuna.Study, settings: dict, k: int, after_each=lambda: 
 
 def best_trials(the_study: optuna.Study, k: int) -> list[optuna.trial.FrozenTrial]:
     complete = the_study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
-    return sorted(complete, key=lambda trial: -trial.value)[:k]
+    return sorted(complete, key=lambda trial: -float(trial.value or 0.0))[:k]  # (a complete trial has a value)
 
 
 def preference(the_study: optuna.Study, trial: optuna.trial.FrozenTrial, seeds: list[int]) -> tuple[bool, float, float]:
@@ -338,7 +338,7 @@ def played_seeds(the_study: optuna.Study, trial: optuna.trial.FrozenTrial) -> li
 
 
 def all_seed_finals(the_study: optuna.Study, trial: optuna.trial.FrozenTrial) -> list[float]:
-    return [trial.value, *(run["final_mean"] for run in confirmation(the_study, trial))]
+    return [float(trial.value or 0.0), *(run["final_mean"] for run in confirmation(the_study, trial))]
 
 
 # ------------------------------------------------------------------------------------------------ summary

@@ -23,7 +23,7 @@ class ReplayableReset(gym.Wrapper):
     """Remembers the env's RNG state before its last reset, so that a resumed run can redo that reset and go on with
     the same stream of episodes (a Box2D world cannot be pickled, its RNG can)."""
 
-    rng_before_reset: dict | None = None
+    rng_before_reset: Any = None  # the bit generator's state (a mapping)
 
     def reset(self, **kwargs: Any) -> Any:
         self.rng_before_reset = copy.deepcopy(self.unwrapped.np_random.bit_generator.state)

@@ -249,18 +249,19 @@ def protocol_callback(protocol: Protocol, budget_iterations: int | None):
                 self.torch_state = torch.get_rng_state()
 
         def _on_rollout_end(self) -> None:
-            if not hasattr(self.model, "last_iteration_reward"):
+            model: Any = self.model  # one of ours (a PopulationBasedAlgorithm) where it has an iteration reward
+            if not hasattr(model, "last_iteration_reward"):
                 return
             protocol.train_curve.append(
                 {
-                    "iteration": self.model.iteration,
-                    "steps": self.model.num_timesteps,
-                    "reward": self.model.last_iteration_reward,
-                    "sigma": self.model.last_update.logs.get("sigma"),
+                    "iteration": model.iteration,
+                    "steps": model.num_timesteps,
+                    "reward": model.last_iteration_reward,
+                    "sigma": model.last_update.logs.get("sigma"),
                 }
             )
-            protocol.iterations_done = budget_iterations is not None and self.model.iteration >= budget_iterations
+            protocol.iterations_done = budget_iterations is not None and model.iteration >= budget_iterations
             if not protocol.iterations_done:
-                protocol.maybe_checkpoint(self.model, rng_state(self.model))
+                protocol.maybe_checkpoint(model, rng_state(model))
 
     return ProtocolCallback()
