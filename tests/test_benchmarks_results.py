@@ -51,11 +51,12 @@ def test_every_grid_search_table_is_the_ranking_of_its_records_now(folder, monke
 
 
 def test_the_suite_trains_each_run_for_its_preset_with_enough_seeds():
-    """A run of ours trains for its preset's n_timesteps; 5 seeds for the algorithm README recommends for the env, at
-    least 2 for every other run."""
+    """A run of ours trains for its preset's n_timesteps unless it names its own budget (the `*.zoo-budget` runs: the
+    zoo's ARS budget); 5 seeds for the algorithm README recommends for the env, at least 2 for every other run."""
     config = load_config(CONFIGS / "suite.yml", quick=False)
+    budgets = yaml.safe_load((CONFIGS / "suite.yml").read_text())["runs"]
     for name, spec in config["runs"].items():
-        if spec["algo"] != "ars":
+        if spec["algo"] != "ars" and "budget_steps" not in budgets[name]:
             assert spec["budget_steps"] == load_preset(spec["algo"], spec["env"])["n_timesteps"], name
     recommended = config["recommended"]
     for name, spec in config["runs"].items():
