@@ -313,3 +313,15 @@ def test_the_long_runs_queue_every_search_still_to_run_once_in_both_lanes(tmp_pa
     script = REPO_ROOT / "benchmarks" / "long_runs.sh"
     wrong = subprocess.run(["bash", str(script), "frob"], capture_output=True, text=True, env={"STATE": str(tmp_path)})
     assert wrong.returncode == 2 and "start, stop, status or plan, not 'frob'" in wrong.stderr
+
+
+def test_run_keys_are_the_ones_records_and_checkpoints_were_made_with():
+    """The key of a run's settings, as earlier versions computed it: records and checkpoints written before (and by a
+    benchmark still running from an older checkout) must stay this run's."""
+    evaluation = {"every_steps": 1000, "episodes": 2, "final_episodes": 3, "final_seed_offset": 10, "periodic_seed_offset": 20}
+    spec = {"env": "Hopper-v5", "algo": "ars", "budget_steps": 5000, "seeds": [0, 1, 2], "hyperparams": {"n_delta": 8}}
+    config = {"seeds": [0, 1], "evaluation": evaluation, "runs": {"Hopper-v5.ars-zoo": spec}}
+    assert run_key(config, "Hopper-v5.ars-zoo", 1) == "2dc0c87f0469ed6a31f4"
+    assert run_key(config, "Hopper-v5.ars-zoo", 1, seeds=[0, 1]) == "26e25b37bc137963237c"
+    spec["threads_by_seed"] = {1: 2}
+    assert run_key(config, "Hopper-v5.ars-zoo", 1) == "9d1f8a9ecc66bd711a43"
