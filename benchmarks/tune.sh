@@ -24,7 +24,7 @@ cd "$TREE"
 export PYTHONPATH="$TREE"
 for env in "$@"; do
   for algo in $ALGOS; do
-    "$python" benchmarks/tune.py --env "$env" --algo "$algo" "${counts[@]}" --storage "$STATE/tune" --out "$results" \
+    "$python" -m benchmarks.tune --env "$env" --algo "$algo" "${counts[@]}" --storage "$STATE/tune" --out "$results" \
       "${budget[@]}"
   done
 done
