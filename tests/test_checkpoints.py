@@ -1,6 +1,7 @@
-"""Mid-run checkpoints of benchmarks/compare.py: a run killed with SIGKILL and started again resumes from its last
-intact checkpoint and ends bit-identical to an uninterrupted run; corrupt or half-written checkpoints are never used;
-a run paused with SIGTERM checkpoints at its next safe point, exits, and resumes from there.
+"""Mid-run checkpoints of the benchmark harness (``python -m benchmarks.compare``): a run killed with SIGKILL and
+started again resumes from its last intact checkpoint and ends bit-identical to an uninterrupted run; corrupt or
+half-written checkpoints are never used; a run paused with SIGTERM checkpoints at its next safe point, exits, and
+resumes from there.
 
 The runs are this file's own small configs (SAC: the zoo's settings with a 32x32 network for 800 env steps, gradient
 steps from the second episode), not `compare.py --quick`'s (the zoo's [400, 300] networks for 400 env steps, about
@@ -21,10 +22,10 @@ from pathlib import Path
 import pytest
 import yaml
 
-from benchmarks.records import read_record
+from benchmarks.harness.records import read_record
 from tests.netns import REPO_ROOT
 
-COMPARE = REPO_ROOT / "benchmarks" / "compare.py"
+COMPARE = ("-m", "benchmarks.compare")
 EVALUATION = {
     "every_steps": 500,
     "episodes": 2,
@@ -94,7 +95,7 @@ def write_config(folder: Path, name: str, checkpoint_every_seconds: float = 0) -
 
 
 def driver(config: Path, out: Path) -> subprocess.Popen:
-    command = [sys.executable, str(COMPARE), "--config", str(config), "--out", str(out)]
+    command = [sys.executable, *COMPARE, "--config", str(config), "--out", str(out)]
     return subprocess.Popen(
         command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=REPO_ROOT, start_new_session=True
     )  # its own process group: killed with its run
@@ -241,7 +242,7 @@ def test_finished_record_comes_back_from_the_checkpoint_folder(tmp_path):
 
 
 def test_a_manifest_of_the_wrong_shape_is_skipped_not_a_crash(tmp_path):
-    from benchmarks.checkpoints import CheckpointStore
+    from benchmarks.harness.checkpoints import CheckpointStore
 
     messages: list[str] = []
     store = CheckpointStore(tmp_path / "run", key="k", report=messages.append)

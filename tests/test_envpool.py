@@ -19,7 +19,6 @@ from sb3_gradfree.engine import ExplicitCandidates, IterationTask, NonFiniteErro
 from sb3_gradfree.engine.envpool_batch import PoolRunner, PoolStep
 from sb3_gradfree.engine.jobs import ListSource
 from tests.conftest import ENV_ID, KillWorkers, Recorder, make_model
-from tests.netns import REPO_ROOT
 
 TIMESTEPS = 6_000
 BACKENDS = {
@@ -169,9 +168,8 @@ def test_mujoco_envs_train_on_envpool_whose_actions_are_float64():
 
 @pytest.mark.parametrize("env_id", ["Hopper-v5", "Walker2d-v5"])
 def test_envpool_mujoco_is_gymnasiums_task_step_for_step(env_id):
-    """From the same start with the same actions, EnvPool's episode is gymnasium's (benchmarks/envpool_parity.py)."""
-    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
-    from envpool_parity import same_start
+    """From the same start with the same actions, EnvPool's episode is gymnasium's (benchmarks/studies/envpool_parity.py)."""
+    from benchmarks.studies.envpool_parity import same_start
 
     run = same_start(env_id, policy_seed=0)
     assert run["start_obs_diff"] == 0.0 and run["first_step_apart"] is None

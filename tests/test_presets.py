@@ -134,17 +134,15 @@ HAND_SET = {ENV_ID, "seed-report"}
 STUDIED = {("zeroth_order", "Pendulum-v1"): ("pendulum_schedules.yml", "preset-sigma-lin")}
 
 
+@pytest.mark.results
 @pytest.mark.parametrize("algo", sorted(ALGORITHMS))
 def test_every_env_preset_is_a_trial_of_a_committed_search(algo):
     """Each searched env preset equals a completed trial of a search summary in benchmarks/results/tune (the search's
     choice or one the benchmark seeds preferred), or that trial as a committed study changed it (STUDIED), so a preset
     cannot drift from the search and study that justify it."""
     import json
-    import sys
 
-    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
-    from tune import preset_entry
-
+    from benchmarks.tune import preset_entry
     from sb3_gradfree.hyperparams.search_spaces import trial_kwargs
 
     for name in preset_names(algo):
