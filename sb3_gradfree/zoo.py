@@ -58,10 +58,12 @@ def register() -> None:
 def zoo_algorithm(algorithm: type[PopulationBasedAlgorithm]) -> type[PopulationBasedAlgorithm]:
     """``algorithm`` as the zoo builds it from a hyperparameter file: a ``lin_X`` string of any hyperparameter becomes
     SB3's linear schedule (rl_zoo3 converts only its own few, such as ``learning_rate``, and passes others as they
-    are). The same class otherwise: its models save and load as the algorithm's own."""
+    are), and a preset's renamed parameters take their current names. The same class otherwise: its models save and
+    load as the algorithm's own."""
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
-        algorithm.__init__(self, *args, **{key: schedule_value(value) for key, value in kwargs.items()})
+        kwargs = algorithm.with_current_names({key: schedule_value(value) for key, value in kwargs.items()})
+        algorithm.__init__(self, *args, **kwargs)
 
     return type(algorithm.__name__, (algorithm,), {"__init__": __init__, "__doc__": algorithm.__doc__})
 

@@ -25,9 +25,9 @@ ANNEALED_ALGOS = [algo for algo in ALGOS if algo.supports_sigma_annealing]
 #: small, fast settings on top of the defaults: 2 to 4 candidates (an algorithm without an entry gets
 #: :data:`GENERIC_FAST_KWARGS` for the parameters its constructor has)
 FAST_KWARGS = {
-    ZerothOrder: dict(sigma=0.1, n_directions=2, top_directions=None),
+    ZerothOrder: dict(sigma=0.1, n_directions=2, top_k=None),
     PopulationES: dict(sigma=0.1, n_perturbations=2, top_k=1),
-    CEM: dict(sigma=0.1, n_perturbations=4, elite_fraction=0.5),
+    CEM: dict(sigma=0.1, n_perturbations=4, top_k=2),
     PGPE: dict(sigma=0.1, n_directions=1),
     CMAES: dict(sigma=0.1, n_perturbations=3, n_eval_episodes=2),
 }

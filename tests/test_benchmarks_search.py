@@ -191,7 +191,7 @@ def test_a_search_may_train_its_trials_on_another_engine(tmp_path):
     config["envs"] = {"CartPole-v1": {"n_timesteps": 3000, "budget_steps": 1000, "engine": engine}}
     (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
     settings = tune.load_settings(tmp_path / "tune.yml", "CartPole-v1", "zeroth_order")
-    kwargs = {"n_directions": 2, "top_directions": None, "policy": "LinearPolicy", "policy_kwargs": {}}
+    kwargs = {"n_directions": 2, "top_k": None, "policy": "LinearPolicy", "policy_kwargs": {}}
     with pytest.raises(ValueError, match=r"pool_threads'\] must be an integer >= 1, got 0"):
         tune.train_trial(settings, kwargs, seed=100)
     assert "Trials train with" in tune.engine_line(engine) and tune.engine_line({}) == ""
@@ -211,7 +211,7 @@ def test_a_trial_is_not_pruned_at_the_end_of_its_budget(tmp_path):
     config["envs"] = {"CartPole-v1": {"n_timesteps": 2000, "budget_steps": 2000}}
     (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
     settings = tune.load_settings(tmp_path / "tune.yml", "CartPole-v1", "zeroth_order")
-    kwargs = {"n_directions": 2, "top_directions": None, "policy": "LinearPolicy", "policy_kwargs": {}}
+    kwargs = {"n_directions": 2, "top_k": None, "policy": "LinearPolicy", "policy_kwargs": {}}
     study = optuna.create_study(direction="maximize", pruner=optuna.pruners.ThresholdPruner(lower=1e9, n_warmup_steps=1500))
     result = tune.train_trial(settings, kwargs, seed=100, trial=study.ask())
     assert result["env_steps"] >= 2000 and list(study.trials[0].intermediate_values) == [1000]

@@ -158,7 +158,7 @@ def test_env_kwargs_it_honours():
 
 def test_mujoco_envs_train_on_envpool_whose_actions_are_float64():
     """EnvPool's MuJoCo action spaces are float64 where gymnasium's are float32: the same task."""
-    model = ZerothOrder("LinearPolicy", "Hopper-v5", evaluator="envpool", n_directions=2, top_directions=None, seed=0)
+    model = ZerothOrder("LinearPolicy", "Hopper-v5", evaluator="envpool", n_directions=2, top_k=None, seed=0)
     start = model.policy.parameters_vector().copy()
     model.learn(2_000)
     assert model.num_timesteps >= 2_000

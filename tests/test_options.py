@@ -24,7 +24,7 @@ from tests.test_backends import BACKENDS, train
 ALL_OPTIONS = {
     ZerothOrder: dict(
         n_directions=3,
-        top_directions=2,
+        top_k=2,
         normalize_step=True,
         fitness_shaping="centered_ranks",
         learning_rate=0.5,
@@ -214,8 +214,8 @@ def test_shaped_steps_ignore_the_scale_of_the_returns(options):
     assert np.abs(step).sum() > 0
 
 
-def test_top_directions_use_the_best_directions_only():
-    model = plain(ZerothOrder, learning_rate=1.0, n_directions=3, top_directions=1)
+def test_top_k_uses_the_best_directions_only():
+    model = plain(ZerothOrder, learning_rate=1.0, n_directions=3, top_k=1)
     theta, deltas = np.zeros(3, dtype=np.float32), np.eye(3, dtype=np.float32)
     new_theta, reward = tell(model, theta, deltas, np.array([1.0, 0.0, -5.0, 8.0, 2.0, 2.0]))
     np.testing.assert_allclose(new_theta, [0.0, 0.5 * (-13.0), 0.0])  # direction 1: max(R+, R-) = 8
@@ -233,8 +233,8 @@ def test_one_direction_is_the_seed_update():
 @pytest.mark.parametrize(
     "name, value, message",
     [
-        ("top_directions", 4, "top_directions must be <= n_directions=3"),
-        ("top_directions", 0, "top_directions must be an int >= 1"),
+        ("top_k", 4, "top_k must be <= n_directions=3"),
+        ("top_k", 0, "top_k must be an int >= 1"),
         ("fitness_shaping", "ranks", "fitness_shaping must be one of 'none', 'centered_ranks'"),
         ("normalize_step", 1, "normalize_step must be True or False"),
     ],

@@ -40,7 +40,7 @@ def test_linear_policy_is_the_mlp_without_hidden_layer():
 
 
 def test_no_bias_on_worker_processes_equals_in_process():
-    kwargs = dict(n_directions=2, top_directions=None, sigma=0.1, seed=5)
+    kwargs = dict(n_directions=2, top_k=None, sigma=0.1, seed=5)
     here = ZerothOrder("LinearPolicy", ENV_ID, policy_kwargs={"bias": False}, **kwargs).learn(2_000)
     workers = ZerothOrder(
         "LinearPolicy",

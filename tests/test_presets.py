@@ -45,7 +45,7 @@ def test_every_presets_file_is_an_algorithms():
     ids=lambda algo: algo.__name__,
 )
 def test_the_defaults_are_the_lunar_lander_continuous_preset(algo):
-    preset = load_preset(algo.algorithm_name, ENV_ID)
+    preset = algo.with_current_names(load_preset(algo.algorithm_name, ENV_ID))
     defaults = {name: p.default for name, p in inspect.signature(algo.__init__).parameters.items()}
     policy_kwargs = preset.pop("policy_kwargs")
     for name, value in preset.items():
@@ -63,7 +63,7 @@ def test_each_env_has_a_preset(algo, env_id):
 
 def test_every_preset_builds_a_model_with_its_settings(algo):
     for name in preset_names(algo.algorithm_name):
-        preset = load_preset(algo.algorithm_name, name)
+        preset = algo.with_current_names(load_preset(algo.algorithm_name, name))  # (a preset keeps its search's names)
         model = algo.from_preset(name, PRESET_ENVS.get(name, name), seed=0)
         assert type(model.policy).__name__ == preset.pop("policy", "MlpPolicy")
         for key, value in preset.items():
@@ -160,4 +160,9 @@ def test_every_env_preset_is_a_trial_of_a_committed_search(algo):
             spec = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / config).read_text())["runs"][run]
             assert spec["algo"] == algo and spec["preset"] == "auto" and spec["hyperparams"]
             trials = [{**trial, **spec["hyperparams"]} for trial in trials]
-        assert load_preset(algo, name) in trials, f"{algo} preset {name!r} is no trial of {[p.name for p in summaries]}"
+        # a preset keeps the parameter names its search ran with: compare under the current names
+        current = ALGORITHMS[algo].with_current_names
+        preset = current(load_preset(algo, name))
+        assert preset in [current(trial) for trial in trials], (
+            f"{algo} preset {name!r} is no trial of {[p.name for p in summaries]}"
+        )

@@ -49,7 +49,7 @@ def test_explicit_candidates_send_their_matrix():
 
 # ------------------------------------------------------------------------------------------------ CEM
 def test_cem_refits_to_the_elites():
-    model = CEM("MlpPolicy", ENV_ID, n_perturbations=4, elite_fraction=0.5, extra_noise=0.25, sigma=1.0)
+    model = CEM("MlpPolicy", ENV_ID, n_perturbations=4, top_k=2, extra_noise=0.25, sigma=1.0)
     center, noise = np.zeros(3, dtype=np.float32), np.array([[1, 0, 0], [0, 2, 0], [0, 0, 3], [1, 1, 1]], dtype=float)
     candidates = gaussian(center, noise, np.ones(3), [0, 1, 2, 3], [1, 1, 1, 1])
     update = model._tell(candidates, np.array([5.0, -1.0, 0.0, 7.0]))  # elites: candidates 3 and 0
@@ -59,8 +59,32 @@ def test_cem_refits_to_the_elites():
 
 
 def test_cem_needs_two_elites():
-    with pytest.raises(ValueError, match="at least 2 elites"):
-        CEM("MlpPolicy", ENV_ID, n_perturbations=4, elite_fraction=0.25)
+    with pytest.raises(ValueError, match="top_k must be an int >= 2"):
+        CEM("MlpPolicy", ENV_ID, n_perturbations=4, top_k=1)
+    with pytest.raises(ValueError, match="top_k must be <= n_perturbations=4"):
+        CEM("MlpPolicy", ENV_ID, n_perturbations=4, top_k=5)
+
+
+@pytest.mark.parametrize(
+    ("algo", "old", "new"),
+    [
+        (ZerothOrder, {"top_directions": 2}, {"top_k": 2}),
+        (CEM, {"n_perturbations": 16, "elite_fraction": 0.396}, {"top_k": 6}),
+    ],
+)
+def test_the_old_names_of_the_best_k_still_work_with_a_warning(algo, old, new, tmp_path):
+    """One name for "how many of the best" (top_k): the old names are accepted with a DeprecationWarning, silently
+    in presets, and a zip saved with an old name loads under the new one."""
+    with pytest.warns(DeprecationWarning, match=f"renamed parameters {next(iter(set(old) - {'n_perturbations'}))} -> top_k"):
+        model = algo("MlpPolicy", ENV_ID, **old)
+    assert all(getattr(model, name) == value for name, value in new.items())
+    with pytest.raises(TypeError, match="pass top_k only"):
+        algo("MlpPolicy", ENV_ID, **old, top_k=2)
+    model.save(tmp_path / "model.zip")  # a zip of the version before the rename: the old attribute instead
+    model.__dict__.pop("top_k")
+    model.__dict__.update({name: value for name, value in old.items()})
+    model.save(tmp_path / "old.zip")
+    assert algo.load(tmp_path / "old.zip").top_k == new["top_k"]
 
 
 def test_cem_extra_noise_may_be_a_schedule():

@@ -9,7 +9,7 @@ import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 from stable_baselines3.common.utils import FloatSchedule
 
-from sb3_gradfree.checks import check_constant_positive_float, check_finite_state, check_open_unit_interval, check_positive_int
+from sb3_gradfree.checks import check_constant_positive_float, check_finite_state, check_positive_int
 from sb3_gradfree.common.fitness import best_indices
 from sb3_gradfree.common.gaussian import GaussianAlgorithm
 from sb3_gradfree.common.policies import MlpPolicy
@@ -28,7 +28,7 @@ class CEM(GaussianAlgorithm):
 
     The search distribution is a diagonal Gaussian N(theta, diag(s^2)). Each iteration samples ``n_perturbations``
     candidates theta + s * eps_j, evaluates them on ``n_eval_episodes`` episodes each, and refits the distribution to
-    the ``elite_fraction`` best: theta <- the elites' mean, s^2 <- the elites' variance + ``extra_noise``. The extra
+    ``top_k`` best (the elites): theta <- the elites' mean, s^2 <- the elites' variance + ``extra_noise``. The extra
     noise keeps the distribution from collapsing early, the paper's "noisy" CEM; it may be a Schedule of the progress
     remaining (the paper decreases it linearly, e.g. ``stable_baselines3.common.utils.get_linear_fn``). This is the
     method that sb3-contrib's long-open "Noisy Cross Entropy Method" pull request proposes.
@@ -42,13 +42,15 @@ class CEM(GaussianAlgorithm):
 
     :param n_perturbations: candidates per iteration (the population size)
     :param sigma: the initial s of every parameter (a float)
-    :param elite_fraction: the fraction of the candidates the distribution is refitted to (at least 2 elites)
+    :param top_k: the number of elites, the best candidates the distribution is refitted to (at least 2; formerly
+        ``elite_fraction``, a fraction of ``n_perturbations``, still accepted with a DeprecationWarning)
     :param extra_noise: variance added to every parameter's refitted variance (float or Schedule, >= 0)
     :param n_eval_episodes: m, episodes per candidate
     The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 
     algorithm_name = "cem"
+    renamed_parameters = {"elite_fraction": ("top_k", lambda value, arguments: round(value * arguments["n_perturbations"]))}
     supports_sigma_annealing = False
     #: a linear policy (on normalised observations)
     default_policy_kwargs = {"net_arch": []}
@@ -59,7 +61,7 @@ class CEM(GaussianAlgorithm):
         env: GymEnv | str,
         n_perturbations: int = 64,
         sigma: float = 0.5,
-        elite_fraction: float = 0.25,
+        top_k: int = 16,
         extra_noise: float | Schedule = 0.01,
         n_eval_episodes: int = 1,
         n_center_episodes: int = 0,
@@ -79,14 +81,11 @@ class CEM(GaussianAlgorithm):
     ) -> None:
         check_positive_int("n_perturbations", n_perturbations, minimum=2)
         check_constant_positive_float("sigma", sigma)
-        check_open_unit_interval("elite_fraction", elite_fraction)
+        check_positive_int("top_k", top_k, minimum=2)  # a variance needs two elites
+        if top_k > n_perturbations:
+            raise ValueError(f"top_k must be <= n_perturbations={n_perturbations}, got {top_k}")
         check_extra_noise(extra_noise)
-        self.n_perturbations, self.elite_fraction, self.extra_noise = n_perturbations, float(elite_fraction), extra_noise
-        if self.n_elites < 2:
-            raise ValueError(
-                f"elite_fraction * n_perturbations must keep at least 2 elites (a variance needs two), "
-                f"got elite_fraction={elite_fraction} with n_perturbations={n_perturbations}"
-            )
+        self.n_perturbations, self.top_k, self.extra_noise = n_perturbations, top_k, extra_noise
         #: the per-parameter standard deviation s of the search distribution, saved with the model
         self.search_std: np.ndarray | None = None
         super().__init__(
@@ -111,10 +110,6 @@ class CEM(GaussianAlgorithm):
         )
 
     @property
-    def n_elites(self) -> int:
-        return round(self.elite_fraction * self.n_perturbations)
-
-    @property
     def n_candidates(self) -> int:
         return self.n_perturbations
 
@@ -130,7 +125,7 @@ class CEM(GaussianAlgorithm):
         return self._gaussian_candidates(theta, self.search_std, self.n_perturbations, rows, signs)
 
     def _tell(self, candidates: Candidates, candidate_returns: np.ndarray) -> Update:
-        elites = best_indices(candidate_returns, self.n_elites)
+        elites = best_indices(candidate_returns, self.top_k)
         params = candidates.params(elites).astype(np.float64)
         extra_noise = self.extra_noise_schedule(self._current_progress_remaining)
         check_extra_noise(extra_noise, "extra_noise (schedule value at this progress)")

@@ -4,6 +4,8 @@ evaluator's life-cycle. The learn loop is :class:`~sb3_gradfree.common.populatio
 from __future__ import annotations
 
 import functools
+import inspect
+import warnings
 from collections.abc import Callable
 from typing import Any, ClassVar, TypeVar
 
@@ -23,6 +25,8 @@ from sb3_gradfree.engine import registry
 from sb3_gradfree.engine.base import EngineSetup, Evaluator
 
 SelfGradientFreeAlgorithm = TypeVar("SelfGradientFreeAlgorithm", bound="GradientFreeAlgorithm")
+#: a renamed constructor parameter: its current name, and its value from the old value and the other arguments
+Renamed = tuple[str, Callable[[Any, dict[str, Any]], Any]]
 
 
 def raw_envs(env: VecEnv | None) -> list[gym.Env] | None:
@@ -33,6 +37,21 @@ def raw_envs(env: VecEnv | None) -> list[gym.Env] | None:
             return None
         env = env.venv
     return list(env.envs) if isinstance(env, DummyVecEnv) else None
+
+
+def accepting_renamed(init: Callable[..., None]) -> Callable[..., None]:
+    """``init`` that also takes the class's renamed parameters under their old names, with a DeprecationWarning."""
+
+    @functools.wraps(init)
+    def init_with_renamed(self: GradientFreeAlgorithm, *args: Any, **kwargs: Any) -> None:
+        renamed = {old: new for old, (new, _) in type(self).renamed_parameters.items() if old in kwargs}
+        if renamed:
+            names = ", ".join(f"{old} -> {new}" for old, new in renamed.items())
+            warnings.warn(f"{type(self).__name__}: renamed parameters {names}", DeprecationWarning, stacklevel=2)
+            kwargs = type(self).with_current_names(kwargs)
+        init(self, *args, **kwargs)
+
+    return init_with_renamed
 
 
 def algorithm_classes(root: type) -> list[Any]:
@@ -83,6 +102,35 @@ class GradientFreeAlgorithm(BaseAlgorithm):
     algorithm_name: ClassVar[str]
     #: the algorithm's default ``policy_kwargs`` (the given ones update them), e.g. a linear policy
     default_policy_kwargs: ClassVar[dict[str, Any]] = {}
+    #: constructor parameters by their old names: still accepted (with a DeprecationWarning), in the keys of preset
+    #: files and of models saved before the rename (silently)
+    renamed_parameters: ClassVar[dict[str, Renamed]] = {}
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if "renamed_parameters" in vars(cls):
+            cls.__init__ = accepting_renamed(cls.__init__)  # type: ignore[method-assign]
+
+    @classmethod
+    def with_current_names(cls, kwargs: dict[str, Any]) -> dict[str, Any]:
+        """``kwargs`` with each renamed parameter under its current name (the other arguments as given, else their
+        defaults, decide a converted value)."""
+        given = {old: new for old, (new, _) in cls.renamed_parameters.items() if old in kwargs}
+        both = sorted(old for old, new in given.items() if new in kwargs)
+        if both:
+            raise TypeError(f"{cls.__name__}: pass {', '.join(given[old] for old in both)} only, not also {', '.join(both)}")
+        defaults = {name: p.default for name, p in inspect.signature(cls.__init__).parameters.items()}
+        arguments = {**defaults, **kwargs}
+        current = {key: value for key, value in kwargs.items() if key not in given}
+        for old, new in given.items():
+            current[new] = cls.renamed_parameters[old][1](kwargs[old], arguments)
+        return current
+
+    def _rename_saved_attributes(self) -> None:
+        """Give the attributes of a model saved before a rename their current names."""
+        for old, (new, convert) in self.renamed_parameters.items():
+            if old in self.__dict__:
+                self.__dict__[new] = convert(self.__dict__.pop(old), self.__dict__)
 
     def __init__(
         self,
@@ -140,7 +188,7 @@ class GradientFreeAlgorithm(BaseAlgorithm):
         a warning where none is shipped; e.g. ``PopulationES.from_preset("LunarLanderContinuous-v3", env)``."""
         from sb3_gradfree.hyperparams import preset_kwargs
 
-        kwargs = preset_kwargs(cls.algorithm_name, name, env, kwargs)
+        kwargs = preset_kwargs(cls.algorithm_name, name, env, kwargs, translate=cls.with_current_names)
         preset_policy = kwargs.pop("policy", "MlpPolicy")
         return cls(preset_policy if policy is None else policy, env, **kwargs)
 

@@ -119,6 +119,7 @@ class PopulationBasedAlgorithm(GradientFreeAlgorithm):
             self._setup_model()
 
     def _setup_model(self) -> None:
+        self._rename_saved_attributes()
         self._setup_lr_schedule()
         # not self.set_random_seed: on load, that would overwrite the saved noise_seed
         super().set_random_seed(self.seed)

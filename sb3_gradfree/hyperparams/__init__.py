@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 import functools
 import warnings
+from collections.abc import Callable
 from importlib import resources
 from typing import Any
 
@@ -117,10 +118,17 @@ def auto_preset(algorithm: str, env_id: str) -> str | None:
     return None
 
 
-def preset_kwargs(algorithm: str, name: str, env: Any, overrides: dict[str, Any]) -> dict[str, Any]:
+def preset_kwargs(
+    algorithm: str,
+    name: str,
+    env: Any,
+    overrides: dict[str, Any],
+    translate: Callable[[dict[str, Any]], dict[str, Any]] = dict,
+) -> dict[str, Any]:
     """The constructor keyword arguments of preset ``name`` with ``overrides`` on top (given ``policy_kwargs`` update
     the preset's; a preset's ``policy`` is returned under that key); ``name="auto"``: the preset named after ``env``,
-    an env id, or none (the constructor defaults, with a :class:`NoPresetWarning`)."""
+    an env id, or none (the constructor defaults, with a :class:`NoPresetWarning`). ``translate`` maps the preset's
+    keys to the constructor's current parameter names (a preset keeps the names its search ran with)."""
     if name == "auto":
         if not isinstance(env, str):
             raise ValueError('from_preset("auto", env) needs env as an env id (str) to pick the preset by')
@@ -130,6 +138,7 @@ def preset_kwargs(algorithm: str, name: str, env: Any, overrides: dict[str, Any]
         name = found
     hyperparameters = load_preset(algorithm, name)
     hyperparameters.pop("n_timesteps", None)  # the preset's budget (rl-baselines3-zoo's key), not a constructor argument
+    hyperparameters = translate(hyperparameters)
     overrides = dict(overrides)
     policy_kwargs = {**hyperparameters.get("policy_kwargs", {}), **(overrides.pop("policy_kwargs", None) or {})}
     kwargs = {**hyperparameters, **overrides}

@@ -54,7 +54,7 @@ def zeroth_order(trial: Any) -> dict[str, Any]:
     top_fraction = trial.suggest_categorical("top_fraction", [0.25, 0.5, 1.0])
     return {
         "n_directions": n_directions,
-        "top_directions": None if top_fraction == 1.0 else max(1, int(n_directions * top_fraction)),
+        "top_k": None if top_fraction == 1.0 else max(1, int(n_directions * top_fraction)),
         "sigma": trial.suggest_float("sigma", 0.005, 2.0, log=True),
         "learning_rate": trial.suggest_float("learning_rate", 0.005, 5.0, log=True),
         "normalize_step": True,
@@ -74,9 +74,10 @@ def population_es(trial: Any) -> dict[str, Any]:
 
 
 def cem(trial: Any) -> dict[str, Any]:
+    n_perturbations = trial.suggest_categorical("n_perturbations", [16, 32, 64, 128])
     return {
-        "n_perturbations": trial.suggest_categorical("n_perturbations", [16, 32, 64, 128]),
-        "elite_fraction": trial.suggest_float("elite_fraction", 0.1, 0.5),
+        "n_perturbations": n_perturbations,
+        "top_k": round(trial.suggest_float("elite_fraction", 0.1, 0.5) * n_perturbations),  # the elites: a fraction
         "sigma": trial.suggest_float("sigma", 0.05, 2.0, log=True),
         "extra_noise": trial.suggest_float("extra_noise", 0.001, 0.1, log=True),
         **common(trial),

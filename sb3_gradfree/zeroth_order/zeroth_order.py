@@ -27,7 +27,7 @@ class ZerothOrder(GaussianAlgorithm):
 
     With ``n_directions`` = N > 1 an iteration samples N perturbations and averages their two-point estimates,
     g = 1/(2N) sum_k (R+_k - R-_k) delta_k: Basic Random Search. The options of Augmented Random Search (ARS, Mania et
-    al., 2018, https://arxiv.org/abs/1803.07055; sb3-contrib's ``ARS``) are each a setting here: ``top_directions`` b
+    al., 2018, https://arxiv.org/abs/1803.07055; sb3-contrib's ``ARS``) are each a setting here: ``top_k`` b
     keeps the b directions with the largest max(R+_k, R-_k) (ARS V1-t/V2-t), ``normalize_step`` divides g by the
     standard deviation of the 2b returns used (ARS's sigma_R), and the policy's ``normalize_obs`` is ARS V2's state
     normalisation. ``fitness_shaping="centered_ranks"`` replaces every return by its centred rank in [-0.5, 0.5] before
@@ -44,14 +44,15 @@ class ZerothOrder(GaussianAlgorithm):
     :param sigma: standard deviation of the perturbation (float or Schedule)
     :param n_eval_episodes: m, episodes per candidate
     :param n_directions: N, antithetic pairs per iteration (1: the seed report's algorithm)
-    :param top_directions: b, how many of the N directions the step uses, those with the best max(R+, R-)
-        (None: all N)
+    :param top_k: b, how many of the N directions the step uses, those with the best max(R+, R-) (None: all N;
+        formerly ``top_directions``, still accepted with a DeprecationWarning)
     :param normalize_step: divide the step by the standard deviation of the returns it uses (ARS)
     :param fitness_shaping: ``"none"`` (raw returns), ``"centered_ranks"``, or a function of the returns
     The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 
     algorithm_name = "zeroth_order"
+    renamed_parameters = {"top_directions": ("top_k", lambda value, arguments: value)}
 
     def __init__(
         self,
@@ -61,7 +62,7 @@ class ZerothOrder(GaussianAlgorithm):
         sigma: float | Schedule = 0.05,
         n_eval_episodes: int = 2,
         n_directions: int = 8,
-        top_directions: int | None = 4,
+        top_k: int | None = 4,
         normalize_step: bool = True,
         fitness_shaping: str | Callable[[np.ndarray], np.ndarray] = "none",
         n_center_episodes: int = 0,
@@ -80,13 +81,13 @@ class ZerothOrder(GaussianAlgorithm):
         _init_setup_model: bool = True,
     ) -> None:
         check_positive_int("n_directions", n_directions)
-        if top_directions is not None:
-            check_positive_int("top_directions", top_directions)
-            if top_directions > n_directions:
-                raise ValueError(f"top_directions must be <= n_directions={n_directions} (or None), got {top_directions}")
+        if top_k is not None:
+            check_positive_int("top_k", top_k)
+            if top_k > n_directions:
+                raise ValueError(f"top_k must be <= n_directions={n_directions} (or None), got {top_k}")
         check_bool("normalize_step", normalize_step)
         check_fitness_shaping(fitness_shaping)
-        self.n_directions, self.top_directions = n_directions, top_directions
+        self.n_directions, self.top_k = n_directions, top_k
         self.normalize_step, self.fitness_shaping = bool(normalize_step), fitness_shaping
         check_positive_float("learning_rate", learning_rate)
         super().__init__(
@@ -126,8 +127,8 @@ class ZerothOrder(GaussianAlgorithm):
         check_positive_float("learning_rate (schedule value at this progress)", learning_rate)
         returns = shape_fitness(candidate_returns, self.fitness_shaping).reshape(self.n_directions, 2)
         used = np.arange(self.n_directions)
-        if self.top_directions is not None:
-            used = np.sort(best_indices(candidate_returns.reshape(-1, 2).max(axis=1), self.top_directions))
+        if self.top_k is not None:
+            used = np.sort(best_indices(candidate_returns.reshape(-1, 2).max(axis=1), self.top_k))
         differences = returns[used, 0] - returns[used, 1]
         if self.normalize_step:
             spread = float(returns[used].std())
