@@ -25,7 +25,7 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 from sb3_gradfree import NonFiniteError, PopulationES
 from sb3_gradfree.common.policies import ObsNormalization
 from sb3_gradfree.common.timeline import lockstep_timeline
-from sb3_gradfree.engine import IterationTask, WorkerError, WorkerRestartWarning, processes, run_jobs
+from sb3_gradfree.engine import IterationTask, WorkerError, WorkerRestartWarning, run_jobs, worker_process
 from tests.conftest import (
     ENV_ID,
     KillWorkers,
@@ -277,7 +277,7 @@ def env_with_ballast(ballast: np.ndarray) -> gym.Env:
 def test_a_worker_that_dies_before_reading_its_runner_is_a_lost_worker(monkeypatch):
     """A runner too big for the socket's buffer, sent to a worker interpreter that exits at once: a WorkerError after
     the restart budget, not the broken pipe of the send."""
-    monkeypatch.setattr(processes, "WORKER_BOOTSTRAP", "import os; os._exit(3)")
+    monkeypatch.setattr(worker_process, "WORKER_BOOTSTRAP", "import os; os._exit(3)")
     factory = functools.partial(env_with_ballast, np.zeros(2_000_000))
     model = make_model(PopulationES, evaluator="processes", evaluator_kwargs={"env_factory": factory, "n_workers": 1})
     with pytest.warns(WorkerRestartWarning), pytest.raises(WorkerError, match=r"exit code 3"):

@@ -39,7 +39,10 @@ def test_lower_layers_do_not_import_an_algorithm(graph, algorithm, lower):
     assert graph.find_shortest_chain(importer=lower, imported=algorithm, as_packages=True) is None
 
 
-@pytest.mark.parametrize("module", ["sb3_gradfree.engine.processes", "sb3_gradfree.engine.ray_actors", "sb3_gradfree.checks"])
+WORKER_SIDE = ["sb3_gradfree.engine.worker_process", "sb3_gradfree.engine.processes", "sb3_gradfree.engine.ray_actors"]
+
+
+@pytest.mark.parametrize("module", [*WORKER_SIDE, "sb3_gradfree.checks"])
 def test_the_worker_side_starts_without_torch_and_sb3(module):
     """What a worker process or Ray actor imports loads neither torch nor SB3 (nor the algorithms)."""
     code = (

@@ -1,7 +1,8 @@
 """What a worker process or Ray actor pays to start: the seconds and peak memory of a fresh interpreter that imports
 what the worker imports, for the package at one or more source roots (e.g. a worktree of an older commit).
 
-A "processes" worker imports ``sb3_gradfree.engine.processes`` (its bootstrap); a Ray actor imports
+A "processes" worker imports its bootstrap module (``sb3_gradfree.engine.worker_process``, formerly
+``sb3_gradfree.engine.processes``); a Ray actor imports
 ``sb3_gradfree.engine.ray_actors``, and before the engine stopped depending on torch the actor also imported torch in
 its constructor, so the Ray row of a root runs what that root's actor ran (``import torch`` where its ray_actors.py
 has it). Ray's own start is not included: the same for both.
@@ -33,6 +34,8 @@ REPORT = (
 
 def worker_code(root: Path, worker: str) -> str:
     code = WORKERS[worker]
+    if worker == "processes" and (root / "sb3_gradfree" / "engine" / "worker_process.py").exists():
+        code = "import sb3_gradfree.engine.worker_process"  # the worker's bootstrap module in that version
     ray_actors = (root / "sb3_gradfree" / "engine" / "ray_actors.py").read_text()
     if worker == "ray" and "        import torch\n" in ray_actors:  # that version's actor imported torch at start
         code += "; import torch"
