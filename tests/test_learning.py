@@ -14,7 +14,7 @@ import pytest
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.monitor import Monitor
 
-from sb3_gradfree import PopulationES, ZerothOrder
+from sb3_gradfree import ALGORITHMS, PopulationES, ZerothOrder
 from tests.conftest import ENV_ID
 
 SOLVED = 200.0
@@ -32,6 +32,8 @@ N_HELD_OUT_EPISODES = 100
 #: ZerothOrder's seed 6 reached 262.6 on an Intel Xeon and 148.9 on an AMD EPYC, at 1M PopulationES's seed 5 259.4 and
 #: 115.1 (this test's printouts). Measured on the AMD EPYC (100 held-out episodes): PopulationES 222.9, ZerothOrder 287.5.
 PRESET_RUNS = {PopulationES: (5, 2_000_000), ZerothOrder: (6, 2_000_000)}
+#: every other algorithm of the registry: its defaults, seed 0, 2M env steps (the budget of the benchmark's runs)
+DEFAULT_RUN = (0, 2_000_000)
 
 #: the seed-report presets (every option off) with sigma 0.1 and 3 episodes, settings seen to learn (the seed's
 #: sigma 0.5 is too large). Measured here with seed 0: ZerothOrder -124.7 -> 66.0 after 150,052 steps; PopulationES
@@ -49,9 +51,9 @@ def held_out_return(model, env_id: str = ENV_ID, n_episodes: int = N_EVAL_EPISOD
 
 @pytest.mark.slow
 @pytest.mark.timeout(1200)  # 2M env steps: 2.5 minutes on a fast machine here, 6 on a slow one
-@pytest.mark.parametrize("algo", list(PRESET_RUNS), ids=lambda algo: algo.__name__)
+@pytest.mark.parametrize("algo", list(ALGORITHMS.values()), ids=lambda algo: algo.__name__)
 def test_preset_solves(algo):
-    seed, budget = PRESET_RUNS[algo]
+    seed, budget = PRESET_RUNS.get(algo, DEFAULT_RUN)
     model = algo("MlpPolicy", ENV_ID, seed=seed)
     model.learn(budget)
     after = held_out_return(model, n_episodes=N_HELD_OUT_EPISODES)
