@@ -1,5 +1,5 @@
 """Learning regression: with a fixed seed and a fixed env-step budget, the shipped presets (the constructor defaults)
-solve LunarLanderContinuous-v3, the seed's plain algorithms still clearly improve, and a linear policy learns
+solve LunarLanderContinuous-v3, the seminar report's plain algorithms still clearly improve, and a linear policy learns
 CartPole-v1 and MuJoCo's Swimmer-v5. All but CartPole-v1's take minutes: marked slow (CI runs them, `pytest -m slow`).
 
 Deterministic (fixed seeds for the policy, the noise, the training envs and the evaluation envs), so it cannot flake;
@@ -35,7 +35,7 @@ PRESET_RUNS = {PopulationES: (5, 2_000_000), ZerothOrder: (6, 2_000_000)}
 #: every other algorithm of the registry: its defaults, seed 0, 2M env steps (the budget of the benchmark's runs)
 DEFAULT_RUN = (0, 2_000_000)
 
-#: the seed-report presets (every option off) with sigma 0.1 and 3 episodes, settings seen to learn (the seed's
+#: the seminar-report presets (every option off) with sigma 0.1 and 3 episodes, settings seen to learn (the report's
 #: sigma 0.5 is too large). Measured here with seed 0: ZerothOrder -124.7 -> 66.0 after 150,052 steps; PopulationES
 #: -124.7 -> 44.4 after 162,989 steps.
 PLAIN_RUNS = {ZerothOrder: 150_000, PopulationES: 160_000}
@@ -64,7 +64,7 @@ def test_preset_solves(algo):
 @pytest.mark.slow
 @pytest.mark.parametrize("algo", list(PLAIN_RUNS), ids=lambda algo: algo.__name__)
 def test_seed_algorithm_improves_clearly(algo):
-    model = algo.from_preset("seed-report", ENV_ID, seed=0, sigma=0.1, n_eval_episodes=3)
+    model = algo.from_preset("seminar-report", ENV_ID, seed=0, sigma=0.1, n_eval_episodes=3)
     before = held_out_return(model)
     model.learn(PLAIN_RUNS[algo])
     after = held_out_return(model)

@@ -49,14 +49,14 @@ ALL_OPTIONS = {
 
 @pytest.fixture(params=ANNEALED_ALGOS, ids=lambda algo: algo.__name__)
 def algo(request):
-    """This module tests the options of the seed report's algorithms (those SigmaAnnealingCallback works with)."""
+    """This module tests the options of the seminar report's algorithms (those SigmaAnnealingCallback works with)."""
     return request.param
 
 
 def plain(algo, **kwargs):
-    """A model with every option off (the seed-report preset), then ``kwargs``: each test turns on what it tests. It has
+    """A model with every option off (the seminar-report preset), then ``kwargs``: each test turns on what it tests. It has
     a logger, so that ``_update`` can be called directly."""
-    model = algo.from_preset("seed-report", ENV_ID, **{"seed": 0, **kwargs})
+    model = algo.from_preset("seminar-report", ENV_ID, **{"seed": 0, **kwargs})
     model.set_logger(configure(None, []))
     return model
 
@@ -105,8 +105,8 @@ def test_all_options_survive_save_load(algo, tmp_path):
 
 
 def test_options_off_are_the_seed_algorithm(algo):
-    """With every option off (the seed-report preset), nothing else is evaluated and the update is the seed's."""
-    model = algo.from_preset("seed-report", ENV_ID, seed=0)
+    """With every option off (the seminar-report preset), nothing else is evaluated and the update is the report's."""
+    model = algo.from_preset("seminar-report", ENV_ID, seed=0)
     assert model.n_candidates == (2 if algo is ZerothOrder else 10)
     assert not model.evaluates_center and not model.policy.normalize_obs
     record = Recorder()

@@ -20,11 +20,11 @@ from sb3_gradfree.hyperparams import (
 from tests.conftest import ENV_ID
 from tests.netns import REPO_ROOT
 
-#: the algorithms of the seed report, which have its presets and a discrete LunarLander one
+#: the algorithms of the seminar report, which have its presets and a discrete LunarLander one
 SEED_ALGOS = [ZerothOrder, PopulationES]
 
 #: the env a preset is for (the env-named presets are for their own env)
-PRESET_ENVS = {"seed-report": ENV_ID}
+PRESET_ENVS = {"seminar-report": ENV_ID}
 
 
 def same_setting(actual, preset_value) -> bool:
@@ -56,7 +56,7 @@ def test_the_defaults_are_the_lunar_lander_continuous_preset(algo):
 
 
 @pytest.mark.parametrize("algo", SEED_ALGOS, ids=lambda algo: algo.__name__)
-@pytest.mark.parametrize("env_id", ["LunarLanderContinuous-v3", "LunarLander-v3", "seed-report"])
+@pytest.mark.parametrize("env_id", ["LunarLanderContinuous-v3", "LunarLander-v3", "seminar-report"])
 def test_each_env_has_a_preset(algo, env_id):
     assert env_id in preset_names(algo.algorithm_name)
 
@@ -73,8 +73,16 @@ def test_every_preset_builds_a_model_with_its_settings(algo):
 
 
 @pytest.mark.parametrize("algo", SEED_ALGOS, ids=lambda algo: algo.__name__)
+def test_the_old_name_of_the_seminar_report_preset_still_loads(algo):
+    with pytest.warns(DeprecationWarning, match="the preset 'seed-report' is now 'seminar-report'"):
+        old = load_preset(algo.algorithm_name, "seed-report")
+    assert old == load_preset(algo.algorithm_name, "seminar-report")
+    assert "seed-report" not in preset_names(algo.algorithm_name)
+
+
+@pytest.mark.parametrize("algo", SEED_ALGOS, ids=lambda algo: algo.__name__)
 def test_from_preset_overrides_and_merges_policy_kwargs(algo):
-    model = algo.from_preset("seed-report", ENV_ID, sigma=0.2, policy_kwargs={"net_arch": [16]})
+    model = algo.from_preset("seminar-report", ENV_ID, sigma=0.2, policy_kwargs={"net_arch": [16]})
     assert model.sigma == 0.2
     assert model.policy.net_arch == [16]
     assert model.policy.normalize_obs is False  # kept from the preset
@@ -127,8 +135,8 @@ def test_a_zoo_style_linear_schedule_in_a_preset_decays_to_zero():
         schedule_value("lin_fast")
 
 
-#: presets set by hand, not by a search: the defaults' env (tuned before the search existed) and the seed report's
-HAND_SET = {ENV_ID, "seed-report"}
+#: presets set by hand, not by a search: the defaults' env (tuned before the search existed) and the seminar report's
+HAND_SET = {ENV_ID, "seminar-report"}
 #: presets that a committed study changed after their search: (algorithm, env) -> (the study's config in
 #: benchmarks/configs, its run that the preset now is: the search's preset with the run's hyperparams)
 STUDIED = {("zeroth_order", "Pendulum-v1"): ("pendulum_schedules.yml", "preset-sigma-lin")}

@@ -15,16 +15,16 @@ from sb3_gradfree.common.population import PopulationBasedAlgorithm
 
 
 class SigmaAnnealingCallback(BaseCallback):
-    """Rolling-average sigma annealing (the seed report, section 2.2.2).
+    """Rolling-average sigma annealing (the seminar report, section 2.2.2).
 
     After every iteration it appends the model's iteration reward (``model.last_iteration_reward``: mean of R+ and R-
     for ZerothOrder, best candidate return for PopulationES) to a window of the last ``window`` values. When the mean
     of the window reaches ``target``, sigma is multiplied by ``decay``; otherwise it is divided by ``decay``. Sigma
     stays within [min_ratio * sigma0, max_ratio * sigma0], sigma0 being the model's ``sigma`` (or its schedule's
-    value). The seed's reference run: window 3, decay 0.95, target 100, sigma0 0.5, floor sigma0 / 20 = 0.025.
+    value). The seminar report's reference run: window 3, decay 0.95, target 100, sigma0 0.5, floor sigma0 / 20 = 0.025.
 
     With ``reward="center"`` the window holds the unperturbed theta's return instead (``model.last_center_return``,
-    ``train/center_return``: the model needs ``n_center_episodes`` > 0, or PopulationES's ``elitism``). The seed keys
+    ``train/center_return``: the model needs ``n_center_episodes`` > 0, or PopulationES's ``elitism``). The report keys
     the annealing to the perturbed candidates' reward, which a lucky perturbation inflates (best of n) and a noisy
     one deflates (ZerothOrder's mean of R+ and R-); the centre's return measures the policy being trained.
 
@@ -36,9 +36,9 @@ class SigmaAnnealingCallback(BaseCallback):
     :param target: the rolling mean at or above which sigma shrinks
     :param min_ratio: lower bound of sigma / sigma0, > 0
     :param max_ratio: upper bound of sigma / sigma0, >= min_ratio
-    :param reward: ``"iteration"`` (the seed's: ``model.last_iteration_reward``), ``"center"``, or ``"best"``: the best
+    :param reward: ``"iteration"`` (the report's: ``model.last_iteration_reward``), ``"center"``, or ``"best"``: the best
         candidate's mean return of the iteration (``model.last_best_return``; for ZerothOrder with one direction
-        max(R+, R-), the other reading of the seed's "evaluation reward")
+        max(R+, R-), the other reading of the report's "evaluation reward")
     :param verbose: 1 prints every change of sigma
     """
 

@@ -2,8 +2,10 @@
 
 ``<algorithm>.yml`` maps a preset name to keyword arguments of the algorithm, and optionally its ``policy`` and its
 env-step budget ``n_timesteps`` (rl-baselines3-zoo's keys). A preset named after an env id holds the settings tuned
-for that env (by ``benchmarks/search.py`` or ``benchmarks/tune.py``; the file says how they were chosen and
-measured); ``seed-report`` is the seed report's exact algorithm. Load one with :func:`load_preset`, or build a model
+for that env (by the benchmarks' searches, ``python -m benchmarks.tune``; the file says how they were chosen and
+measured); ``seminar-report`` is the exact algorithm of the seminar report that ZerothOrder and PopulationES come
+from (a reinforcement-learning seminar's project report on gradient-free methods for LunarLander; its old name
+``seed-report`` still loads, with a DeprecationWarning). Load one with :func:`load_preset`, or build a model
 from it with ``PopulationES.from_preset(name, env)``; ``from_preset("auto", env_id)`` and ``sb3-gradfree train``
 use the env's preset when there is one.
 """
@@ -57,9 +59,16 @@ def preset_names(algorithm: str) -> list[str]:
     return list(_presets(algorithm))
 
 
+#: presets by their old names: old -> current (the old name still loads, with a DeprecationWarning)
+RENAMED_PRESETS = {"seed-report": "seminar-report"}
+
+
 def load_preset(algorithm: str, name: str) -> dict[str, Any]:
     """The keyword arguments of preset ``name`` of ``algorithm`` (a fresh copy: change it freely)."""
     presets = _presets(algorithm)
+    if name not in presets and RENAMED_PRESETS.get(name) in presets:
+        warnings.warn(f"the preset {name!r} is now {RENAMED_PRESETS[name]!r}", DeprecationWarning, stacklevel=3)
+        name = RENAMED_PRESETS[name]
     if name not in presets:
         raise ValueError(
             f"unknown preset {name!r} of {algorithm}; accepted: {', '.join(presets) or 'none (it ships no presets)'}"

@@ -1,9 +1,9 @@
 # Presets of PopulationES (see sb3_gradfree/hyperparams/__init__.py). Every option is spelled out, so that a preset
 # does not change when a constructor default does.
 
-# The seed report's Algorithm 2: the best of 10 perturbations, sigma 0.5, one episode per candidate, hidden 128,
+# The seminar report's Algorithm 2: the best of 10 perturbations, sigma 0.5, one episode per candidate, hidden 128,
 # no elitism.
-seed-report:
+seminar-report:
   n_perturbations: 10
   sigma: 0.5
   n_eval_episodes: 1

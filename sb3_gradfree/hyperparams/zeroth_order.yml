@@ -1,9 +1,9 @@
 # Presets of ZerothOrder (see sb3_gradfree/hyperparams/__init__.py). Every option is spelled out, so that a preset
 # does not change when a constructor default does.
 
-# The seed report's Algorithm 1 and reference run: one antithetic pair, sigma 0.5, alpha 0.01, one episode per
+# The seminar report's Algorithm 1 and reference run: one antithetic pair, sigma 0.5, alpha 0.01, one episode per
 # candidate, hidden 128 (its rolling-average annealing is SigmaAnnealingCallback(3, 0.95, 100), a callback).
-seed-report:
+seminar-report:
   learning_rate: 0.01
   sigma: 0.5
   n_eval_episodes: 1

@@ -1,4 +1,4 @@
-"""Population method: keep the best of n random perturbations (the seed report's Algorithm 2)."""
+"""Population method: keep the best of n random perturbations (the seminar report's Algorithm 2)."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ class PopulationES(GaussianAlgorithm):
     """Population-based random search: theta moves to the best of n perturbed candidates.
 
     Each iteration samples n perturbations delta_j ~ N(0, sigma^2), evaluates theta + delta_j on ``n_eval_episodes``
-    episodes each (mean return R_j) and sets theta <- theta + delta_{argmax_j R_j}. This is Algorithm 2 of the seed
+    episodes each (mean return R_j) and sets theta <- theta + delta_{argmax_j R_j}. This is Algorithm 2 of the seminar
     report: a (1, n) evolution strategy (Beyer & Schwefel, 2002, https://doi.org/10.1023/A:1015059928466) without
     elitism, so theta always moves, even when every candidate is worse than theta.
 
@@ -36,14 +36,14 @@ class PopulationES(GaussianAlgorithm):
     ``train/center_return``. ``train/candidate_return_*`` log the best, mean and std of the R_j.
 
     The defaults are the ``LunarLanderContinuous-v3`` preset (:mod:`sb3_gradfree.hyperparams`), found by
-    ``benchmarks/search.py``. The seed report's Algorithm 2 is ``PopulationES.from_preset("seed-report", env)``:
+    the benchmarks' search. The seminar report's Algorithm 2 is ``PopulationES.from_preset("seminar-report", env)``:
     n 10, sigma 0.5, one episode, no other option.
 
     :param n_perturbations: n, candidates per iteration
     :param sigma: standard deviation of the perturbations (float or Schedule)
     :param n_eval_episodes: m, episodes per candidate
     :param elitism: theta competes with the candidates, re-evaluated each iteration, and stays if none beats it
-    :param top_k: k, the step is the mean of the k best perturbations (1: the best one, the seed report)
+    :param top_k: k, the step is the mean of the k best perturbations (1: the best one, the seminar report)
     The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 

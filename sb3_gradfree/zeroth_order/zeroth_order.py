@@ -1,4 +1,4 @@
-"""Zeroth-order optimisation: antithetic two-point random search (the seed report's Algorithm 1)."""
+"""Zeroth-order optimisation: antithetic two-point random search (the seminar report's Algorithm 1)."""
 
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ class ZerothOrder(GaussianAlgorithm):
 
     Each iteration samples delta ~ N(0, sigma^2) shaped like theta, evaluates theta + delta and theta - delta on
     ``n_eval_episodes`` episodes each (mean returns R+ and R-), estimates g = 1/2 (R+ - R-) delta and sets
-    theta <- theta + learning_rate * g. This is Algorithm 1 of the seed report; the same two-point estimator is the
+    theta <- theta + learning_rate * g. This is Algorithm 1 of the seminar report; the same two-point estimator is the
     basis of Basic Random Search (Mania et al., 2018, https://arxiv.org/abs/1803.07055).
 
     With ``n_directions`` = N > 1 an iteration samples N perturbations and averages their two-point estimates,
@@ -37,13 +37,13 @@ class ZerothOrder(GaussianAlgorithm):
     mean of all R+ and R- (the raw returns, before shaping). ``train/candidate_return_*`` log them.
 
     The defaults are the ``LunarLanderContinuous-v3`` preset (:mod:`sb3_gradfree.hyperparams`), found by
-    ``benchmarks/search.py``. The seed report's Algorithm 1 is ``ZerothOrder.from_preset("seed-report", env)``:
+    the benchmarks' search. The seminar report's Algorithm 1 is ``ZerothOrder.from_preset("seminar-report", env)``:
     learning_rate 0.01, sigma 0.5, one direction, one episode, no other option.
 
     :param learning_rate: alpha, the step size (float or Schedule of the progress remaining)
     :param sigma: standard deviation of the perturbation (float or Schedule)
     :param n_eval_episodes: m, episodes per candidate
-    :param n_directions: N, antithetic pairs per iteration (1: the seed report's algorithm)
+    :param n_directions: N, antithetic pairs per iteration (1: the seminar report's algorithm)
     :param top_k: b, how many of the N directions the step uses, those with the best max(R+, R-) (None: all N;
         formerly ``top_directions``, still accepted with a DeprecationWarning)
     :param normalize_step: divide the step by the standard deviation of the returns it uses (ARS)
