@@ -5,7 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from benchmarks.report.machines import MIXED, machine_conditions, machine_of, seconds_records, split_by_machine
+from benchmarks.report.machines import (
+    MIXED,
+    machine_conditions,
+    machine_label,
+    machine_of,
+    seconds_records,
+    split_by_machine,
+)
 from benchmarks.report.main_comparison import crowding_lines, ratio_lines
 from benchmarks.report.readme import headline_lines, headline_returns_lines, headline_sentences
 from benchmarks.report.statistics import (
@@ -25,6 +32,11 @@ from benchmarks.report.tables import fmt_ratio, machine_cell, table_lines
 def study_record(seed: int, rewards: list[float], final: float = 0.0) -> dict:
     curve = [{"iteration": i + 1, "steps": 100 * (i + 1), "reward": r} for i, r in enumerate(rewards)]
     return {"seed": seed, "train_curve": curve, "final_returns": [final] * 4, "curve": [{"steps": 0, "mean": -100.0}]}
+
+
+def label(build: str) -> str:
+    """The table name of the made-up machine ``2 cores, Xeon, Linux BUILD``."""
+    return machine_label(f"2 cores, Xeon, Linux {build}")
 
 
 def test_claim_verdicts_refuse_what_the_runs_cannot_tell():
@@ -90,8 +102,8 @@ def test_the_report_compares_cpu_seconds_of_a_trajectory_run_crowded_and_alone()
     alone = {"ars": [record(0, [1.0], 100.0, 100.0, "b"), record(1, [2.5], 50.0, 50.0, "b")]}  # seed 1: another run
     lines = crowding_lines(crowded, alone)
     expected = (
-        "- ars, 1 seeds: 110 training CPU s here (training wall / CPU s 2.73-2.73; a) against 100 in the other records "
-        "(1.00-1.00; b): +10.0%."
+        f"- ars, 1 seeds: 110 training CPU s here (training wall / CPU s 2.73-2.73; {label('a')}) against 100 in the "
+        f"other records (1.00-1.00; {label('b')}): +10.0%."
     )
     assert lines[2] == expected
     assert crowding_lines(crowded, {}) == []
@@ -127,9 +139,13 @@ def test_rows_carry_the_machine_speed_and_load_of_their_records():
         "load_1min_median": 1.5,
         "machine": "2 cores, Xeon, Linux 6.1-a",
     }
-    assert machine_conditions([old, slow, fast]) == {"machines": ["6.1-a", "6.1-b"], "python_ms": 53.0, "load_1min": 2.0}
-    assert machine_cell(machine_conditions([old, fast])) == "6.1-a: 26 / 1.5"
-    assert machine_cell(machine_conditions([old])) == "6.1-a: - / -"
+    assert machine_conditions([old, slow, fast]) == {
+        "machines": sorted([label("6.1-a"), label("6.1-b")]),
+        "python_ms": 53.0,
+        "load_1min": 2.0,
+    }
+    assert machine_cell(machine_conditions([old, fast])) == f"{label('6.1-a')}: 26 / 1.5"
+    assert machine_cell(machine_conditions([old])) == f"{label('6.1-a')}: - / -"
 
 
 def test_a_ratio_bound_is_infinite_where_too_many_baseline_seeds_never_solved():
@@ -157,21 +173,22 @@ def test_seconds_are_compared_only_between_records_of_one_machine():
             record("sac-zoo", "slow", 400, 400.0, machines=["fast", "slow"]),
         ],
     }
-    assert [machine_of(r) for r in runs["sac-zoo"]] == ["fast", "slow", MIXED]
-    assert machine_of({**runs["sac-zoo"][0], "torch_threads": 2}) == "fast, 2 torch threads"  # its own yardstick
+    fast, slow = label("fast"), label("slow")
+    assert [machine_of(r) for r in runs["sac-zoo"]] == [fast, slow, MIXED]
+    assert machine_of({**runs["sac-zoo"][0], "torch_threads": 2}) == f"{fast}, 2 torch threads"  # its own yardstick
     split = split_by_machine(runs)
     assert {name: len(records) for name, records in split.items()} == {
-        "population_es, machine fast": 1,
-        "population_es, machine slow": 1,
-        "sac-zoo, machine fast": 1,
+        f"population_es, machine {fast}": 1,
+        f"population_es, machine {slow}": 1,
+        f"sac-zoo, machine {fast}": 1,
         "sac-zoo, machine mixed machines": 1,
-        "sac-zoo, machine slow": 1,
+        f"sac-zoo, machine {slow}": 1,
     }
     lines = ratio_lines(runs)
     assert "| sac-zoo (3 seeds) | 0.1 [0.1, 0.4] |" in lines  # env steps: median 100 of all three seeds over 1000
     cpu = {line.split(" | ")[0]: line.split(" | ")[1].rstrip(" |") for line in lines if ", machine " in line}
-    assert cpu["| sac-zoo, machine fast (1 seed)"] == "30 [30, 30] (1)"  # 300 / 10, not over the slow seed
-    assert cpu["| sac-zoo, machine slow (1 seed)"] == "10 [10, 10] (1)"  # 400 / 40
+    assert cpu[f"| sac-zoo, machine {fast} (1 seed)"] == "30 [30, 30] (1)"  # 300 / 10, not over the slow seed
+    assert cpu[f"| sac-zoo, machine {slow} (1 seed)"] == "10 [10, 10] (1)"  # 400 / 40
     assert cpu["| sac-zoo, machine mixed machines (1 seed)"] == "resumed on another machine: compares with nothing"
     ours = [
         record("zeroth_order", "fast", 1, 5.0),
@@ -182,7 +199,7 @@ def test_seconds_are_compared_only_between_records_of_one_machine():
     assert suite_cpu_share(ours, runs["population_es"]) == "1.00"  # the machine with most of ours: 80 / 80
     assert suite_cpu_share(ours[:1], runs["population_es"][1:]) == OTHER_MACHINE
     timed, where = seconds_records(ours)  # a suite row's seconds: the machine of most of its seeds
-    assert [record["train_cpu_s"] for record in timed] == [60.0, 100.0] and where == " (2 of 3 seeds, machine slow)"
+    assert [record["train_cpu_s"] for record in timed] == [60.0, 100.0] and where == f" (2 of 3 seeds, machine {slow})"
     assert seconds_records(ours[1:]) == (ours[1:], "")
     assert seconds_records(runs["sac-zoo"][2:]) == ([], " (mixed machines)")
 
@@ -196,13 +213,15 @@ def test_a_run_on_several_machines_gets_a_pooled_row_without_seconds_then_a_row_
 
     runs = {"sac-zoo": [record("fast", 260.0, 100), record("slow", 240.0, 300), record("slow", 150.0, 500)]}
     rows = rows_pooled_and_per_machine(runs)
-    assert [row["name"] for row in rows] == ["sac-zoo, all machines", "sac-zoo, machine fast", "sac-zoo, machine slow"]
+    fast, slow = label("fast"), label("slow")
+    per_machine = [f"sac-zoo, machine {machine}" for machine in sorted([fast, slow])]
+    assert [row["name"] for row in rows] == ["sac-zoo, all machines", *per_machine]
     pooled = rows[0]
     assert (pooled["seeds"], pooled["solved"], pooled["solve_steps"]) == (3, 2, 300)
     assert pooled["final_mean"] == pytest.approx(650.0 / 3) and pooled["train_cpu_s"] is None
-    assert rows[1]["train_cpu_s"] == 10.0
+    assert rows[1 + sorted([fast, slow]).index(fast)]["train_cpu_s"] == 10.0
     line = table_lines(rows)[2]
-    assert line.endswith("| 300 / - / - | - | - | - | fast, slow: see each machine's row |")
+    assert line.endswith(f"| 300 / - / - | - | - | - | {', '.join(sorted([fast, slow]))}: see each machine's row |")
     single = rows_pooled_and_per_machine({"ars": runs["sac-zoo"][1:]})
     assert [row["name"] for row in single] == ["ars"]
 
@@ -230,8 +249,9 @@ def test_the_headline_says_who_needs_fewer_env_steps_and_who_fewer_cpu_seconds_p
     sac = lines[1]
     assert "(3 seeds, 2 with a final mean ≥ 200) needs fewer env steps and more training CPU seconds" in sac
     assert "env steps (medians over all seeds) 0.1× PopulationES's, 0.2× ZerothOrder's" in sac
-    assert "its seeds: 1 on `a`, 1 on `b`) 30× (∞ on `b`, where half its seeds or more never got there)" in sac
-    assert "60× (∞ on `b`, where half its seeds or more never got there) ZerothOrder's." in sac
+    a, b = label("a"), label("b")
+    assert f"its seeds: 1 on `{a}`, 1 on `{b}`) 30× (∞ on `{b}`, where half its seeds or more never got there)" in sac
+    assert f"60× (∞ on `{b}`, where half its seeds or more never got there) ZerothOrder's." in sac
     returns = next(line for line in lines if line.startswith("| SB3 SAC"))
     assert returns.endswith("| 3 | 216.7 ± 47.1 | 216.7 [150.0, 250.0] | 2/3 | 67% | 100 (2 of 3) |")
     seconds = [line for line in lines if line.startswith("| SB3 SAC")][1]

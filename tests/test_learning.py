@@ -25,7 +25,7 @@ N_HELD_OUT_EPISODES = 100
 
 #: (seed, env-step budget) of each preset's run: the presets' own budget (2M env steps), at which every one of the
 #: benchmark's 50 runs (benchmarks/results/main/, seeds 0-24, on four machines) ends with a held-out return >= 218
-#: (the lowest: PopulationES's seed 21, 218.6, on fc-v3296).
+#: (the lowest: PopulationES's seed 21, 218.6, on the EPYC-4df9 machine).
 #: Not a shorter budget: the runs are bit-identical on one machine, but numpy picks its float32 tanh (and OpenBLAS its
 #: kernels) by the CPU's instruction set, so a seed's trajectory on one CPU model is not its trajectory on another
 #: (README, "Reproducibility across machines"); at 500k env steps

@@ -103,9 +103,9 @@ runs:
       gradient_steps: 1
       learning_starts: 10000
       policy_kwargs: {net_arch: [400, 300]}
-    # Every seed on one torch thread. A seed outlasts a 3-hour session (fc-v4990: 27.9 ms of wall a gradient step,
-    # about 3.9 h for 500k steps; benchmarks/results/sac_threads.md): it resumes from its last checkpoint (every 10
-    # minutes) in the next session, where the checkpoints folder outlives the session.
+    # Every seed on one torch thread. A seed takes hours (on an AMD EPYC core: 27.9 ms of wall a gradient step,
+    # about 3.9 h for 500k steps; benchmarks/results/sac_threads.md): a run stopped midway resumes from its last
+    # checkpoint (every 10 minutes) when started again with the same checkpoints folder.
 
 # --quick: tiny budgets for every run, 1 seed, small evaluations
 quick:

@@ -21,7 +21,7 @@
 # plan: the trials of a search run without --trials and --confirm, and how many of its best are confirmed on the
 # other search seeds (an env's own plan may change a count). The classic envs' searches and LunarLander-v3's
 # ZerothOrder and PopulationES ones ran 20-62 trials and confirmed 3 (their summaries list them); the others run this
-# plan, so that the suite's MuJoCo and BipedalWalker part fits the CPU lent here (benchmarks/results/envpool/
+# plan, so that the suite's MuJoCo and BipedalWalker part fits a few CPU-hours on 2 cores (benchmarks/results/envpool/
 # mujoco_cost.md: its estimate), with 3 startup trials (the first trial, 2 random ones, then TPE and the pruner).
 #   python -m benchmarks.tune --env Swimmer-v5 --algo zeroth_order                   # the plan
 #   python -m benchmarks.tune --env Pendulum-v1 --algo zeroth_order --trials 30 --confirm 3

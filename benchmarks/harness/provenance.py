@@ -29,7 +29,8 @@ PACKAGES = (
 
 
 def machine_name() -> str:
-    """Cores, CPU name and kernel build: records of one name were measured on one kind of machine."""
+    """Cores, CPU name, operating system and kernel: records of one name were measured on one machine (the reports
+    name it by CPU model and a short label, :func:`benchmarks.report.machines.machine_label`)."""
     cpuinfo = Path("/proc/cpuinfo").read_text().splitlines()
     cpu = next((line.split(":", 1)[1].strip() for line in cpuinfo if line.startswith("model name")), "?")
     return f"{os.cpu_count()} cores, {cpu}, {platform.system()} {platform.release()}"
@@ -59,7 +60,7 @@ def provenance() -> dict:
 
 
 def machine_speed() -> dict:
-    """Two yardsticks, measured when the record is written: the machines lent here differ (one ran Python about 7x
+    """Two yardsticks, measured when the record is written: machines differ (one ran Python about 7x
     slower than another with the same CPU name), so CPU seconds compare only between records of similar speed.
     ``python_ms``: the best of 3 times ``sum(range(1_000_000))`` (the interpreter, which runs the simulators' and the
     engine's Python); ``matmul_gflops``: a 256 x 256 float32 matrix product (torch's and numpy's BLAS)."""

@@ -22,7 +22,7 @@ def number(value: float | None, digits: int = 1) -> str:
 def table(folder: Path) -> list[str]:
     lines = [
         "| run | env | threshold | seeds | solved | final (mean ± std over seeds) | held-out ≥ threshold | "
-        "first ≥ threshold: env steps | wall s | CPU s | machine: kernel build: Python ms / load¹ |",
+        "first ≥ threshold: env steps | wall s | CPU s | machine: Python ms / load¹ |",
         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     runs = load(folder)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 from collections import Counter
 
 import numpy as np
@@ -10,16 +11,29 @@ import numpy as np
 MIXED = "mixed machines"
 
 
+def machine_label(machine: str) -> str:
+    """A record's ``machine`` (cores, CPU model, operating system and kernel) as the tables name it: the CPU model's
+    short name and four hex digits of a hash of the whole, e.g. ``EPYC-1a2b``. Machines with one CPU model name still
+    differ several-fold in speed, so each gets its own label; the label is a function of the record alone, stable."""
+    cpu = machine.split(", ")[1] if machine.count(", ") >= 2 else machine
+    short = next((name for name in ("EPYC", "Xeon", "Ryzen", "Core") if name in cpu), cpu.split()[0])
+    return f"{short}-{hashlib.sha1(machine.encode()).hexdigest()[:4]}"
+
+
 def machine_of(record: dict) -> str:
-    """The machine a record's seconds were measured on, named by its kernel build (the machines lent here differ in
-    it; a record says where it ran, ``machine``), with its torch threads where more than one, or :data:`MIXED` for a
-    run resumed on another machine. Records before ``machines`` was stored were never resumed on another machine:
-    their checkpoints stayed on the machine."""
-    builds = {machine.rsplit(" ", 1)[-1] for machine in record.get("machines", [record["machine"]])}
-    if len(builds) != 1:
+    """The machine a record's seconds were measured on (:func:`machine_label`; a record says where it ran,
+    ``machine``), with its torch threads where more than one, or :data:`MIXED` for a run resumed on another machine.
+    Records before ``machines`` was stored were never resumed on another machine: their checkpoints stayed on it."""
+    machines = set(record.get("machines", [record["machine"]]))
+    if len(machines) != 1:
         return MIXED
     threads = record.get("torch_threads", 1)  # a run on more threads counts their CPU seconds: another yardstick
-    return builds.pop() + ("" if threads == 1 else f", {threads} torch threads")
+    return machine_label(machines.pop()) + ("" if threads == 1 else f", {threads} torch threads")
+
+
+def machine_description(machine: str) -> str:
+    """Cores and CPU model of a record's ``machine`` (without its kernel, which only the records keep)."""
+    return ", ".join(machine.split(", ")[:2])
 
 
 def machine_conditions(records: list[dict]) -> dict:
@@ -35,7 +49,7 @@ def machine_conditions(records: list[dict]) -> dict:
 
 
 def machines_line(*record_sets: dict[str, list[dict]]) -> str:
-    """Each kernel build of the records with the machine it names."""
+    """Each machine label of the records with the cores and CPU model it names."""
     machines = {
         machine_of(record): record["machine"]
         for runs in record_sets
@@ -43,7 +57,8 @@ def machines_line(*record_sets: dict[str, list[dict]]) -> str:
         for record in records
         if machine_of(record) != MIXED
     }
-    return "Machines of the records: " + "; ".join(f"{build} = {machine}" for build, machine in sorted(machines.items())) + "."
+    described = (f"{label} = {machine_description(machine)}" for label, machine in sorted(machines.items()))
+    return "Machines of the records: " + "; ".join(described) + "."
 
 
 def on_machine(records: list[dict], machine: str) -> list[dict]:
@@ -62,11 +77,6 @@ def split_by_machine(runs: dict[str, list[dict]]) -> dict[str, list[dict]]:
         for machine in machines:
             split[f"{name}, machine {machine}"] = on_machine(records, machine)
     return split
-
-
-def short_machine(machine: str) -> str:
-    """A kernel build without the kernel version the machines lent here share (``fc-v1782``)."""
-    return machine.removeprefix("6.18.44-")
 
 
 def most_seeds_machine(records: list[dict], among: list[dict] | None = None) -> tuple[str, int] | None:

@@ -13,7 +13,6 @@ from benchmarks.report.machines import (
     machine_of,
     machines_line,
     on_machine,
-    short_machine,
 )
 from benchmarks.report.statistics import (
     SOLVED,
@@ -77,7 +76,7 @@ def ratio_lines(runs: dict[str, list[dict]], names: dict[str, str] | None = None
                     "resumed on another machine: compares with nothing" if machine == MIXED else "no records of ours there"
                 )
                 cells.append(f"{fmt_ratio(*ratio)} ({len(theirs)})" if theirs else no_pair)
-            row_name = f"{called[baseline]}, machine {short_machine(machine)} ({seeds_text(len(records))})"
+            row_name = f"{called[baseline]}, machine {machine} ({seeds_text(len(records))})"
             lines.append(f"| {row_name} | " + " | ".join(cells) + " |")
     return lines
 
@@ -148,7 +147,7 @@ def crowding_lines(runs: dict[str, list[dict]], reruns: dict[str, list[dict]]) -
         return []
     return [
         "Sharing a core: where a run's train wall s is well above its train CPU s, more processes were runnable than "
-        "cores (the baselines of 6.18.44-fc-v1782 ran so beside other work). CPU seconds leave the waiting out; the "
+        "cores (the baselines of Xeon-63ce ran so beside other work). CPU seconds leave the waiting out; the "
         "seeds that ran the same trajectory twice, here and alone in another benchmark's records (benchmarks/results/"
         "compare), show what sharing added to them otherwise:",
         "",

@@ -11,7 +11,6 @@ from benchmarks.report.machines import (
     machine_conditions,
     machine_of,
     on_machine,
-    short_machine,
 )
 from benchmarks.report.main_comparison import (
     BASELINES,
@@ -83,7 +82,7 @@ def headline_seconds_lines(runs: dict[str, list[dict]]) -> list[str]:
     speed = [machine_conditions(on_machine([r for rs in runs.values() for r in rs], m))["python_ms"] for m in machines]
     lines = [
         "| training CPU s: to the first evaluation ≥ 200 / for the whole budget (median; seeds) | "
-        + " | ".join(f"`{short_machine(machine)}`" for machine in machines)
+        + " | ".join(f"`{machine}`" for machine in machines)
         + " |",
         "|---|" + "---:|" * len(machines),
         "| the machine's `sum(range(10**6))`, ms (median of its records) | " + " | ".join(fmt(ms) for ms in speed) + " |",
@@ -125,9 +124,9 @@ def span_text(ratios: list[tuple[str, float, int]]) -> str:
     text = f"{ratio_text(finite[0])}–{ratio_text(finite[-1])}×" if len(finite) > 1 else ""
     text = f"{ratio_text(finite[0])}×" if len(finite) == 1 else text
     others = [
-        f"∞ on `{short_machine(machine)}`, where half its seeds or more never got there"
+        f"∞ on `{machine}`, where half its seeds or more never got there"
         if np.isinf(ratio)
-        else f"none on `{short_machine(machine)}`, where neither got there"
+        else f"none on `{machine}`, where neither got there"
         for machine, ratio, _ in ratios
         if not np.isfinite(ratio)
     ]
@@ -152,7 +151,7 @@ def headline_sentences(runs: dict[str, list[dict]]) -> list[str]:
         records, label = runs[baseline], short_name(baseline)
         steps = [median_ratio(to_first_solve(records, "steps"), to_first_solve(runs[ours], "steps")) for ours in SHIPPED]
         cpu = {ours: cpu_ratios(runs, baseline, ours) for ours in SHIPPED}
-        per_machine = ", ".join(f"{count} on `{short_machine(machine)}`" for machine, _, count in cpu[SHIPPED[0]])
+        per_machine = ", ".join(f"{count} on `{machine}`" for machine, _, count in cpu[SHIPPED[0]])
         sentences.append(
             f"**{label}** ({seeds_text(len(records))}, {summary_row(baseline, records)['solved']} with a final mean ≥ 200) "
             f"needs {comparison_word(steps, 'fewer', 'more')} env steps and "
@@ -177,7 +176,7 @@ def headline_lines(runs: dict[str, list[dict]]) -> list[str]:
         "",
         *headline_returns_lines(runs),
         "",
-        "Seconds compare only within a column: the machines lent here differ several-fold in speed, and which "
+        "Seconds compare only within a column: machines with one CPU model name differ several-fold in speed, and which "
         "machine ran which seeds is in `benchmarks/results/REPORT.md` (with the wall seconds: the first machine's "
         "baselines shared their cores, see its 'Sharing a core').",
         "",

@@ -47,7 +47,7 @@ def machine_cell(row: dict) -> str:
 def table_lines(rows: list[dict]) -> list[str]:
     lines = [
         "| run | seeds | env steps | final mean ± std | IQM [95% CI] | success rate | solved | steps / wall s / CPU s "
-        "to first solve | train wall s | train CPU s | energy Wh | machine: kernel build: Python ms / load¹ |",
+        "to first solve | train wall s | train CPU s | energy Wh | machine: Python ms / load¹ |",
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for row in rows:
@@ -63,9 +63,9 @@ def table_lines(rows: list[dict]) -> list[str]:
 
 #: the footnote of every table with a machine column
 MACHINE_NOTE = (
-    "¹ The kernel build of the machine(s) that ran the row's records (see the machines line), and medians over "
+    "¹ The machine(s) that ran the row's records (CPU model and a label, see the machines line), and medians over "
     "them: `sum(range(10**6))` in ms on the machine that ran them (`machine_speed`; "
-    "lower is faster: 10-12 on the fastest machine here (fc-v3296), about 24 on fc-v2836, up to 80 on a slow one) and "
+    "lower is faster: 10-12 on the fastest machine here (EPYC-4df9), about 24 on EPYC-c44f, up to 80 on a slow one) and "
     "the 1-minute load average during "
     "the run (2 cores); '-' where the records predate these fields. Compare seconds only between rows of one "
     "machine and a load of at most 2."
