@@ -2,9 +2,9 @@
 tests read.
 
 Adding an algorithm is its folder (a package exporting a
-:class:`~sb3_gradfree.common.population.PopulationBasedAlgorithm` subclass with an ``algorithm_name``), one line in
-:data:`REGISTRY`, and optionally ``sb3_gradfree/hyperparams/<algorithm_name>.yml`` for presets and a search space in
-:mod:`sb3_gradfree.hyperparams.search_spaces`.
+``PopulationBasedAlgorithm`` subclass with an ``algorithm_name``), one line in
+``REGISTRY``, and optionally ``sb3_gradfree/hyperparams/<algorithm_name>.yml`` for presets and a search space in
+``sb3_gradfree.hyperparams.search_spaces``.
 
 The classes load on first use (``ALGORITHMS`` too), so that importing the package, as a worker process does, does
 not import torch and SB3.

@@ -10,11 +10,11 @@ hyperparameter file. Install with ``pip install "sb3_gradfree[zoo]"``.
     python -m sb3_gradfree.zoo enjoy --algo zeroth_order --env Pendulum-v1 -f logs --no-render -n 1000
     python -m sb3_gradfree.zoo plot_train --algo zeroth_order --env Pendulum-v1 -f logs
 
-``train`` reads the hyperparameters of ``--env`` from the algorithm's presets (:mod:`sb3_gradfree.hyperparams`,
+``train`` reads the hyperparameters of ``--env`` from the algorithm's presets (``sb3_gradfree.hyperparams``,
 written in the zoo's format into the log folder) unless ``--conf-file`` is given; an env without a preset gets the
 constructor defaults (the zoo's ``default`` entry); a preset's ``lin_X`` schedule of any hyperparameter (the zoo itself
 reads it only for ``learning_rate``) becomes SB3's linear schedule. ``--optimize`` samples the search space of
-:mod:`sb3_gradfree.hyperparams.search_spaces`, the one ``benchmarks/tune.py`` searched the presets with.
+``sb3_gradfree.hyperparams.search_spaces``, the one ``benchmarks/tune.py`` searched the presets with.
 """
 
 from __future__ import annotations

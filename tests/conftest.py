@@ -33,9 +33,10 @@ FAST_KWARGS = {
 }
 
 
-#: markers whose tests the default run leaves out: the long learning and pipeline tests, and the tests of the
-#: repository's committed results (records, searches, generated README and REPORT blocks), which CI runs on their own
-LEFT_OUT_BY_DEFAULT = ("slow", "results")
+#: markers whose tests the default run leaves out: the long learning and pipeline tests, the tests of the repository's
+#: committed results (records, searches, generated README and REPORT blocks) and of the docs site (mkdocs, Chromium),
+#: which CI runs on their own
+LEFT_OUT_BY_DEFAULT = ("slow", "results", "docs")
 
 
 def pytest_collection_modifyitems(config, items):

@@ -1,6 +1,7 @@
 """What the repository's committed results claim, checked against the records (marker ``results``, not in the default
-run: ``python -m pytest -n 2 -m results``): README's headline block and every SUMMARY.md and SEARCH.md are what the
-code makes of the committed records now, the suite's configs keep their promises, the search queue is empty."""
+run: ``python -m pytest -n 2 -m results``): README's results table, the docs' headline block and every SUMMARY.md and
+SEARCH.md are what the code makes of the committed records now, the suite's configs keep their
+promises, the search queue is empty."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from benchmarks.harness.settings import load_config
 from benchmarks.harness.summary import summary_text
 from benchmarks.report.ranking import search_markdown
 from benchmarks.report.readme import README_END, README_START, headline_lines
+from benchmarks.report.results_table import RESULTS_END, RESULTS_START, by_env, recommended_by_records, results_lines
 from benchmarks.report.statistics import load
 from sb3_gradfree.hyperparams import env_presets, load_preset
 from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
@@ -23,15 +25,37 @@ pytestmark = pytest.mark.results
 RESULTS, CONFIGS = REPO_ROOT / "benchmarks" / "results", REPO_ROOT / "benchmarks" / "configs"
 
 
-def test_readme_headline_is_what_the_report_makes_of_the_records():
-    """README's headline block is written by `python -m benchmarks.report --readme README.md`; a record added without
-    rerunning it (or a hand edit inside the block) leaves README stale."""
+def block_of(path, start: str, end: str) -> str:
+    text = path.read_text()
+    return text[text.index(start) : text.index(end) + len(end)]
+
+
+def main_runs() -> dict[str, list[dict]]:
     config = yaml.safe_load((CONFIGS / "main.yml").read_text())
     records = load(RESULTS / "main")
-    runs = {name: records[name] for name in config["runs"] if name in records}
-    readme = (REPO_ROOT / "README.md").read_text()
-    block = readme[readme.index(README_START) : readme.index(README_END) + len(README_END)]
-    assert block == "\n".join(headline_lines(runs)), "run: python -m benchmarks.report --readme README.md"
+    return {name: records[name] for name in config["runs"] if name in records}
+
+
+def test_the_docs_headline_is_what_the_report_makes_of_the_records():
+    """docs/benchmarks.md's headline block is written by `python -m benchmarks.report`; a record added without
+    rerunning it (or a hand edit inside the block) leaves it stale."""
+    block = block_of(REPO_ROOT / "docs" / "benchmarks.md", README_START, README_END)
+    assert block == "\n".join(headline_lines(main_runs())), "run: python -m benchmarks.report"
+
+
+def test_readme_results_table_is_what_the_report_makes_of_the_records():
+    config, zoo = (yaml.safe_load((CONFIGS / name).read_text()) for name in ("suite.yml", "zoo_ars.yml"))
+    expected = "\n".join(results_lines(load(RESULTS / "suite"), config, zoo, main_runs()))
+    assert block_of(REPO_ROOT / "README.md", RESULTS_START, RESULTS_END) == expected, "run: python -m benchmarks.report"
+
+
+def test_the_recommended_algorithm_of_each_env_has_the_best_mean_over_the_benchmark_seeds():
+    """suite.yml's recommendation is the rule README states: the best mean final among the algorithms with at least
+    5 benchmark seeds at their presets' budgets."""
+    config = yaml.safe_load((CONFIGS / "suite.yml").read_text())
+    grouped = by_env(load(RESULTS / "suite"))
+    for env_id, algo in config["recommended"].items():
+        assert recommended_by_records(grouped[env_id]) == algo, env_id
 
 
 @pytest.mark.parametrize(

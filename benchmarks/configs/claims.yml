@@ -1,9 +1,9 @@
-# The seed report's claims (../shared/reference/seed-report.txt, sections 2.2-3) and how benchmarks/report tests
+# The seminar report's claims (sections 2.2-3) and how benchmarks/report tests
 # each on the records of benchmarks/configs/studies.yml (20 seeds; 500 iterations, and 1M steps for *-1M). Metrics,
 # per seed:
 #   final_mean         mean of the 100 held-out episodes of the final (unperturbed) policy
 #   final_median       median of those 100 episodes; final_spread: their std
-#   last100_mean       mean of the last 100 iteration rewards (the seed's "average of the last 100 episodes";
+#   last100_mean       mean of the last 100 iteration rewards (the seminar report's "average of the last 100 episodes";
 #                      ZerothOrder: mean of R+ and R-, PopulationES: best candidate's return)
 #   last100_std        std of the last 100 iteration rewards (the variation of the training curve)
 #   first_success      first iteration whose iteration reward is >= 200 (runs that never get there count as the
@@ -19,7 +19,7 @@
 # first-iteration metrics, no seed of either run gets there within its budget, or each seed's two runs are identical
 # up to the later first iteration (so the two are equal by construction). A level claim (run R, metric M, value V)
 # tests the 95 % bootstrap CI [lo, hi] of mean(M of R): relation ">=" agrees when lo >= V and disagrees when hi < V;
-# "<=" agrees when hi <= V and disagrees when lo > V. The seed's numbers are single runs, so "in_range" asks whether
+# "<=" agrees when hi <= V and disagrees when lo > V. The seminar report's numbers are single runs, so "in_range" asks whether
 # V is a plausible single run of ours: it agrees when V lies within the range of our n runs, a distribution-free
 # prediction interval for one more run with coverage (n - 1) / (n + 1) (90 % with 20 seeds), else disagrees.
 # Fewer than 3 seeds of a run: "not tested". Over about 30 claims at 95 %, expect a spurious verdict or two.
@@ -32,7 +32,7 @@ claims:
     metric: last100_mean
   - figure: Fig. 2
     claim: "128 hidden units: most episodes score above 200 (tested on the 100 held-out episodes)"
-    why: "Almost no held-out episode reaches 200 after 500 iterations; the seed's curve is one run and we cannot reproduce it."
+    why: "Almost no held-out episode reaches 200 after 500 iterations; the seminar report's curve is one run and we cannot reproduce it."
     run: zo-base
     metric: success_share
     relation: ">="
@@ -89,14 +89,14 @@ claims:
     value: 272
   - figure: Fig. 5
     claim: "ZerothOrder constant sigma: last-100 average 172"
-    why: "No seed comes near: the best of our 20 runs of the seed's settings is 23.9 (the seed's number is one run; we cannot tell why)."
+    why: "No seed comes near: the best of our 20 runs of the seminar report's settings is 23.9 (the seminar report's number is one run; we cannot tell why)."
     run: zo-base
     metric: last100_mean
     relation: in_range
     value: 172
   - figure: Fig. 5
     claim: "ZerothOrder with adaptive sigma has a higher last-100 average than constant sigma (272 vs 172): annealing on max(R+, R-)"
-    why: "The other reading of the seed's evaluation reward: sigma moved on 4 of 20 seeds (3 with the mean of the pair); on those the last-100 average rose on 2 (to 159.6 and 126.4) and fell on 2."
+    why: "The other reading of the seminar report's evaluation reward: sigma moved on 4 of 20 seeds (3 with the mean of the pair); on those the last-100 average rose on 2 (to 159.6 and 126.4) and fell on 2."
     better: zo-adaptive-best
     worse: zo-base
     metric: last100_mean

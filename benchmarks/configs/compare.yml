@@ -20,7 +20,7 @@ runs:
   random:
     algo: random
     budget_steps: 0
-  zeroth_order-seed:        # the seed report's Algorithm 1 settings: sigma 0.5, lr 0.01, m 1, hidden 128
+  zeroth_order-seed:        # the seminar report's Algorithm 1 settings: sigma 0.5, lr 0.01, m 1, hidden 128
     algo: zeroth_order
     preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000
@@ -30,7 +30,7 @@ runs:
     preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000
     hyperparams: {sigma: 0.1, learning_rate: 0.01, n_eval_episodes: 3}
-  population_es-seed:       # the seed report's Algorithm 2 settings: n 10, sigma 0.5, m 1
+  population_es-seed:       # the seminar report's Algorithm 2 settings: n 10, sigma 0.5, m 1
     algo: population_es
     preset: seed-report     # every option off unless hyperparams sets it
     budget_steps: 1000000

@@ -58,11 +58,11 @@ runs:
     problem: {network: "Linear(obs_length, act_length, bias=False)", observation_normalization: false, num_episodes: 1}
     hyperparams: {popsize: 200, radius_init: 4.5, center_learning_rate: 0.15, stdev_learning_rate: 0.1,
                   optimizer: clipup, optimizer_config: {max_speed: 0.3, momentum: 0.9}}
-  population_es-seed-report:  # the seed report's Algorithm 2: n 10, sigma 0.5, one episode; 5 seeds, as its
+  population_es-seed-report:  # the seminar report's Algorithm 2: n 10, sigma 0.5, one episode; 5 seeds, as its
     algo: population_es         # short episodes in lockstep batches of 10 make it ~450 CPU s a run (4.9k env steps/s)
     preset: seed-report
     budget_steps: 2000000
-  zeroth_order-seed-report:   # the seed report's Algorithm 1: sigma 0.5, learning rate 0.01, one episode
+  zeroth_order-seed-report:   # the seminar report's Algorithm 1: sigma 0.5, learning rate 0.01, one episode
     algo: zeroth_order
     preset: seed-report
     budget_steps: 2000000

@@ -6,7 +6,7 @@
 # The *-preset runs train 2M env steps (the README's learn(2_000_000)); the ablations and their baseline
 # (*-preset-1M) 1M steps. An ablation turns one option of the preset off (or one the preset leaves off on) and changes
 # nothing else, except zo-no-normalize-step: without the step normalisation the step is in units of return, so it
-# uses the seed's learning rate 0.01 instead of 1.0.
+# uses the seminar report's learning rate 0.01 instead of 1.0.
 env: LunarLanderContinuous-v3
 seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
 evaluation:

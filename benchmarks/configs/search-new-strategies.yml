@@ -1,7 +1,7 @@
 # First search for the presets of CEM, PGPE and CMAES (`python -m benchmarks.tune --rank` ranks the results): candidate settings,
 # each trained for 1M env steps on 2 search seeds under compare.py's protocol (evaluations every 50k steps). Steps, not
 # seconds, bound the runs: this stage ran beside other jobs, so its clocks are not comparable; its ranking uses the
-# solved count and the final return. Policies: linear (net_arch []) or the seed's 8 -> 128 -> 2 MLP, observations
+# solved count and the final return. Policies: linear (net_arch []) or the seminar report's 8 -> 128 -> 2 MLP, observations
 # normalised in the policy.
 #   python -m benchmarks.compare --jobs 2 --config benchmarks/configs/search-new-strategies.yml --out benchmarks/results/search/strategies
 env: LunarLanderContinuous-v3

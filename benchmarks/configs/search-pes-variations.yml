@@ -1,6 +1,6 @@
 # Stage 2 of the preset search: variations around stage 1's best PopulationES candidate (elitism + top-k + common
 # random numbers + observation normalisation), 120 s of training wall-clock (one core per run), 3 seeds.
-# Every candidate keeps the seed's network (8 -> 128 ReLU -> 2 tanh).
+# Every candidate keeps the seminar report's network (8 -> 128 ReLU -> 2 tanh).
 env: LunarLanderContinuous-v3
 seeds: [100, 101, 102]      # search seeds: disjoint from the benchmark's seeds 0-9
 evaluation:

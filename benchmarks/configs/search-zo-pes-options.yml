@@ -1,7 +1,7 @@
 # Stage 1 of the preset search (`python -m benchmarks.tune --rank` ranks the results): candidate settings of the options of ZerothOrder and PopulationES,
 # each trained for 90 s of training wall-clock (one core per run) on 3 seeds, under compare.py's protocol. The stage was
 # stopped after zo-ars-n16-b8-s0.03's first seed (its result: one record), to give the time to stage 2.
-# Every candidate keeps the seed's network (8 -> 128 ReLU -> 2 tanh).
+# Every candidate keeps the seminar report's network (8 -> 128 ReLU -> 2 tanh).
 env: LunarLanderContinuous-v3
 seeds: [100, 101, 102]      # search seeds: disjoint from the benchmark's seeds 0-9
 evaluation:

@@ -1,9 +1,9 @@
-# The seed report's studies, run by benchmarks/compare.py with the same protocol as compare.yml:
+# The seminar report's studies, run by benchmarks/compare.py with the same protocol as compare.yml:
 #   python -m benchmarks.compare --config benchmarks/configs/studies.yml --out benchmarks/results/studies --jobs 2
-# Every run trains the seed's budget of 500 iterations ("500 episodes" in the seed: one theta update per episode
+# Every run trains the seminar report's budget of 500 iterations ("500 episodes" in the report: one theta update per episode
 # pair / population). The seed gives these settings: hidden 128, lr 0.01, sigma0 0.5, m 1 episode per candidate,
 # n 10 perturbations (PopulationES), annealing window 3, decay 0.95, target 100, sigma floor sigma0 / 20 = 0.025.
-# Where the seed does not say (Fig. 2's sigma and lr, Fig. 3's lr, Fig. 4's pair, Fig. 6's sigma0) we use those
+# Where the report does not say (Fig. 2's sigma and lr, Fig. 3's lr, Fig. 4's pair, Fig. 6's sigma0) we use those
 # settings and change only the studied one. The *-1M runs are the longer budget of Figs. 5-7.
 #   Fig. 2 hidden 64 vs 128:        zo-base, zo-hidden64
 #   Fig. 3 sigma 0.1 / 0.5 / 1:     zo-sigma0.1, zo-base, zo-sigma1
@@ -63,7 +63,7 @@ runs:
     budget_iterations: 500
     hyperparams: {sigma: 0.5, learning_rate: 0.01, n_eval_episodes: 1}
     sigma_annealing: {window: 3, decay: 0.95, target: 100, min_ratio: 0.05}
-  zo-adaptive-best:         # Fig. 5's other reading of the seed's "evaluation reward": max(R+, R-), not their mean
+  zo-adaptive-best:         # Fig. 5's other reading of the seminar report's "evaluation reward": max(R+, R-), not their mean
     algo: zeroth_order
     preset: seed-report
     budget_steps: 100000000
@@ -84,7 +84,7 @@ runs:
     hyperparams: {n_perturbations: 10, sigma: 0.5, n_eval_episodes: 1}
     sigma_annealing: {window: 3, decay: 0.95, target: 100, min_ratio: 0.05}
   # the longer budget: 1M env steps (a median 3,668-3,750 ZerothOrder / 555-695 PopulationES iterations over 20
-  # seeds: REPORT.md, "The seed's own measures"), where the annealing has the time to fire; evaluated every 100k steps
+  # seeds: REPORT.md, "The seminar report's own measures"), where the annealing has the time to fire; evaluated every 100k steps
   zo-base-1M:
     algo: zeroth_order
     preset: seed-report     # every option off unless hyperparams sets it

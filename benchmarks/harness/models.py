@@ -106,7 +106,8 @@ def build_model(spec: dict, env_id: str, seed: int) -> Any:
 
 
 def extra_callbacks(spec: dict) -> list:
-    """The run's own callbacks: ``sigma_annealing`` (the seed's rolling-average annealing) with its keyword arguments."""
+    """The run's own callbacks: ``sigma_annealing`` (the seminar report's rolling-average annealing) with its keyword
+    arguments."""
     if "sigma_annealing" not in spec:
         return []
     from sb3_gradfree import SigmaAnnealingCallback

@@ -217,7 +217,7 @@ def protocol_callback(protocol: Protocol, budget_iterations: int | None):
     checkpoints at safe points: for ours after an iteration; for SB3's off-policy algorithms when an episode has just
     ended and been trained on; for ARS at the start of an iteration (with the torch RNG state from before it drew
     its perturbations, which is the one at the start of the iteration before: its evaluations draw nothing). For ours
-    it also records every iteration's training reward (the seed report's curves) and stops after
+    it also records every iteration's training reward (the seminar report's curves) and stops after
     ``budget_iterations``. It must come after the run's other callbacks, so that a checkpoint sees their update."""
     from stable_baselines3.common.callbacks import BaseCallback
 

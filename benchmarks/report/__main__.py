@@ -1,10 +1,10 @@
-"""Turn the records of ``python -m benchmarks.compare`` into REPORT.md with PNG figures, and README's headline block.
+"""Turn the records of ``python -m benchmarks.compare`` into REPORT.md with PNG figures, README's results table and
+the headline block of docs/benchmarks.md.
 
 Usage (from the repository root)::
 
-    python -m benchmarks.report          # benchmarks/results/*/ -> benchmarks/results/REPORT.md + PNGs
-    python -m benchmarks.report --readme README.md  # the same, and README's headline from benchmarks/results/main
-    python -m benchmarks.report --results /tmp/quick --studies /tmp/quick-studies --out /tmp/quick-report
+    python -m benchmarks.report          # benchmarks/results/*/ -> REPORT.md + PNGs, README.md's and docs' blocks
+    python -m benchmarks.report --results /tmp/quick --studies /tmp/quick-studies --out /tmp/quick-report  # no blocks
 
 The statistics are benchmarks/report/statistics.py's; each benchmark's section is a module of benchmarks/report.
 """
@@ -17,11 +17,13 @@ from pathlib import Path
 import yaml
 
 from benchmarks.report.document import Benchmarks, shown, write_report
-from benchmarks.report.readme import write_readme_headline
+from benchmarks.report.readme import README_END, README_START, headline_lines
+from benchmarks.report.results_table import RESULTS_END, RESULTS_START, results_lines, write_between
 from benchmarks.report.statistics import load, planned_seeds
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS, CONFIGS = ROOT / "results", ROOT / "configs"
+README, BENCHMARKS_PAGE = ROOT.parent / "README.md", ROOT.parent / "docs" / "benchmarks.md"
 
 
 def parse_args() -> argparse.Namespace:
@@ -40,7 +42,10 @@ def parse_args() -> argparse.Namespace:
     parser.add_argument("--zoo", type=Path, default=CONFIGS / "zoo_ars.yml", help="the zoo's published ARS")
     parser.add_argument("--claims", type=Path, default=CONFIGS / "claims.yml")
     parser.add_argument("--notes", type=Path, default=CONFIGS / "report_notes.md", help="discussion, appended")
-    parser.add_argument("--readme", type=Path, help="a README whose headline block to rewrite from --main's records")
+    parser.add_argument("--readme", type=Path, help="the README whose results table to rewrite (default: README.md "
+                        "when --out is the default)")  # fmt: skip
+    parser.add_argument("--docs", type=Path, help="the docs page whose headline block to rewrite from --main's records "
+                        "(default: docs/benchmarks.md when --out is the default)")  # fmt: skip
     return parser.parse_args()
 
 
@@ -89,9 +94,15 @@ def main() -> None:
         f"--presets {shown(args.presets)} --main {shown(args.main)} --suite {shown(args.suite)} --out {shown(args.out)}"
     )
     print(f"wrote {write_report(benchmarks, args.out, command)}")
-    if args.readme and benchmarks.main:
-        write_readme_headline(benchmarks.main, args.readme)
-        print(f"wrote the headline block of {args.readme}")
+    defaults = args.out.resolve() == RESULTS
+    readme, docs = args.readme or (README if defaults else None), args.docs or (BENCHMARKS_PAGE if defaults else None)
+    if docs and benchmarks.main:
+        write_between(docs, README_START, README_END, headline_lines(benchmarks.main))
+        print(f"wrote the headline block of {docs}")
+    if readme and benchmarks.suite:
+        write_between(readme, RESULTS_START, RESULTS_END, results_lines(benchmarks.suite, benchmarks.suite_config,
+                                                                        benchmarks.zoo, benchmarks.main))  # fmt: skip
+        print(f"wrote the results table of {readme}")
 
 
 if __name__ == "__main__":

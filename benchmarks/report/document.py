@@ -112,7 +112,7 @@ def write_report(benchmarks: Benchmarks, out: Path, command: str) -> Path:
         lines += suite_lines(benchmarks.suite, benchmarks.suite_config, benchmarks.zoo, suite_planned)
     if benchmarks.main or benchmarks.presets:
         lines += [
-            "## History: the side-by-side comparison before the presets (the seed report's settings, DDPG at 60k "
+            "## History: the side-by-side comparison before the presets (the seminar report's settings, DDPG at 60k "
             "and SAC at 50k env steps, ARS)",
             "",
         ]

@@ -1,4 +1,4 @@
-"""The report's PNG figures: learning curves with 95 % bootstrap bands over seeds, final returns, the seed's
+"""The report's PNG figures: learning curves with 95 % bootstrap bands over seeds, final returns, the seminar report's
 training curves."""
 
 from __future__ import annotations
@@ -78,7 +78,7 @@ def plot_finals(runs: dict[str, list[dict]], path: Path) -> None:
 
 
 def plot_training_curves(runs: dict[str, list[dict]], title: str, names: list[str], path: Path) -> None:
-    """The seed's figures: iteration reward against iteration, mean and 95 % bootstrap CI over seeds."""
+    """The seminar report's figures: iteration reward against iteration, mean and 95 % bootstrap CI over seeds."""
     figure, axis = plt.subplots(figsize=(7, 4))
     for name in names:
         records = [r for r in runs.get(name, []) if r.get("train_curve")]

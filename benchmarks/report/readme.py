@@ -1,8 +1,7 @@
-"""README's headline block, written from the main comparison's records between its markers (never by hand)."""
+"""The headline block of docs/benchmarks.md: the main comparison on LunarLanderContinuous-v3, written from its records
+between its markers (never by hand)."""
 
 from __future__ import annotations
-
-from pathlib import Path
 
 import numpy as np
 
@@ -41,8 +40,8 @@ README_NAMES = {
     "sac-zoo": "SB3 SAC (zoo settings, 500k env steps)",
     "ddpg-zoo": "SB3 DDPG (zoo settings, 300k env steps)",
     "ars-zoo": "sb3-contrib ARS (zoo settings, 2M env steps)",
-    "zeroth_order-seed-report": "ZerothOrder (the seed report's preset: σ 0.5, learning rate 0.01, one episode)",
-    "population_es-seed-report": "PopulationES (the seed report's preset: n 10, σ 0.5, one episode)",
+    "zeroth_order-seed-report": "ZerothOrder (the seminar report's preset: σ 0.5, learning rate 0.01, one episode)",
+    "population_es-seed-report": "PopulationES (the seminar report's preset: n 10, σ 0.5, one episode)",
     "random": "random actions",
 }
 
@@ -189,13 +188,3 @@ def headline_lines(runs: dict[str, list[dict]]) -> list[str]:
         *ratio_lines(runs, names),
         README_END,
     ]
-
-
-def write_readme_headline(runs: dict[str, list[dict]], readme: Path) -> None:
-    """Replace README's headline block (between its markers) with :func:`headline_lines` of ``runs``."""
-    text = readme.read_text()
-    if README_START not in text or README_END not in text:
-        raise SystemExit(f"{readme} has no headline block: put {README_START!r} and {README_END!r} where it goes")
-    before, rest = text.split(README_START, 1)
-    after = rest.split(README_END, 1)[1]
-    readme.write_text(before + "\n".join(headline_lines(runs)) + after)

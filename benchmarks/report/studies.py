@@ -1,4 +1,4 @@
-"""The seed's studies (benchmarks/configs/studies.yml): their table, figures, and each seed claim of
+"""The seminar report's studies (benchmarks/configs/studies.yml): their table, figures, and each claim of the report
 benchmarks/configs/claims.yml tested with a bootstrap CI over seeds."""
 
 from __future__ import annotations
@@ -49,7 +49,7 @@ def verdict(claim: dict, runs: dict[str, list[dict]]) -> tuple[str, str]:
         low, high = bootstrap_ci(values, np.mean)
         value, relation = claim["value"], claim["relation"]
         measured = f"{claim['run']}: {metric} {values.mean():.2f} [{low:.2f}, {high:.2f}] (seed: {value})"
-        if relation == "in_range":  # the seed's number is one run: is it a plausible run of our distribution?
+        if relation == "in_range":  # the report's number is one run: is it a plausible run of our distribution?
             coverage = (len(values) - 1) / (len(values) + 1)
             measured += (
                 f"; per seed {values.min():.1f} to {values.max():.1f}, the range of {len(values)} runs: a "
@@ -108,11 +108,11 @@ def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path,
         plot_training_curves(studies, title, names, out / file_name)
     plot_finals(studies, out / "study_final_returns.png")
     lines = [
-        "## The seed's studies",
+        "## The seminar report's studies",
         "",
-        "Settings: `benchmarks/configs/studies.yml` (the seed's settings; 500 iterations, and 1M env steps for the "
+        "Settings: `benchmarks/configs/studies.yml` (the seminar report's settings; 500 iterations, and 1M env steps for the "
         "`*-1M` runs); the claims and the rule for each verdict: `benchmarks/configs/claims.yml`. The iteration "
-        "reward is the training curve the seed plots; the final return is our protocol (100 held-out episodes of "
+        "reward is the training curve the report plots; the final return is our protocol (100 held-out episodes of "
         "the unperturbed policy).",
         "",
     ]
@@ -120,7 +120,7 @@ def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path,
     lines += table_lines([summary_row(name, records) for name, records in studies.items()])
     lines += [
         "",
-        "The seed's own measures, from the iteration rewards (mean over seeds, 95 % bootstrap CI):",
+        "The seminar report's own measures, from the iteration rewards (mean over seeds, 95 % bootstrap CI):",
         "",
         "| run | iterations (median) | env steps (range over seeds) | training CPU s (range) | last-100 iteration "
         "reward | its std | first iteration with reward >= 200 (median; never = iterations + 1) |",
@@ -143,7 +143,7 @@ def studies_lines(studies: dict[str, list[dict]], claims: list[dict], out: Path,
     lines += [
         *sigma_lines(studies),
         "",
-        "| figure | seed's claim | what we measured (mean over seeds, 95 % CI) | verdict |",
+        "| figure | the report's claim | what we measured (mean over seeds, 95 % CI) | verdict |",
         "|---|---|---|---|",
     ]
     tally: Counter[str] = Counter()

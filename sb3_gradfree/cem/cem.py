@@ -40,13 +40,14 @@ class CEM(GaussianAlgorithm):
     The iteration reward (``train/iteration_reward``) is the elites' mean return; ``train/sigma`` is the mean of s,
     ``train/extra_noise`` the variance added. The distribution adapts itself, so SigmaAnnealingCallback does not apply.
 
+    The other parameters are those of ``GaussianAlgorithm``.
+
     :param n_perturbations: candidates per iteration (the population size)
     :param sigma: the initial s of every parameter (a float)
     :param top_k: the number of elites, the best candidates the distribution is refitted to (at least 2; formerly
         ``elite_fraction``, a fraction of ``n_perturbations``, still accepted with a DeprecationWarning)
     :param extra_noise: variance added to every parameter's refitted variance (float or Schedule, >= 0)
     :param n_eval_episodes: m, episodes per candidate
-    The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 
     algorithm_name = "cem"

@@ -57,12 +57,13 @@ class CMAES(PopulationBasedAlgorithm):
     The iteration reward (``train/iteration_reward``) is the best candidate's return; ``train/sigma`` is CMA's sigma.
     The step size is CMA's own, so SigmaAnnealingCallback does not apply.
 
+    The other parameters are those of ``PopulationBasedAlgorithm``.
+
     :param n_perturbations: lambda, candidates per iteration (None: pycma's default 4 + 3 ln(n_params))
     :param sigma: sigma0, the initial step size (a float)
     :param separable: keep C diagonal (sep-CMA-ES)
     :param cma_options: more pycma options (``cma.CMAOptions()`` lists them), e.g. ``{"CMA_elitist": True}``
     :param n_eval_episodes: m, episodes per candidate
-    The other parameters are those of :class:`~sb3_gradfree.common.population.PopulationBasedAlgorithm`.
     """
 
     algorithm_name = "cmaes"

@@ -1,5 +1,5 @@
 """The SB3 glue of every algorithm here: env checks and wrapping, the policy, presets, save/load/close and the
-evaluator's life-cycle. The learn loop is :class:`~sb3_gradfree.common.population.PopulationBasedAlgorithm`'s."""
+evaluator's life-cycle. The learn loop is ``PopulationBasedAlgorithm``'s."""
 
 from __future__ import annotations
 
@@ -72,7 +72,7 @@ class GradientFreeAlgorithm(BaseAlgorithm):
     :param policy: policy class or alias (``"MlpPolicy"``, ``"LinearPolicy"``)
     :param env: env or env id (a VecEnv with K envs evaluates K candidate episodes in lockstep)
     :param learning_rate: step size (float or Schedule of the progress remaining), for the algorithms that take steps
-    :param evaluator: where candidate episodes run (:mod:`sb3_gradfree.engine.registry`): ``"batched"`` (the engine
+    :param evaluator: where candidate episodes run (``sb3_gradfree.engine.registry``): ``"batched"`` (the engine
         loop in this process: K env copies stepped in lockstep, either built by ``env_factory`` or the K envs of the
         given DummyVecEnv), ``"processes"`` (persistent worker processes), ``"ray"`` (Ray actors), ``"envpool"``
         (EnvPool's C++ envs), ``"vecenv"`` (any VecEnv through its own ``step``, e.g. SubprocVecEnv), or ``"auto"``:
@@ -92,12 +92,11 @@ class GradientFreeAlgorithm(BaseAlgorithm):
     :param verbose: 0 silent, 1 training info, 2 debug
     :param seed: seed of the policy initialisation and of the perturbation noise and episode seeds
     :param device: torch device of the policy (the algorithm itself runs in numpy on the CPU)
-    :param _init_setup_model: whether to build the policy at construction
     """
 
     policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": MlpPolicy, "LinearPolicy": LinearPolicy}
     policy: MlpPolicy
-    #: the algorithm's name in :data:`sb3_gradfree.ALGORITHMS`, in saved zips and for its presets
+    #: the algorithm's name in ``sb3_gradfree.ALGORITHMS``, in saved zips and for its presets
     #: (``sb3_gradfree/hyperparams/<name>.yml``)
     algorithm_name: ClassVar[str]
     #: the algorithm's default ``policy_kwargs`` (the given ones update them), e.g. a linear policy
@@ -182,7 +181,7 @@ class GradientFreeAlgorithm(BaseAlgorithm):
         policy: str | type[MlpPolicy] | None = None,
         **kwargs: Any,
     ) -> SelfGradientFreeAlgorithm:
-        """A model with the hyperparameters of preset ``name`` (see :mod:`sb3_gradfree.hyperparams`), ``kwargs``
+        """A model with the hyperparameters of preset ``name`` (see ``sb3_gradfree.hyperparams``), ``kwargs``
         overriding them (a given ``policy_kwargs`` updates the preset's; ``policy`` defaults to the preset's, else
         ``"MlpPolicy"``). ``name="auto"``: the preset named after ``env`` (an env id), or the constructor defaults with
         a warning where none is shipped; e.g. ``PopulationES.from_preset("LunarLanderContinuous-v3", env)``."""

@@ -27,7 +27,7 @@ FITNESS_SHAPINGS: dict[str, Callable[[np.ndarray], np.ndarray]] = {
 
 
 def shape_fitness(returns: np.ndarray, shaping: str | Callable[[np.ndarray], np.ndarray]) -> np.ndarray:
-    """The returns as the update sees them: ``shaping`` is a name of :data:`FITNESS_SHAPINGS` or a function of the
+    """The returns as the update sees them: ``shaping`` is a name of ``FITNESS_SHAPINGS`` or a function of the
     returns (same shape out, finite)."""
     function = FITNESS_SHAPINGS[shaping] if isinstance(shaping, str) else shaping
     shaped = np.asarray(function(returns), dtype=np.float64)

@@ -18,8 +18,10 @@ from sb3_gradfree.engine.noise import ar1_noise
 
 class GaussianAlgorithm(PopulationBasedAlgorithm):
     """A population-based algorithm that samples its candidates as ``theta + sign * sigma * noise``, with the noise
-    a standard normal of the iteration (:class:`~sb3_gradfree.engine.candidates.GaussianCandidates`: a few integers on
+    a standard normal of the iteration (``GaussianCandidates``: a few integers on
     the wire, the workers regenerate it).
+
+    The other parameters are those of ``PopulationBasedAlgorithm``.
 
     :param sigma: standard deviation of the perturbations (float, or Schedule where the algorithm does not adapt it
         itself); an annealing callback scales it by ``sigma_factor``
@@ -27,8 +29,6 @@ class GaussianAlgorithm(PopulationBasedAlgorithm):
         noise_t = rho * noise_(t-1) + sqrt(1 - rho^2) * eps_t (each row keeps unit variance); 0: independent noise
     :param weight_decay: lambda of decoupled weight decay, theta <- (1 - lambda) * theta after each update (Loshchilov
         & Hutter, 2019, https://arxiv.org/abs/1711.05101; OpenAI ES uses an L2 penalty, Salimans et al., 2017); 0: none
-
-    The other parameters are those of :class:`~sb3_gradfree.common.population.PopulationBasedAlgorithm`.
     """
 
     supports_sigma_annealing: ClassVar[bool] = True

@@ -1,7 +1,7 @@
 """Policies for the population-based algorithms.
 
 The torch module (``MlpPolicy``) is what SB3 sees: ``predict``, ``save``/``load``, ``evaluate_policy``.
-Candidate evaluation never calls it: it uses :class:`BatchedMlp`, a numpy view of the same network that computes
+Candidate evaluation never calls it: it uses ``BatchedMlp``, a numpy view of the same network that computes
 the actions of K environments at once, each with its own parameter vector.
 """
 
@@ -184,7 +184,7 @@ class MlpPolicy(BasePolicy):
         return nn.utils.parameters_to_vector(self.parameters()).detach().cpu().numpy().astype(np.float32)
 
     def load_parameters_vector(self, theta: np.ndarray) -> None:
-        """Write a flat vector (as returned by :meth:`parameters_vector`) into the parameters."""
+        """Write a flat vector (as returned by ``parameters_vector``) into the parameters."""
         if theta.shape != (self.n_params,):
             raise ValueError(f"theta must have shape ({self.n_params},), got {theta.shape}")
         with th.no_grad():
@@ -197,16 +197,16 @@ class MlpPolicy(BasePolicy):
 
 class LinearPolicy(MlpPolicy):
     """Deterministic linear policy: ``obs -> Linear -> tanh`` (Box actions; the argmax of the outputs for Discrete),
-    :class:`MlpPolicy` without a hidden layer. Linear policies suffice for the MuJoCo locomotion tasks (ARS, Mania et
+    ``MlpPolicy`` without a hidden layer. Linear policies suffice for the MuJoCo locomotion tasks (ARS, Mania et
     al., 2018, https://arxiv.org/abs/1803.07055); EvoTorch's LunarLanderContinuous recipe uses one without bias.
 
     :param observation_space: flat Box observation space
     :param action_space: Box (finite bounds) or Discrete action space
     :param bias: whether the layer has a bias
-    :param normalize_obs: normalise observations with the policy's own running statistics (see :class:`MlpPolicy`)
+    :param normalize_obs: normalise observations with the policy's own running statistics (see ``MlpPolicy``)
     :param clip_obs: bound of the normalised observations (with ``normalize_obs``)
     :param normalize_images: SB3's flag (image observations are rejected, so it has no effect)
-    :param zero_output: start from the zero policy (see :class:`MlpPolicy`), as sb3-contrib ARS's ``zero_policy``
+    :param zero_output: start from the zero policy (see ``MlpPolicy``), as sb3-contrib ARS's ``zero_policy``
     """
 
     def __init__(

@@ -1,7 +1,7 @@
 """The learn loop of every algorithm here: ask for candidates, evaluate them on the engine, tell the returns.
 
-Each iteration the algorithm *asks* for candidates (:mod:`sb3_gradfree.engine.candidates`), the engine evaluates them
-(:mod:`sb3_gradfree.engine`), and the algorithm is *told* their returns and answers with an :class:`Update`. This class
+Each iteration the algorithm *asks* for candidates (``sb3_gradfree.engine.candidates``), the engine evaluates them
+(``sb3_gradfree.engine``), and the algorithm is *told* their returns and answers with an ``Update``. This class
 owns the rest: timestep accounting, callbacks, observation statistics, the episode seeds and logging.
 """
 
@@ -51,8 +51,10 @@ class PopulationBasedAlgorithm(GradientFreeAlgorithm):
     Every env step of every candidate episode counts in ``num_timesteps``; callbacks are called once per VecEnv step
     (so ``callback.n_calls == num_timesteps`` with one env), ``on_rollout_start``/``on_rollout_end`` once per iteration.
     The evaluation backend runs whole episodes; the per-step callbacks are then called along the iteration's lockstep
-    timeline (:mod:`sb3_gradfree.common.timeline`), identical on every backend. A callback returning False abandons
+    timeline (``sb3_gradfree.common.timeline``), identical on every backend. A callback returning False abandons
     the current iteration: theta stays as it was before it.
+
+    The other parameters are those of ``GradientFreeAlgorithm``.
 
     :param n_eval_episodes: episodes per candidate (m); a candidate's return is the mean over them
     :param n_center_episodes: episodes of the unperturbed policy theta per iteration, logged as ``train/center_return``
@@ -66,8 +68,7 @@ class PopulationBasedAlgorithm(GradientFreeAlgorithm):
         (ARS's survival-bonus offset, Mania et al., 2018, https://arxiv.org/abs/1803.07055: -1 removes Hopper's and
         Walker2d's alive bonus of 1 per step); ``predict``, evaluations, Monitor and the callbacks' episodes see the
         env's own rewards
-
-    The other parameters are those of :class:`~sb3_gradfree.common.base_class.GradientFreeAlgorithm`.
+    :param _init_setup_model: whether to build the policy at construction
     """
 
     #: whether SigmaAnnealingCallback may scale sigma (a Gaussian algorithm's that does not adapt it itself)
@@ -259,7 +260,7 @@ class PopulationBasedAlgorithm(GradientFreeAlgorithm):
 
     def _replay_steps(self, results: JobResults, callback: BaseCallback) -> bool:
         """Count an iteration's steps and episodes and call the callback at each step of the lockstep timeline
-        (:mod:`sb3_gradfree.common.timeline`). Callbacks see ``dones`` and ``infos`` (``info["episode"]`` as from
+        (``sb3_gradfree.common.timeline``). Callbacks see ``dones`` and ``infos`` (``info["episode"]`` as from
         SB3's Monitor, at the step an episode ends); ``rewards`` are zeros: workers do not send per-step rewards back.
         False as soon as the callback returns False."""
         n_envs = self.n_envs

@@ -1,11 +1,11 @@
 """The evaluation engine: where and how candidate episodes run, apart from any algorithm (as SB3's ``vec_env``).
 
-- :mod:`~sb3_gradfree.engine.candidates`: how an iteration's candidates are formed from a search distribution;
-- :mod:`~sb3_gradfree.engine.jobs`: the job protocol (:class:`IterationTask`, :class:`JobResults`) and the engine
+- ``candidates``: how an iteration's candidates are formed from a search distribution;
+- ``jobs``: the job protocol (``IterationTask``, ``JobResults``) and the engine
   loop, K raw envs stepped in lockstep with one batched forward pass;
-- :mod:`~sb3_gradfree.engine.noise`: the iteration's randomness, a pure function of a few integers;
+- ``noise``: the iteration's randomness, a pure function of a few integers;
 - the backends, one module each (``batched``, ``vecenv``, ``processes``, ``ray_actors``), and
-  :mod:`~sb3_gradfree.engine.registry`, which selects them by name.
+  ``registry``, which selects them by name.
 
 Every backend but ``"vecenv"`` runs the same engine loop on the same job seeds, so theta after N iterations is
 bit-identical on them, whatever the number of workers or envs.

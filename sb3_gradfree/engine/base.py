@@ -1,5 +1,5 @@
-"""What every evaluation backend shares: the :class:`Evaluator` interface, its errors, the chunk scheduler of the
-worker backends, and the :class:`Backend` record by which a backend is registered (:mod:`sb3_gradfree.engine.registry`).
+"""What every evaluation backend shares: the ``Evaluator`` interface, its errors, the chunk scheduler of the
+worker backends, and the ``Backend`` record by which a backend is registered (``sb3_gradfree.engine.registry``).
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ class VecEnv(Protocol):
     def seed(self, seed: int | None = None) -> Any: ...
 
 
-#: lost workers (processes or Ray actors) replaced per ``learn`` call before a loss raises :class:`WorkerError`
+#: lost workers (processes or Ray actors) replaced per ``learn`` call before a loss raises ``WorkerError``
 DEFAULT_MAX_WORKER_RESTARTS = 3
 #: env copies a worker process or actor steps in lockstep when it builds them itself (batching the forward pass
 #: over them); few, so that the small chunks of jobs it takes keep the workers evenly loaded
@@ -55,7 +55,7 @@ class WorkerRestartWarning(RuntimeWarning):
 class Evaluator(ABC):
     """Evaluates all jobs of an iteration."""
 
-    #: workers replaced since the last :meth:`start_learn` (``engine/worker_restarts`` in the logs)
+    #: workers replaced since the last ``start_learn`` (``engine/worker_restarts`` in the logs)
     worker_restarts: int = 0
 
     def start_learn(self) -> None:
@@ -152,7 +152,7 @@ class Backend:
 
     :param name: the ``evaluator`` value that selects it
     :param options: the ``evaluator_kwargs`` keys it accepts
-    :param build: makes its :class:`Evaluator`
+    :param build: makes its ``Evaluator``
     :param workers_build_envs: its workers build their own envs, so it needs ``env_factory`` or an env id
     :param steps_vec_env: it steps the model's VecEnv through the VecEnv API (a VecNormalize then normalises itself)
     :param check: checks of its own options and the env id (None: the env is not an id); raise ``ValueError`` naming

@@ -1,6 +1,6 @@
 """The candidates of an iteration: how a search distribution forms the parameter vectors the engine evaluates.
 
-The engine never knows the formula: it asks :meth:`Candidates.params` for the rows it needs. A distribution that can
+The engine never knows the formula: it asks ``Candidates.params`` for the rows it needs. A distribution that can
 regenerate its samples from a few integers (the Gaussians here: ``(noise_seed, iteration)``) is sent to the workers
 as such, so messages stay seed-sized and every backend evaluates exactly the same vectors; one that cannot (CMA-ES's
 samples come from pycma's own RNG) is sent as the sample matrix itself.

@@ -222,7 +222,7 @@ def build(setup: EngineSetup) -> EnvPoolEvaluator:
 
 
 def pool_runner_factory(setup: EngineSetup) -> Callable[[], PoolRunner]:
-    """A picklable callable that builds the setup's :class:`PoolRunner` (in this process or in a worker)."""
+    """A picklable callable that builds the setup's ``PoolRunner`` (in this process or in a worker)."""
     assert setup.env_id is not None  # the checks made sure
     options = setup.options
     return functools.partial(

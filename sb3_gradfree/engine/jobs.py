@@ -1,11 +1,11 @@
 """The job protocol and the engine loop: the one place where candidate policies are run in an environment.
 
-An iteration is described by an :class:`IterationTask`: its candidates (:mod:`sb3_gradfree.engine.candidates`, which
+An iteration is described by an ``IterationTask``: its candidates (``sb3_gradfree.engine.candidates``, which
 any worker turns into parameter vectors), how many episodes each candidate gets, and the noise seed and iteration
 index. Its *jobs* are the (candidate, episode) pairs in a fixed order; each job's env seed comes from
-:func:`~sb3_gradfree.engine.noise.episode_seeds`, so the return of a job does not depend on who runs it.
+``episode_seeds``, so the return of a job does not depend on who runs it.
 
-:func:`run_job_stream` is the engine loop every backend but ``"vecenv"`` runs (in the main process, in worker
+``run_job_stream`` is the engine loop every backend but ``"vecenv"`` runs (in the main process, in worker
 processes, in Ray actors): K raw gymnasium envs stepped in lockstep, their actions computed by one batched numpy
 forward pass with one parameter vector per env; an env whose episode ends takes the next pending job; no SB3 VecEnv
 or ``predict`` per step (and no Monitor, unless the envs of a given DummyVecEnv carry one).
@@ -145,7 +145,7 @@ class JobSource(Protocol):
 
 
 class ListSource:
-    """A fixed list of jobs; their results in a :class:`JobResults` (in the list's order)."""
+    """A fixed list of jobs; their results in a ``JobResults`` (in the list's order)."""
 
     def __init__(self, jobs: np.ndarray, obs_dim: int | None) -> None:
         self.jobs = jobs.tolist()
@@ -166,8 +166,8 @@ class ListSource:
 
 
 class JobRunner(Protocol):
-    """What a worker runs its jobs on: :class:`GymRunner`, or EnvPool's
-    :class:`~sb3_gradfree.engine.envpool_batch.PoolRunner`."""
+    """What a worker runs its jobs on: ``GymRunner``, or EnvPool's
+    ``PoolRunner``."""
 
     def run(self, task: IterationTask, source: JobSource) -> None:
         """Run jobs of ``task`` from ``source`` until it has none pending."""
@@ -177,7 +177,7 @@ class JobRunner(Protocol):
 
 
 class GymRunner:
-    """K raw gymnasium envs and the engine loop (:func:`run_job_stream`)."""
+    """K raw gymnasium envs and the engine loop (``run_job_stream``)."""
 
     def __init__(self, envs: list[gym.Env], forward: BatchedMlp) -> None:
         self.envs, self.forward = envs, forward
@@ -195,7 +195,7 @@ class GymRunner:
 
 
 def run_jobs(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask, jobs: np.ndarray) -> JobResults:
-    """Run the given jobs of ``task`` on the raw envs ``envs`` (see :func:`run_job_stream`); results in ``jobs`` order."""
+    """Run the given jobs of ``task`` on the raw envs ``envs`` (see ``run_job_stream``); results in ``jobs`` order."""
     source = ListSource(jobs, collected_obs_dim(task))
     run_job_stream(envs, forward, task, source)
     return source.results
@@ -235,7 +235,7 @@ def run_job_stream(envs: list[gym.Env], forward: BatchedMlp, task: IterationTask
     env has an episode left; an env whose episode ends takes the source's next job.
 
     Each job's env is reset with its own seed; the return is the sum of the env's rewards (what SB3's Monitor reports,
-    unrounded). Raises :class:`NonFiniteError` on a NaN or infinite observation or reward.
+    unrounded). Raises ``NonFiniteError`` on a NaN or infinite observation or reward.
     """
     normalization = task.obs_normalization
     collect = collected_obs_dim(task) is not None

@@ -30,7 +30,7 @@ def ar1_noise(
     noise_seed: int, iteration: int, n_perturbations: int, n_params: int, rho: float, previous: np.ndarray | None
 ) -> np.ndarray:
     """AR(1) noise ``rho * previous + sqrt(1 - rho^2) * fresh`` (each row keeps unit variance); the fresh
-    :func:`iteration_noise` alone when there is no previous noise of that shape."""
+    ``iteration_noise`` alone when there is no previous noise of that shape."""
     fresh = iteration_noise(noise_seed, iteration, n_perturbations, n_params)
     if previous is None or previous.shape != fresh.shape:
         return fresh

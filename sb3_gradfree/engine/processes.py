@@ -4,7 +4,7 @@ envs.
 Workers receive the iteration's task once per iteration (with their first chunk of jobs) and regenerate the
 candidates from it; they send back only returns, lengths (and observation moments when normalising).
 
-A worker is a fresh interpreter that imports only the engine (:mod:`~sb3_gradfree.engine.worker_process`), so it
+A worker is a fresh interpreter that imports only the engine (``worker_process``), so it
 starts in a fraction of a second. It gets its job runner cloudpickled over a socket pair.
 """
 
@@ -63,19 +63,19 @@ def _stop_workers(processes: list[Any], connections: list[Connection], graceful:
 class ProcessEvaluator(Evaluator):
     """Persistent worker processes on this machine, each running the engine loop on its own envs.
 
-    Workers start once (here) and stop on :meth:`close`, on garbage collection or at interpreter exit; a worker whose
+    Workers start once (here) and stop on ``close``, on garbage collection or at interpreter exit; a worker whose
     main process disappears exits on its own (its pipe closes). A worker that dies (at any point: during an iteration
     or between two) is noticed at once and replaced by a fresh one, which runs its unfinished jobs again, so theta and
-    ``num_timesteps`` end as without the loss (a :class:`WorkerRestartWarning` says so). After ``max_worker_restarts``
-    replacements in one ``learn`` call the next loss raises :class:`WorkerError`: all workers are then stopped and the
+    ``num_timesteps`` end as without the loss (a ``WorkerRestartWarning`` says so). After ``max_worker_restarts``
+    replacements in one ``learn`` call the next loss raises ``WorkerError``: all workers are then stopped and the
     model builds fresh ones on its next ``learn``.
 
     :param make_runner: builds a worker's envs and engine loop (picklable with cloudpickle; see
-        :func:`~sb3_gradfree.engine.simulators.runner_factory`)
+        ``runner_factory``)
     :param n_workers: number of worker processes
     :param envs_per_worker: env copies each worker steps in lockstep
     :param chunking: ``(n_jobs, n_workers, envs_per_worker) -> (chunk size, chunks queued per worker)``
-    :param max_worker_restarts: lost workers replaced per ``learn`` call before a loss raises :class:`WorkerError`
+    :param max_worker_restarts: lost workers replaced per ``learn`` call before a loss raises ``WorkerError``
     """
 
     def __init__(
@@ -104,7 +104,7 @@ class ProcessEvaluator(Evaluator):
 
     def _replace(self, index: int, during: str) -> int:
         """Replace lost worker ``index`` by a fresh one while the restart budget lasts, else stop every worker and
-        raise :class:`WorkerError`."""
+        raise ``WorkerError``."""
         if self.worker_restarts >= self.max_worker_restarts:
             raise self._lost(index, during)
         process, connection = self.processes[index], self.connections[index]

@@ -1,4 +1,4 @@
-"""The ``"ray"`` backend: the job protocol of :mod:`sb3_gradfree.engine.processes` on Ray actors.
+"""The ``"ray"`` backend: the job protocol of ``sb3_gradfree.engine.processes`` on Ray actors.
 
 Per iteration the task (theta, noise seed, sigma, ...) is put into Ray's object store once; each call asks an actor
 for one chunk of jobs (run in lockstep on the actor's envs; two calls are kept queued per actor) and returns only
@@ -65,16 +65,16 @@ class RayEvaluator(Evaluator):
     """Ray actors, one CPU each, spread over the cluster's nodes.
 
     :param make_runner: builds an actor's envs and engine loop (serialised with cloudpickle; see
-        :func:`~sb3_gradfree.engine.simulators.runner_factory`)
+        ``runner_factory``)
     :param n_workers: number of actors (None: one per CPU of the cluster)
     :param envs_per_worker: env copies each actor steps in lockstep; a call carries at most that many jobs
     :param address: Ray cluster address (None: ``RAY_ADDRESS`` if set, else a new local cluster); ignored when Ray is
         already initialised in this process
     :param start_timeout: seconds to wait for the actors to start (an actor start raises errors such as a failing
-        ``env_factory``; an actor the cluster cannot place raises :class:`WorkerError` after this time), and for a lost
+        ``env_factory``; an actor the cluster cannot place raises ``WorkerError`` after this time), and for a lost
         actor to be restarted
     :param max_worker_restarts: lost actors restarted per ``learn`` call; a loss beyond it drops the actor (the
-        others carry on; :class:`WorkerError` when none is left)
+        others carry on; ``WorkerError`` when none is left)
     :param simulator_options: the ``evaluator_kwargs`` that choose the simulator (chunks are sized for it)
     """
 

@@ -1,4 +1,4 @@
-"""The backends by name: what ``evaluator=`` selects. Adding a backend is one module with a :class:`Backend` record
+"""The backends by name: what ``evaluator=`` selects. Adding a backend is one module with a ``Backend`` record
 and one line here."""
 
 from __future__ import annotations

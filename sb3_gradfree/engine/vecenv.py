@@ -17,7 +17,7 @@ def run_jobs_on_vec_env(venv: VecEnv, forward: BatchedMlp, task: IterationTask) 
 
     The VecEnv resets its envs itself when an episode ends, so episode seeds come from its own seeding (set from the
     task at the start of each iteration): results are reproducible but differ from the engine loop's
-    (:func:`~sb3_gradfree.engine.jobs.run_jobs`). The return of an episode is the Monitor's ``info["episode"]["r"]``
+    (``run_jobs``). The return of an episode is the Monitor's ``info["episode"]["r"]``
     when there is one (the raw return even under VecNormalize's reward normalisation), otherwise the sum of the
     VecEnv's rewards.
     """

@@ -5,7 +5,7 @@ env-step budget ``n_timesteps`` (rl-baselines3-zoo's keys). A preset named after
 for that env (by the benchmarks' searches, ``python -m benchmarks.tune``; the file says how they were chosen and
 measured); ``seminar-report`` is the exact algorithm of the seminar report that ZerothOrder and PopulationES come
 from (a reinforcement-learning seminar's project report on gradient-free methods for LunarLander; its old name
-``seed-report`` still loads, with a DeprecationWarning). Load one with :func:`load_preset`, or build a model
+``seed-report`` still loads, with a DeprecationWarning). Load one with ``load_preset``, or build a model
 from it with ``PopulationES.from_preset(name, env)``; ``from_preset("auto", env_id)`` and ``sb3-gradfree train``
 use the env's preset when there is one.
 """
@@ -112,7 +112,7 @@ def env_presets(algorithm: str) -> list[str]:
 
 
 def auto_preset(algorithm: str, env_id: str) -> str | None:
-    """The preset of ``algorithm`` named after ``env_id``, or None with a :class:`NoPresetWarning` naming the shipped
+    """The preset of ``algorithm`` named after ``env_id``, or None with a ``NoPresetWarning`` naming the shipped
     ones."""
     if env_id in preset_names(algorithm):
         return env_id
@@ -136,7 +136,7 @@ def preset_kwargs(
 ) -> dict[str, Any]:
     """The constructor keyword arguments of preset ``name`` with ``overrides`` on top (given ``policy_kwargs`` update
     the preset's; a preset's ``policy`` is returned under that key); ``name="auto"``: the preset named after ``env``,
-    an env id, or none (the constructor defaults, with a :class:`NoPresetWarning`). ``translate`` maps the preset's
+    an env id, or none (the constructor defaults, with a ``NoPresetWarning``). ``translate`` maps the preset's
     keys to the constructor's current parameter names (a preset keeps the names its search ran with)."""
     if name == "auto":
         if not isinstance(env, str):

@@ -1,8 +1,8 @@
 """Optuna search spaces of each algorithm's hyperparameters: what ``benchmarks/tune.py`` searches for the presets and
-what rl_zoo3's ``--optimize`` samples (:mod:`sb3_gradfree.zoo`).
+what rl_zoo3's ``--optimize`` samples (``sb3_gradfree.zoo``).
 
 A search space is a function of an ``optuna.Trial`` that returns constructor keyword arguments (with ``policy`` and
-``policy_kwargs``), in the preset files' format. Replayed on a finished trial's parameters (:func:`trial_kwargs`,
+``policy_kwargs``), in the preset files' format. Replayed on a finished trial's parameters (``trial_kwargs``,
 which adds those an older trial ran without) it rebuilds its keyword arguments, so that the same function samples
 and converts.
 """
@@ -104,7 +104,7 @@ def cmaes(trial: Any) -> dict[str, Any]:
 
 
 #: algorithm name (``ALGORITHMS``' keys) -> its own search space (an algorithm without one searches the shared
-#: settings only: :func:`search_space`)
+#: settings only: ``search_space``)
 SEARCH_SPACES: dict[str, Callable[[Any], dict[str, Any]]] = {
     "zeroth_order": zeroth_order,
     "population_es": population_es,
@@ -115,12 +115,12 @@ SEARCH_SPACES: dict[str, Callable[[Any], dict[str, Any]]] = {
 
 
 def search_space(algorithm: str) -> Callable[[Any], dict[str, Any]]:
-    """The search space of ``algorithm``: its own, else the settings every algorithm shares (:func:`common`)."""
+    """The search space of ``algorithm``: its own, else the settings every algorithm shares (``common``)."""
     return SEARCH_SPACES.get(algorithm, common)
 
 
 def with_added_params(params: dict[str, Any]) -> dict[str, Any]:
-    """A trial's parameters with those it ran without (:data:`ADDED_PARAMS`)."""
+    """A trial's parameters with those it ran without (``ADDED_PARAMS``)."""
     return {**params, **{name: value for name, value in ADDED_PARAMS.items() if name not in params}}
 
 

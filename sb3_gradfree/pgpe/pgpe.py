@@ -61,6 +61,8 @@ class PGPE(GaussianAlgorithm):
     The iteration reward (``train/iteration_reward``) is the mean of the raw returns; ``train/sigma`` the mean of s,
     ``train/speed`` the norm of v. The distribution adapts itself, so SigmaAnnealingCallback does not apply.
 
+    The other parameters are those of ``GaussianAlgorithm``.
+
     :param learning_rate: ClipUp's step size (float or Schedule of the progress remaining)
     :param sigma: the initial s of every parameter (a float)
     :param n_directions: symmetric pairs per iteration (the population is twice as large)
@@ -71,7 +73,6 @@ class PGPE(GaussianAlgorithm):
     :param stdev_max_change: the largest relative change of a component of s per iteration (None: no limit)
     :param fitness_shaping: ``"centered_ranks"`` (default), ``"none"``, or a function of the returns
     :param n_eval_episodes: m, episodes per candidate
-    The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 
     algorithm_name = "pgpe"

@@ -31,20 +31,21 @@ class PopulationES(GaussianAlgorithm):
     the same survey (and the truncation selection of Conti et al.'s and Such et al.'s population methods). With
     ``common_random_numbers`` all candidates, theta included, play the same episode seeds.
 
-    The iteration reward (``train/iteration_reward``, fed to :class:`~sb3_gradfree.SigmaAnnealingCallback`) is the best
+    The iteration reward (``train/iteration_reward``, fed to ``SigmaAnnealingCallback``) is the best
     candidate's mean return max_j R_j (theta included with ``elitism``); theta's own return is
     ``train/center_return``. ``train/candidate_return_*`` log the best, mean and std of the R_j.
 
-    The defaults are the ``LunarLanderContinuous-v3`` preset (:mod:`sb3_gradfree.hyperparams`), found by
+    The defaults are the ``LunarLanderContinuous-v3`` preset (``sb3_gradfree.hyperparams``), found by
     the benchmarks' search. The seminar report's Algorithm 2 is ``PopulationES.from_preset("seminar-report", env)``:
     n 10, sigma 0.5, one episode, no other option.
+
+    The other parameters are those of ``GaussianAlgorithm``.
 
     :param n_perturbations: n, candidates per iteration
     :param sigma: standard deviation of the perturbations (float or Schedule)
     :param n_eval_episodes: m, episodes per candidate
     :param elitism: theta competes with the candidates, re-evaluated each iteration, and stays if none beats it
     :param top_k: k, the step is the mean of the k best perturbations (1: the best one, the seminar report)
-    The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 
     algorithm_name = "population_es"

@@ -29,7 +29,7 @@ class SNES(GaussianAlgorithm):
 
     The search distribution is a diagonal Gaussian N(theta, diag(s^2)). Each iteration samples ``n_perturbations``
     candidates theta + s * z_k (z_k standard normal; with ``antithetic``, in mirrored pairs z, -z), evaluates them on
-    ``n_eval_episodes`` episodes each, ranks them, and gives the k-th best the utility u_k (:func:`nes_utilities`). The
+    ``n_eval_episodes`` episodes each, ranks them, and gives the k-th best the utility u_k (``nes_utilities``). The
     natural gradient then moves the mean and the log standard deviations:
     theta <- theta + learning_rate * s * sum_k u_k z_k and s <- s * exp(sigma_learning_rate / 2 * sum_k u_k (z_k^2 - 1)).
     Linear cost in the number of parameters, like sep-CMA-ES; the ranks make it invariant to any increasing
@@ -37,6 +37,8 @@ class SNES(GaussianAlgorithm):
 
     The iteration reward (``train/iteration_reward``) is the best candidate's return; ``train/sigma`` is the mean of
     s. The distribution adapts itself, so SigmaAnnealingCallback does not apply.
+
+    The other parameters are those of ``GaussianAlgorithm``.
 
     :param n_perturbations: lambda, candidates per iteration (None: the paper's 4 + 3 ln(n_params), made even with
         ``antithetic``)
@@ -47,8 +49,6 @@ class SNES(GaussianAlgorithm):
     :param antithetic: sample the candidates in mirrored pairs (Brockhoff et al., 2010,
         https://doi.org/10.1007/978-3-642-15844-5_2)
     :param n_eval_episodes: m, episodes per candidate
-
-    The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 
     algorithm_name = "snes"

@@ -18,7 +18,7 @@ from sb3_gradfree.engine.candidates import Candidates, GaussianCandidates
 
 
 class ZerothOrder(GaussianAlgorithm):
-    """Zeroth-order optimisation with one antithetic pair of perturbations per iteration.
+    """Zeroth-order optimisation with antithetic pairs of perturbations: Basic and Augmented Random Search.
 
     Each iteration samples delta ~ N(0, sigma^2) shaped like theta, evaluates theta + delta and theta - delta on
     ``n_eval_episodes`` episodes each (mean returns R+ and R-), estimates g = 1/2 (R+ - R-) delta and sets
@@ -33,12 +33,14 @@ class ZerothOrder(GaussianAlgorithm):
     normalisation. ``fitness_shaping="centered_ranks"`` replaces every return by its centred rank in [-0.5, 0.5] before
     the estimate (Salimans et al., 2017, https://arxiv.org/abs/1703.03864; Wierstra et al., 2014).
 
-    The iteration reward (``train/iteration_reward``, fed to :class:`~sb3_gradfree.SigmaAnnealingCallback`) is the
+    The iteration reward (``train/iteration_reward``, fed to ``SigmaAnnealingCallback``) is the
     mean of all R+ and R- (the raw returns, before shaping). ``train/candidate_return_*`` log them.
 
-    The defaults are the ``LunarLanderContinuous-v3`` preset (:mod:`sb3_gradfree.hyperparams`), found by
+    The defaults are the ``LunarLanderContinuous-v3`` preset (``sb3_gradfree.hyperparams``), found by
     the benchmarks' search. The seminar report's Algorithm 1 is ``ZerothOrder.from_preset("seminar-report", env)``:
     learning_rate 0.01, sigma 0.5, one direction, one episode, no other option.
+
+    The other parameters are those of ``GaussianAlgorithm``.
 
     :param learning_rate: alpha, the step size (float or Schedule of the progress remaining)
     :param sigma: standard deviation of the perturbation (float or Schedule)
@@ -48,7 +50,6 @@ class ZerothOrder(GaussianAlgorithm):
         formerly ``top_directions``, still accepted with a DeprecationWarning)
     :param normalize_step: divide the step by the standard deviation of the returns it uses (ARS)
     :param fitness_shaping: ``"none"`` (raw returns), ``"centered_ranks"``, or a function of the returns
-    The other parameters are those of :class:`~sb3_gradfree.common.gaussian.GaussianAlgorithm`.
     """
 
     algorithm_name = "zeroth_order"

@@ -1,0 +1,129 @@
+"""README's results table: per env, the recommended algorithm's final return over its benchmark seeds at its longest
+budget, beside the reference it is compared with (SB3's SAC on LunarLanderContinuous-v3, RL Zoo's published ARS
+elsewhere). Written between README's results markers, never by hand.
+
+The recommendation rule: the algorithm with the best mean final over the benchmark seeds among those with at least
+:data:`CANDIDATE_SEEDS` seeds at their preset's budget (:func:`recommended_by_records`); suite.yml's ``recommended``
+must agree (a results test checks it).
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+from benchmarks.report.statistics import threshold
+
+RESULTS_START = "<!-- results: written by python -m benchmarks.report; do not edit by hand -->"
+RESULTS_END = "<!-- /results -->"
+#: seeds a run needs to be a candidate of the recommendation rule
+CANDIDATE_SEEDS = 5
+#: the class names of the algorithms, for the table
+CLASS_NAMES = {
+    "zeroth_order": "ZerothOrder",
+    "population_es": "PopulationES",
+    "cem": "CEM",
+    "pgpe": "PGPE",
+    "cmaes": "CMAES",
+    "snes": "SNES",
+}
+
+
+def steps_text(steps: float) -> str:
+    """Env steps as README writes budgets: 2M, 12.5M, 500k."""
+    if steps >= 1e6:
+        return f"{steps / 1e6:.3g}M"
+    return f"{steps / 1e3:.3g}k"
+
+
+def own_budget(records: list[dict]) -> bool:
+    """Whether a suite run trains past its preset's budget (a run at a reference budget)."""
+    spec = records[0]["settings"]
+    preset_steps = records[0].get("preset_hyperparams", {}).get("n_timesteps")
+    return preset_steps is not None and spec["budget_steps"] > preset_steps
+
+
+def by_env(suite: dict[str, list[dict]]) -> dict[str, dict[str, list[dict]]]:
+    grouped: dict[str, dict[str, list[dict]]] = defaultdict(dict)
+    for name, records in suite.items():
+        grouped[records[0]["env"]][name] = records
+    return grouped
+
+
+def recommended_by_records(runs: dict[str, list[dict]]) -> str | None:
+    """The algorithm of ours with the best mean final over the benchmark seeds, among the runs at their presets'
+    budgets with at least :data:`CANDIDATE_SEEDS` seeds (None: no candidate)."""
+    candidates = {
+        records[0]["algo"]: float(np.mean([record["final_mean"] for record in records]))
+        for records in runs.values()
+        if records[0]["algo"] in CLASS_NAMES and not own_budget(records) and len(records) >= CANDIDATE_SEEDS
+    }
+    return max(candidates, key=candidates.__getitem__) if candidates else None
+
+
+def longest_run(runs: dict[str, list[dict]], algo: str) -> list[dict]:
+    """The records of ``algo``'s run with the largest budget among those with at least CANDIDATE_SEEDS seeds."""
+    runs_of = [records for records in runs.values() if records[0]["algo"] == algo and len(records) >= CANDIDATE_SEEDS]
+    return max(runs_of, key=lambda records: records[0]["settings"]["budget_steps"])
+
+
+def row(env_id: str, algo: str, records: list[dict], reference: str) -> str:
+    finals = np.array([record["final_mean"] for record in records])
+    solved = threshold(env_id)
+    solved_cell = "-" if solved is None else f"{int((finals >= solved).sum())}/{len(finals)}"
+    budget = steps_text(records[0]["settings"]["budget_steps"])
+    return (
+        f"| {env_id} | {CLASS_NAMES[algo]} | {budget} | {finals.mean():.1f} ± {finals.std():.1f} ({len(finals)}) "
+        f"| {solved_cell} | {reference} |"
+    )
+
+
+def lander_row(main: dict[str, list[dict]]) -> list[str]:
+    """LunarLanderContinuous-v3 from the main comparison: the best default by mean final, against SB3's SAC."""
+    ours = {name: main[name] for name in CLASS_NAMES if name in main}
+    if not ours or "sac-zoo" not in main:
+        return []
+    best = max(ours, key=lambda name: np.mean([record["final_mean"] for record in ours[name]]))
+    sac = np.array([record["final_mean"] for record in main["sac-zoo"]])
+    sac_steps = steps_text(main["sac-zoo"][0]["settings"]["budget_steps"])
+    reference = f"SB3 SAC {sac.mean():.1f} ± {sac.std():.1f} ({len(sac)} seeds, {sac_steps})"
+    return [row("LunarLanderContinuous-v3", best, ours[best], reference)]
+
+
+def results_lines(suite: dict[str, list[dict]], config: dict, zoo: dict, main: dict[str, list[dict]]) -> list[str]:
+    grouped = by_env(suite)
+    lines = [
+        RESULTS_START,
+        "| env | recommended | env steps | final return (seeds) | seeds ≥ threshold | reference |",
+        "|---|---|---:|---:|---:|---|",
+        *lander_row(main),
+    ]
+    for env_id in config["envs"]:
+        algo = config["recommended"].get(env_id)
+        if algo is None or env_id not in grouped:
+            continue
+        published = zoo["envs"].get(env_id)
+        reference = "-" if published is None else (
+            f"RL Zoo's ARS {published['mean']:.1f} ({steps_text(published['n_timesteps'])}, one run)"
+        )  # fmt: skip
+        lines.append(row(env_id, algo, longest_run(grouped[env_id], algo), reference))
+    lines += [
+        "",
+        "Final return: the mean ± std over the benchmark seeds of each seed's 100 held-out episodes; threshold: "
+        "gymnasium's, the ARS paper's for MuJoCo. Recommended: the best mean over at least 5 benchmark seeds at the "
+        "presets' budgets; shown at its longest budget. Every row, the other algorithms and the machines: "
+        "[benchmarks](docs/benchmarks.md).",
+        RESULTS_END,
+    ]
+    return lines
+
+
+def write_between(path: Path, start: str, end: str, lines: list[str]) -> None:
+    """Replace the block between ``start`` and ``end`` (markers included) in ``path`` with ``lines``."""
+    text = path.read_text()
+    if start not in text or end not in text:
+        raise SystemExit(f"{path} has no block {start!r} ... {end!r}: put the two markers where it goes")
+    before, rest = text.split(start, 1)
+    path.write_text(before + "\n".join(lines) + rest.split(end, 1)[1])
