@@ -137,6 +137,12 @@ runs:
   HalfCheetah-v5.zeroth_order.zoo-budget: {env: HalfCheetah-v5, algo: zeroth_order, preset: auto, budget_steps: 12500000,
                                            seeds: *recommended, hyperparams: {evaluator: envpool},
                                            evaluation: {every_steps: 250000}}
+  # Walker2d-v5's recommended preset at 20M env steps (the zoo's ARS ran 75M) and BipedalWalker-v3's at 15M (3x its
+  # preset budget), as their presets' runs train (BipedalWalker-v3 on EnvPool's env; evaluations on gymnasium's)
+  Walker2d-v5.cmaes.20M: {env: Walker2d-v5, algo: cmaes, preset: auto, budget_steps: 20000000, seeds: *recommended,
+                          evaluation: {every_steps: 250000}}
+  BipedalWalker-v3.pgpe.15M: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000, seeds: *recommended,
+                              hyperparams: {evaluator: envpool}, evaluation: {every_steps: 250000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare
