@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from benchmarks.report.evidence import evidence_lines
 from benchmarks.report.figures import plot_curves, plot_finals
 from benchmarks.report.machines import (
     machines_line,
@@ -120,6 +121,10 @@ def write_report(benchmarks: Benchmarks, out: Path, command: str) -> Path:
     lines += history_lines(benchmarks.history, rows, benchmarks.history_planned, out)
     if benchmarks.studies:
         lines += studies_lines(benchmarks.studies, benchmarks.claims, out, benchmarks.studies_planned)
+    lines += evidence_lines(
+        {"compare": benchmarks.history, "main": benchmarks.main, "presets": benchmarks.presets,
+         "suite": benchmarks.suite, "studies": benchmarks.studies}
+    )  # fmt: skip
     if benchmarks.notes:
         lines += [benchmarks.notes.strip(), ""]
     report = out / "REPORT.md"

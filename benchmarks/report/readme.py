@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from benchmarks.report.evidence import FOOTNOTE, mark
 from benchmarks.report.machines import (
     MIXED,
     machine_conditions,
@@ -67,10 +68,12 @@ def headline_returns_lines(runs: dict[str, list[dict]]) -> list[str]:
     for name in (name for name in README_NAMES if name in runs):
         row = summary_row(name, runs[name])
         lines.append(
-            f"| {README_NAMES[name]} | {row['seeds']} | {row['final_mean']:.1f} ± {row['final_std']:.1f} "
+            f"| {README_NAMES[name]}{mark(runs[name])} | {row['seeds']} | {row['final_mean']:.1f} ± {row['final_std']:.1f} "
             f"| {row['iqm']:.1f} {iqm_ci_text(row)} | {row['solved']}/{row['seeds']} | {row['success_rate']:.0%} "
             f"| {fmt(row['solve_steps'])} ({solved_of(runs[name])}) |"
         )
+    if any(mark(runs[name]) for name in README_NAMES if name in runs):
+        lines += ["", FOOTNOTE]
     return lines
 
 

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from benchmarks.report.evidence import FOOTNOTE, MARK, mark
 from benchmarks.report.statistics import threshold
 
 RESULTS_START = "<!-- results: written by python -m benchmarks.report; do not edit by hand -->"
@@ -74,10 +75,8 @@ def row(env_id: str, algo: str, records: list[dict], reference: str) -> str:
     solved = threshold(env_id)
     solved_cell = "-" if solved is None else f"{int((finals >= solved).sum())}/{len(finals)}"
     budget = steps_text(records[0]["settings"]["budget_steps"])
-    return (
-        f"| {env_id} | {CLASS_NAMES[algo]} | {budget} | {finals.mean():.1f} ± {finals.std():.1f} ({len(finals)}) "
-        f"| {solved_cell} | {reference} |"
-    )
+    final = f"{finals.mean():.1f} ± {finals.std():.1f} ({len(finals)})"
+    return f"| {env_id} | {CLASS_NAMES[algo]}{mark(records)} | {budget} | {final} | {solved_cell} | {reference} |"
 
 
 def lander_row(main: dict[str, list[dict]]) -> list[str]:
@@ -109,8 +108,10 @@ def results_lines(suite: dict[str, list[dict]], config: dict, zoo: dict, main: d
             f"RL Zoo's ARS {published['mean']:.1f} ({steps_text(published['n_timesteps'])}, one run)"
         )  # fmt: skip
         lines.append(row(env_id, algo, longest_run(grouped[env_id], algo), reference))
+    marked = any(f" {MARK} |" in line for line in lines[3:])
     lines += [
         "",
+        *([FOOTNOTE, ""] if marked else []),
         "Final return: the mean ± std over the benchmark seeds of each seed's 100 held-out episodes; threshold: "
         "gymnasium's, the ARS paper's for MuJoCo. Recommended: the best mean over at least 5 benchmark seeds at the "
         "presets' budgets; shown at its longest budget. Every row, the other algorithms and the machines: "

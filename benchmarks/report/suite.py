@@ -7,6 +7,7 @@ from collections import defaultdict
 
 import numpy as np
 
+from benchmarks.report.evidence import mark
 from benchmarks.report.machines import (
     machines_line,
     most_seeds_machine,
@@ -42,7 +43,7 @@ def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | 
         records, row = runs[name], summary_row(name, runs[name], solved)
         timed, where = seconds_records(records, among=ours if records[0]["algo"] == "ars" else None)
         seconds = summary_row(name, timed, solved) if timed else {"solve_cpu_s": None, "train_cpu_s": None}
-        algo = records[0]["algo"] + (" (recommended)" if records[0]["algo"] == recommended else "")
+        algo = records[0]["algo"] + (" (recommended)" if records[0]["algo"] == recommended else "") + mark(records)
         if records[0]["algo"] == "ars":
             algo = "ARS, the zoo's settings (run here)"
         cpu_share = "-" if ars is None or records[0]["algo"] == "ars" else suite_cpu_share(records, ars)
