@@ -16,6 +16,7 @@ from benchmarks.report.ranking import search_markdown
 from benchmarks.report.readme import README_END, README_START, headline_lines
 from benchmarks.report.results_table import RESULTS_END, RESULTS_START, by_env, recommended_by_records, results_lines
 from benchmarks.report.statistics import load
+from benchmarks.report.suite import SUITE_END, SUITE_START, suite_block
 from sb3_gradfree.hyperparams import env_presets, load_preset
 from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
 from tests.netns import REPO_ROOT
@@ -41,6 +42,12 @@ def test_the_docs_headline_is_what_the_report_makes_of_the_records():
     rerunning it (or a hand edit inside the block) leaves it stale."""
     block = block_of(REPO_ROOT / "docs" / "benchmarks.md", README_START, README_END)
     assert block == "\n".join(headline_lines(main_runs())), "run: python -m benchmarks.report"
+
+
+def test_the_docs_suite_block_is_what_the_report_makes_of_the_records():
+    config, zoo = (yaml.safe_load((CONFIGS / name).read_text()) for name in ("suite.yml", "zoo_ars.yml"))
+    block = block_of(REPO_ROOT / "docs" / "benchmarks.md", SUITE_START, SUITE_END)
+    assert block == "\n".join(suite_block(load(RESULTS / "suite"), config, zoo)), "run: python -m benchmarks.report"
 
 
 def test_readme_results_table_is_what_the_report_makes_of_the_records():

@@ -12,6 +12,7 @@ The statistics are benchmarks/report/statistics.py's; each benchmark's section i
 from __future__ import annotations
 
 import argparse
+import shutil
 from pathlib import Path
 
 import yaml
@@ -20,6 +21,7 @@ from benchmarks.report.document import Benchmarks, shown, write_report
 from benchmarks.report.readme import README_END, README_START, headline_lines
 from benchmarks.report.results_table import RESULTS_END, RESULTS_START, results_lines, write_between
 from benchmarks.report.statistics import load, planned_seeds
+from benchmarks.report.suite import SUITE_CURVES, SUITE_END, SUITE_START, suite_block
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS, CONFIGS = ROOT / "results", ROOT / "configs"
@@ -99,6 +101,11 @@ def main() -> None:
     if docs and benchmarks.main:
         write_between(docs, README_START, README_END, headline_lines(benchmarks.main))
         print(f"wrote the headline block of {docs}")
+    if docs and benchmarks.suite:  # the docs show the same figure (the site cannot link outside docs/)
+        write_between(docs, SUITE_START, SUITE_END, suite_block(benchmarks.suite, benchmarks.suite_config, benchmarks.zoo))
+        (docs.parent / "figures").mkdir(exist_ok=True)
+        shutil.copyfile(args.out / SUITE_CURVES, docs.parent / "figures" / SUITE_CURVES)
+        print(f"wrote the suite block of {docs}")
     if readme and benchmarks.suite:
         write_between(readme, RESULTS_START, RESULTS_END, results_lines(benchmarks.suite, benchmarks.suite_config,
                                                                         benchmarks.zoo, benchmarks.main))  # fmt: skip

@@ -110,7 +110,7 @@ def write_report(benchmarks: Benchmarks, out: Path, command: str) -> Path:
         lines += presets_lines(benchmarks.presets, out, benchmarks.presets_planned)
     if benchmarks.suite:
         suite_planned = planned_seeds(benchmarks.suite_config)
-        lines += suite_lines(benchmarks.suite, benchmarks.suite_config, benchmarks.zoo, suite_planned)
+        lines += suite_lines(benchmarks.suite, benchmarks.suite_config, benchmarks.zoo, suite_planned, out)
     if benchmarks.main or benchmarks.presets:
         lines += [
             "## History: the side-by-side comparison before the presets (the seminar report's settings, DDPG at 60k "

@@ -139,3 +139,41 @@ def plot_main(runs: dict[str, list[dict]], names: tuple[str, ...], path: Path) -
     figure.tight_layout()
     figure.savefig(path, dpi=100)
     plt.close(figure)
+
+
+def plot_suite_curves(grouped: dict[str, dict[str, list[dict]]], zoo: dict, path: Path) -> None:
+    """One panel per env: each run of ours with at least 5 seeds (its longest budget per algorithm), mean and 95 %
+    bootstrap band over seeds against env steps, with RL Zoo's published ARS final (solid) and the threshold (dashed)."""
+    from benchmarks.report.statistics import threshold
+
+    envs = list(grouped)
+    columns = 3
+    rows = -(-len(envs) // columns)
+    figure, axes = plt.subplots(rows, columns, figsize=(5 * columns, 3.4 * rows), squeeze=False)
+    for axis, env_id in zip(axes.flat, envs):
+        longest: dict[str, list[dict]] = {}
+        for records in grouped[env_id].values():
+            algo = records[0]["algo"]
+            if algo == "ars" or len(records) < 5:
+                continue
+            if algo not in longest or records[0]["settings"]["budget_steps"] > longest[algo][0]["settings"]["budget_steps"]:
+                longest[algo] = records
+        for algo, records in sorted(longest.items()):
+            end = min(record["curve"][-1]["steps"] for record in records)
+            grid = np.linspace(0, end, 200)
+            mean, low, high = curve_band(records, "steps", grid)
+            axis.plot(grid, mean, label=f"{algo} ({len(records)} seeds)")
+            axis.fill_between(grid, low, high, alpha=0.2)
+        if env_id in zoo["envs"]:
+            axis.axhline(zoo["envs"][env_id]["mean"], color="black", linewidth=1, label="RL Zoo's ARS (published)")
+        if (solved := threshold(env_id)) is not None:
+            axis.axhline(solved, color="grey", linestyle="--", linewidth=1, label="threshold")
+        axis.set_title(env_id, fontsize=9)
+        axis.set_xlabel("env steps", fontsize=8)
+        axis.tick_params(labelsize=7)
+        axis.legend(fontsize=6)
+    for axis in axes.flat[len(envs) :]:
+        axis.axis("off")
+    figure.tight_layout()
+    figure.savefig(path, dpi=80)
+    plt.close(figure)

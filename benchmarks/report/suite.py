@@ -4,10 +4,12 @@ zoo's ARS run here and its published numbers (benchmarks/configs/zoo_ars.yml).""
 from __future__ import annotations
 
 from collections import defaultdict
+from pathlib import Path
 
 import numpy as np
 
 from benchmarks.report.evidence import mark
+from benchmarks.report.figures import plot_suite_curves
 from benchmarks.report.machines import (
     machines_line,
     most_seeds_machine,
@@ -22,6 +24,23 @@ from benchmarks.report.tables import (
     fmt,
     incomplete_lines,
 )
+
+#: the learning curves of the suite's envs, in the report's folder (and the docs')
+SUITE_CURVES = "suite_curves.png"
+#: the markers of the suite's block in docs/benchmarks.md
+SUITE_START = "<!-- suite: written by python -m benchmarks.report from benchmarks/results/suite; do not edit by hand -->"
+SUITE_END = "<!-- /suite -->"
+
+
+def suite_block(suite: dict[str, list[dict]], config: dict, zoo: dict) -> list[str]:
+    """The docs' suite block: the suite table (every run of every env) and the learning curves (figures/)."""
+    lines = suite_lines(suite, config, zoo, planned={})
+    table = lines[next(i for i, line in enumerate(lines) if line.startswith("| env | algorithm |")) :]
+    figure = (
+        f"![learning curves per env: mean and 95 % band over seeds, RL Zoo's ARS and the threshold](figures/{SUITE_CURVES})"
+    )
+    return [SUITE_START, *[line for line in table if line], "", figure, SUITE_END]
+
 
 #: the suite's goal against the zoo's ARS: our CPU seconds at most this share of its (measured here)
 SUITE_CPU_SHARE = 0.2
@@ -109,7 +128,9 @@ def pending_suite_lines(config: dict) -> list[str]:
     ]
 
 
-def suite_lines(suite: dict[str, list[dict]], config: dict, zoo: dict, planned: dict[str, int]) -> list[str]:
+def suite_lines(
+    suite: dict[str, list[dict]], config: dict, zoo: dict, planned: dict[str, int], out: Path | None = None
+) -> list[str]:
     by_env: dict[str, dict[str, list[dict]]] = defaultdict(dict)
     for name, records in suite.items():
         by_env[records[0]["env"]][name] = records
@@ -145,4 +166,17 @@ def suite_lines(suite: dict[str, list[dict]], config: dict, zoo: dict, planned: 
     config_order = list(dict.fromkeys(spec["env"] for spec in config["runs"].values()))
     for env_id in sorted(by_env, key=lambda env: config_order.index(env) if env in config_order else len(config_order)):
         lines += suite_env_rows(env_id, by_env[env_id], recommended.get(env_id), zoo["envs"].get(env_id))
-    return [*lines, ""]
+    if out is None:
+        return [*lines, ""]
+    ordered = {env: by_env[env] for env in config.get("envs", []) if env in by_env}
+    plot_suite_curves(ordered, zoo, out / SUITE_CURVES)
+    return [
+        *lines,
+        "",
+        f"![learning curves per env]({SUITE_CURVES})",
+        "",
+        "Learning curves per env: each algorithm's run with at least 5 seeds (its longest budget), mean and 95 % "
+        "bootstrap band over seeds of the periodic evaluations (10 episodes) against env steps; the solid line is "
+        "RL Zoo's published ARS final, the dashed one the threshold.",
+        "",
+    ]
