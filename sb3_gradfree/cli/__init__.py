@@ -18,8 +18,9 @@ from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
-from sb3_gradfree import algorithms
+from sb3_gradfree import __version__, algorithms
 from sb3_gradfree.algorithms import ALGORITHMS
+from sb3_gradfree.cli.inputs import check_env_id, check_installed, installed, load_saved
 from sb3_gradfree.common.callbacks import SigmaAnnealingCallback
 from sb3_gradfree.common.population import PopulationBasedAlgorithm
 from sb3_gradfree.engine import registry
@@ -32,7 +33,6 @@ from sb3_gradfree.hyperparams import (
     schedule_value,
     shipped_presets,
 )
-from sb3_gradfree.population_es import PopulationES
 
 #: seed offset of the final evaluation envs, so they never replay a training seed's episodes
 EVAL_SEED_OFFSET = 1_000_000
@@ -45,16 +45,6 @@ def algorithm_class(name: str) -> type[PopulationBasedAlgorithm]:
         return algorithms.algorithm_class(name)
     except ValueError as error:
         raise argparse.ArgumentTypeError(str(error)) from None
-
-
-def load_saved(args: argparse.Namespace) -> PopulationBasedAlgorithm:
-    """The saved model, with ``--algo`` or else the class its zip names."""
-    try:
-        if args.algo is not None:
-            return args.algo.load(args.path, device="cpu")
-        return algorithms.load_model(args.path, device="cpu")
-    except ValueError as error:
-        raise SystemExit(f"sb3-gradfree {args.command}: {error}; e.g. --algo {next(iter(ALGORITHMS))}") from None
 
 
 def at_least(minimum: int) -> Callable[[str], int]:
@@ -118,6 +108,10 @@ def evaluate(model: PopulationBasedAlgorithm, env_id: str, n_episodes: int, seed
 
 def train(args: argparse.Namespace) -> None:
     algo = args.algo
+    check_env_id(args.env, "train")  # before the preset lookup, which would warn that an unknown env has no preset
+    if args.progress_bar and not all(installed(module) for module in ("tqdm", "rich")):
+        print("sb3-gradfree train: no progress bar (it needs tqdm and rich: pip install tqdm rich)", file=sys.stderr)
+        args.progress_bar = False
     if args.anneal and not algo.supports_sigma_annealing:
         annealed = ", ".join(name for name, other in ALGORITHMS.items() if other.supports_sigma_annealing)
         raise SystemExit(f"sb3-gradfree train: --anneal works with {annealed}; {algo.__name__} adapts its sigma itself")
@@ -189,18 +183,22 @@ def engine_arguments(args: argparse.Namespace, evaluator: str) -> tuple[Any, dic
 
 
 def evaluate_command(args: argparse.Namespace) -> None:
-    model = load_saved(args)
+    check_env_id(args.env, "evaluate")
+    model = load_saved(args.path, args.algo, "evaluate")
     mean, std = evaluate(model, args.env, args.episodes, args.seed)
     print(f"evaluation over {args.episodes} episodes: mean return {mean:.1f} +/- {std:.1f}")
 
 
 def record_command(args: argparse.Namespace) -> None:
     """Play the saved model's deterministic policy and write the frames as an animated GIF."""
-    from PIL import Image
-
     if not args.scale > 0:
         raise SystemExit(f"sb3-gradfree record: --scale must be > 0, not {args.scale}")
-    model = load_saved(args)
+    check_installed("PIL", "record", "writing a GIF", 'pip install pillow (or "sb3_gradfree[extra]")')
+    check_env_id(args.env, "record")
+    model = load_saved(args.path, args.algo, "record")
+
+    from PIL import Image
+
     env = gym.make(args.env, render_mode="rgb_array")
     frames: list[Image.Image] = []
     returns: list[float] = []
@@ -230,22 +228,51 @@ def record_command(args: argparse.Namespace) -> None:
     print(f"wrote {len(frames)} frames to {args.output}; returns {seeds}")
 
 
-SAVED_ALGO_HELP = f"the algorithm that saved the model (default: the one its zip names); {', '.join(ALGORITHMS)}"
+SAVED_ALGO_HELP = f"the algorithm that saved the model (default: the one its zip names): {', '.join(ALGORITHMS)}"
+ENV_HELP = (
+    "gymnasium env id, e.g. CartPole-v1, Pendulum-v1, LunarLanderContinuous-v3 (Box2D), HalfCheetah-v5 (MuJoCo); "
+    "Box2D envs need gymnasium[box2d], MuJoCo ones gymnasium[mujoco]"
+)
+DEFAULT_ENV = "LunarLanderContinuous-v3"
+DESCRIPTION = (
+    "Gradient-free reinforcement learning for Stable-Baselines3: train, evaluate and record models of "
+    f"{', '.join(algorithms.REGISTRY)}."
+)
+EXAMPLES = """examples:
+  sb3-gradfree train --algo cem --env CartPole-v1 --output cem.zip
+  sb3-gradfree evaluate cem.zip --env CartPole-v1 --episodes 10
+  sb3-gradfree train --help"""
+
+
+class HelpFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
+    """Each option's default after its help, unless the help says it already or there is none to say (None, a flag)."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        no_default = any(action.default is value for value in (None, False, True, argparse.SUPPRESS))
+        if "default" in text or no_default or action.default == [] or not action.option_strings:
+            return text
+        return f"{text} (default: %(default)s)"
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="sb3-gradfree", description=__doc__)
-    commands = parser.add_subparsers(dest="command", required=True)
+    parser = argparse.ArgumentParser(
+        prog="sb3-gradfree", description=DESCRIPTION, epilog=EXAMPLES, formatter_class=HelpFormatter
+    )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    commands = parser.add_subparsers(dest="command", required=True, metavar="{train,evaluate,record}")
 
-    train_parser = commands.add_parser("train", help="train a model, save it, and print a final evaluation")
-    train_parser.add_argument("--algo", type=algorithm_class, default=PopulationES, help=", ".join(ALGORITHMS))
-    train_parser.add_argument("--env", default="LunarLanderContinuous-v3", help="gymnasium env id")
+    train_parser = commands.add_parser(
+        "train", help="train a model, save it, and print a final evaluation", formatter_class=HelpFormatter
+    )
+    train_parser.add_argument("--algo", type=algorithm_class, default="population_es", help=", ".join(ALGORITHMS))
+    train_parser.add_argument("--env", default=DEFAULT_ENV, help=ENV_HELP)
     train_parser.add_argument(
         "--timesteps",
         type=at_least(1),
         help=f"training budget in env steps (default: the preset's n_timesteps, else {DEFAULT_TIMESTEPS:,})",
     )
-    train_parser.add_argument("--seed", type=int, default=0)
+    train_parser.add_argument("--seed", type=int, default=0, help="seed of the model and its envs")
     train_parser.add_argument(
         "--evaluator", choices=list(registry.EVALUATORS), default="auto", help="where candidate episodes run"
     )
@@ -271,30 +298,34 @@ def build_parser() -> argparse.ArgumentParser:
     train_parser.add_argument(
         "--anneal", nargs=3, type=annealing_value, metavar=("WINDOW", "DECAY", "TARGET"), help="add SigmaAnnealingCallback"
     )
-    train_parser.add_argument("--tensorboard-log", default=None, help="TensorBoard log directory")
-    train_parser.add_argument("--output", default=None, help="path of the saved model (.zip)")
+    train_parser.add_argument("--tensorboard-log", default=None, help="TensorBoard log directory (default: none)")
+    train_parser.add_argument("--output", default=None, help="path of the saved model, .zip (default: not saved)")
     train_parser.add_argument(
         "--eval-episodes", type=at_least(0), default=100, help="episodes of the final evaluation (0: none)"
     )
     train_parser.add_argument("--log-interval", type=int, default=10, help="iterations between log dumps")
-    train_parser.add_argument("--no-progress-bar", dest="progress_bar", action="store_false")
+    train_parser.add_argument("--no-progress-bar", dest="progress_bar", action="store_false", help="no progress bar")
     train_parser.add_argument("--verbose", type=int, default=1, help="0: silent, 1: log table every --log-interval iterations")
     train_parser.set_defaults(func=train)
 
-    eval_parser = commands.add_parser("evaluate", help="load a saved model and print mean +/- std of its return")
+    eval_parser = commands.add_parser(
+        "evaluate", help="load a saved model and print mean +/- std of its return", formatter_class=HelpFormatter
+    )
     eval_parser.add_argument("path", help="saved model (.zip)")
     eval_parser.add_argument("--algo", type=algorithm_class, default=None, help=SAVED_ALGO_HELP)
-    eval_parser.add_argument("--env", default="LunarLanderContinuous-v3")
-    eval_parser.add_argument("--episodes", type=at_least(1), default=100)
-    eval_parser.add_argument("--seed", type=int, default=EVAL_SEED_OFFSET)
+    eval_parser.add_argument("--env", default=DEFAULT_ENV, help=ENV_HELP)
+    eval_parser.add_argument("--episodes", type=at_least(1), default=100, help="evaluation episodes")
+    eval_parser.add_argument("--seed", type=int, default=EVAL_SEED_OFFSET, help="env seed of the first episode")
     eval_parser.set_defaults(func=evaluate_command)
 
-    record_parser = commands.add_parser("record", help="play a saved model and write an animated GIF of its episodes")
+    record_parser = commands.add_parser(
+        "record", help="play a saved model and write an animated GIF of its episodes", formatter_class=HelpFormatter
+    )
     record_parser.add_argument("path", help="saved model (.zip)")
     record_parser.add_argument("--algo", type=algorithm_class, default=None, help=SAVED_ALGO_HELP)
-    record_parser.add_argument("--env", default="LunarLanderContinuous-v3")
+    record_parser.add_argument("--env", default=DEFAULT_ENV, help=ENV_HELP)
     record_parser.add_argument("--output", default="lander.gif", help="path of the GIF")
-    record_parser.add_argument("--episodes", type=at_least(1), default=1)
+    record_parser.add_argument("--episodes", type=at_least(1), default=1, help="episodes to play")
     record_parser.add_argument("--seed", type=int, default=EVAL_SEED_OFFSET, help="env seed of the first episode")
     record_parser.add_argument("--frame-skip", type=at_least(1), default=2, help="keep every n-th frame (smaller GIF)")
     record_parser.add_argument("--scale", type=float, default=0.5, help="size of the frames relative to the env's render")
@@ -304,8 +335,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> None:
     args = build_parser().parse_args(argv)
-    args.func(args)
-
-
-if __name__ == "__main__":
-    main(sys.argv[1:])
+    try:
+        args.func(args)
+    except gym.error.DependencyNotInstalled as error:  # e.g. pygame, which rendering an env needs
+        raise SystemExit(f"sb3-gradfree {args.command}: {error}") from None

@@ -1,0 +1,3 @@
+from sb3_gradfree.cli import main
+
+main()
