@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
+import json
 import re
 import subprocess
 import sys
+import zipfile
 
 import pytest
 from PIL import Image
 
-from sb3_gradfree import ALGORITHMS
-from sb3_gradfree.cli import build_parser, engine_arguments, main
+from sb3_gradfree import ALGORITHMS, PopulationES
+from sb3_gradfree.cli import build_parser, engine_arguments, inputs, main
 from sb3_gradfree.hyperparams import NoPresetWarning
 
 
@@ -146,3 +148,106 @@ def test_counts_are_checked_and_the_engine_keeps_its_own_defaults(capsys):
     env, kwargs = engine_arguments(build_parser().parse_args(["train", "--n-envs", "4"]), "processes")
     env.close()
     assert kwargs["envs_per_worker"] == 4
+
+
+@pytest.fixture(scope="module")
+def saved(tmp_path_factory):
+    """A saved PopulationES zip, the same zip as an older version wrote it (no algorithm_name), and a text file."""
+    folder = tmp_path_factory.mktemp("saved")
+    path = folder / "pes.zip"
+    PopulationES("MlpPolicy", "CartPole-v1", n_perturbations=2, top_k=1, seed=0).save(path)
+    old = folder / "old.zip"
+    with zipfile.ZipFile(path) as source, zipfile.ZipFile(old, "w") as target:
+        for item in source.infolist():
+            content = source.read(item)
+            if item.filename == "data":
+                data = json.loads(content)
+                del data["algorithm_name"]
+                content = json.dumps(data).encode()
+            target.writestr(item, content)
+    text = folder / "notes.txt"
+    text.write_text("not a model\n")
+    return {"zip": path, "old": old, "text": text, "missing": folder / "nosuch.zip"}
+
+
+def one_line_error(*args: str) -> str:
+    """The command's stderr, checked to be a single line (no traceback) after a non-zero exit."""
+    result = run(*args)
+    assert result.returncode != 0, result.stdout
+    assert "Traceback" not in result.stderr, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1, result.stderr
+    return lines[0]
+
+
+def test_a_zip_of_another_algorithm_is_named(saved):
+    line = one_line_error("evaluate", str(saved["zip"]), "--algo", "cem", "--env", "CartPole-v1", "--episodes", "1")
+    assert line == (
+        f"sb3-gradfree evaluate: {saved['zip']} holds a PopulationES model, not a CEM one: "
+        "use --algo population_es (or leave --algo out)"
+    )
+
+
+def test_a_zip_of_an_older_version_lists_the_accepted_algorithms(saved, capsys):
+    line = one_line_error("evaluate", str(saved["old"]), "--env", "CartPole-v1", "--episodes", "1")
+    assert line == (
+        f"sb3-gradfree evaluate: {saved['old']} does not say which algorithm saved it (a zip of an older version): "
+        f"pass --algo, one of {', '.join(ALGORITHMS)}"
+    )
+    main(["evaluate", str(saved["old"]), "--algo", "population_es", "--env", "CartPole-v1", "--episodes", "1"])
+    assert "evaluation over 1 episodes" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("algo", [[], ["--algo", "cem"]])
+def test_a_missing_file_is_named(saved, algo):
+    missing = str(saved["missing"])
+    assert one_line_error("evaluate", missing, *algo) == f"sb3-gradfree evaluate: no such file: {missing}"
+    assert one_line_error("record", missing, *algo) == f"sb3-gradfree record: no such file: {missing}"
+
+
+def test_a_file_that_is_no_model_zip_is_named(saved):
+    text = str(saved["text"])
+    expected = f"sb3-gradfree evaluate: {text} is not a model zip (SB3 save)"
+    assert one_line_error("evaluate", text) == expected
+    assert one_line_error("evaluate", text, "--algo", "cem") == expected
+    with pytest.raises(SystemExit, match=re.escape(f"{saved['text'].parent} is not a model zip")):
+        main(["evaluate", str(saved["text"].parent)])  # a folder
+
+
+def test_a_path_without_its_zip_suffix_loads_as_sb3_does(saved, capsys):
+    main(["evaluate", str(saved["zip"].with_suffix("")), "--env", "CartPole-v1", "--episodes", "1"])
+    assert "evaluation over 1 episodes" in capsys.readouterr().out
+
+
+def test_an_unknown_env_is_named_before_the_preset_lookup():
+    line = one_line_error("train", "--env", "NoSuchEnv-v0")
+    assert line.startswith("sb3-gradfree train: unknown env 'NoSuchEnv-v0'; no close match; the shipped presets are for ")
+    assert "CartPole-v1" in line
+    line = one_line_error("train", "--env", "lunarlander-v2", "--algo", "cem")
+    assert line == "sb3-gradfree train: unknown env 'lunarlander-v2'; close matches: LunarLander-v3, LunarLanderContinuous-v3"
+    with pytest.raises(SystemExit, match="unknown env 'Pendulum-v0'; close matches: Pendulum-v1"):
+        main(["evaluate", "model.zip", "--env", "Pendulum-v0"])
+    with pytest.raises(SystemExit, match="unknown env 'nosuchmodule:Env-v0': cannot import 'nosuchmodule'"):
+        main(["train", "--env", "nosuchmodule:Env-v0"])
+
+
+@pytest.mark.parametrize(
+    ("env_id", "module", "message"),
+    [
+        ("HalfCheetah-v5", "mujoco", 'needs MuJoCo, which is not installed: pip install "gymnasium[mujoco]"'),
+        ("LunarLanderContinuous-v3", "Box2D", 'needs Box2D, which is not installed: pip install "gymnasium[box2d]"'),
+    ],
+)
+def test_an_env_whose_simulator_is_missing_names_the_install(monkeypatch, env_id, module, message):
+    monkeypatch.setattr(inputs, "installed", lambda name: name != module)
+    with pytest.raises(SystemExit, match=re.escape(f"sb3-gradfree train: env {env_id!r} {message}")):
+        main(["train", "--env", env_id])
+
+
+def test_help_describes_env_and_states_the_defaults():
+    text = run("train", "--help").stdout
+    assert re.search(r"--algo ALGO\s+zeroth_order, population_es, cem, pgpe, cmaes, snes\s+\(default: population_es\)", text)
+    assert re.search(r"--env ENV\s+gymnasium env id", text)
+    assert "(default: LunarLanderContinuous-v3)" in " ".join(text.split())
+    assert "(default: None)" not in text
+    assert "sb3-gradfree train --algo cem --env CartPole-v1" in run("--help").stdout
