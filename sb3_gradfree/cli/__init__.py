@@ -109,8 +109,11 @@ def evaluate(model: PopulationBasedAlgorithm, env_id: str, n_episodes: int, seed
 def train(args: argparse.Namespace) -> None:
     algo = args.algo
     check_env_id(args.env, "train")  # before the preset lookup, which would warn that an unknown env has no preset
+    if args.tensorboard_log is not None:
+        check_installed("tensorboard", "train", "--tensorboard-log", 'pip install tensorboard (or "sb3_gradfree[extra]")')
     if args.progress_bar and not all(installed(module) for module in ("tqdm", "rich")):
-        print("sb3-gradfree train: no progress bar (it needs tqdm and rich: pip install tqdm rich)", file=sys.stderr)
+        note = "no progress bar: it needs tqdm and rich (pip install tqdm rich; --no-progress-bar hides this note)"
+        print(f"sb3-gradfree train: {note}", file=sys.stderr)
         args.progress_bar = False
     if args.anneal and not algo.supports_sigma_annealing:
         annealed = ", ".join(name for name, other in ALGORITHMS.items() if other.supports_sigma_annealing)
