@@ -1,4 +1,4 @@
-"""The command line trains, saves, evaluates, and rejects bad hyperparameters."""
+"""The command line trains, saves, evaluates, rejects bad hyperparameters, and names each bad input in one line."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import zipfile
 import pytest
 from PIL import Image
 
-from sb3_gradfree import ALGORITHMS, PopulationES
+from sb3_gradfree import ALGORITHMS, PopulationES, cli
 from sb3_gradfree.cli import build_parser, engine_arguments, inputs, main
 from sb3_gradfree.hyperparams import NoPresetWarning
 
@@ -251,3 +251,20 @@ def test_help_describes_env_and_states_the_defaults():
     assert "(default: LunarLanderContinuous-v3)" in " ".join(text.split())
     assert "(default: None)" not in text
     assert "sb3-gradfree train --algo cem --env CartPole-v1" in run("--help").stdout
+
+
+def test_record_makes_the_folder_of_its_gif(saved, tmp_path, capsys):
+    gif = tmp_path / "new" / "pes.gif"
+    main(["record", str(saved["zip"]), "--env", "CartPole-v1", "--output", str(gif), "--frame-skip", "50"])
+    assert gif.is_file() and "wrote" in capsys.readouterr().out
+
+
+def test_an_interrupt_ends_in_one_line(monkeypatch, capsys):
+    def interrupted(args):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cli, "evaluate_command", interrupted)
+    with pytest.raises(SystemExit) as stopped:
+        main(["evaluate", "model.zip"])
+    assert stopped.value.code == 130
+    assert capsys.readouterr().err == "sb3-gradfree evaluate: interrupted\n"

@@ -6,6 +6,7 @@ import argparse
 import ast
 import functools
 import inspect
+import os
 import sys
 import time
 from collections.abc import Callable, Sequence
@@ -77,11 +78,12 @@ def parse_hyperparameters(pairs: Sequence[str], algo: type[PopulationBasedAlgori
     for pair in pairs:
         name, sep, text = pair.partition("=")
         if not sep or name not in accepted:
-            raise SystemExit(f"--hp {pair!r}: expected NAME=VALUE with NAME one of {', '.join(accepted)}")
+            raise SystemExit(f"sb3-gradfree train: --hp {pair!r}: expected NAME=VALUE with NAME one of {', '.join(accepted)}")
         try:
             hyperparameters[name] = schedule_value(ast.literal_eval(text))  # "lin_X": a linear schedule, as in a preset
         except (ValueError, SyntaxError):
-            raise SystemExit(f"--hp {pair!r}: VALUE must be a Python literal (number, list, dict, string)") from None
+            must = "VALUE must be a Python literal (number, list, dict, string)"
+            raise SystemExit(f"sb3-gradfree train: --hp {pair!r}: {must}") from None
     return hyperparameters
 
 
@@ -94,7 +96,8 @@ def preset_name(algo: type[PopulationBasedAlgorithm], preset: str, env_id: str) 
     if preset == "none":
         return None
     if preset not in names:
-        raise SystemExit(f"--preset: unknown preset {preset!r} of {algo.__name__}; accepted: auto, none, {', '.join(names)}")
+        accepted = ", ".join(["auto", "none", *names])
+        raise SystemExit(f"sb3-gradfree train: --preset: unknown preset {preset!r} of {algo.__name__}; accepted: {accepted}")
     return preset
 
 
@@ -199,6 +202,7 @@ def record_command(args: argparse.Namespace) -> None:
     check_installed("PIL", "record", "writing a GIF", 'pip install pillow (or "sb3_gradfree[extra]")')
     check_env_id(args.env, "record")
     model = load_saved(args.path, args.algo, "record")
+    os.environ.setdefault("SDL_VIDEODRIVER", "dummy")  # rgb_array opens no window: no display needed (nor its warnings)
 
     from PIL import Image
 
@@ -226,6 +230,7 @@ def record_command(args: argparse.Namespace) -> None:
         returns.append(total)
     env.close()
     fps = env.metadata.get("render_fps", 50) / args.frame_skip
+    os.makedirs(os.path.dirname(args.output) or ".", exist_ok=True)  # as SB3's save makes the folder of a model
     frames[0].save(args.output, save_all=True, append_images=frames[1:], duration=round(1000 / fps), loop=0, optimize=True)
     seeds = ", ".join(f"seed {args.seed + i}: {r:.1f}" for i, r in enumerate(returns))
     print(f"wrote {len(frames)} frames to {args.output}; returns {seeds}")
@@ -342,3 +347,6 @@ def main(argv: Sequence[str] | None = None) -> None:
         args.func(args)
     except gym.error.DependencyNotInstalled as error:  # e.g. pygame, which rendering an env needs
         raise SystemExit(f"sb3-gradfree {args.command}: {error}") from None
+    except KeyboardInterrupt:
+        print(f"sb3-gradfree {args.command}: interrupted", file=sys.stderr)
+        raise SystemExit(130) from None
