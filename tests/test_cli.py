@@ -59,12 +59,14 @@ def test_train_then_evaluate(tmp_path):
 def test_train_uses_the_env_preset_and_accepts_others(capsys):
     main(["train", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar", "--hp", "n_perturbations=4"])
     assert "preset LunarLanderContinuous-v3: {'n_perturbations': 16" in capsys.readouterr().out
-    main(["train", "--preset", "seed-report", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar"])
-    assert "preset seed-report: {'n_perturbations': 10, 'sigma': 0.5" in capsys.readouterr().out
+    main(["train", "--preset", "seminar-report", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar"])
+    assert "preset seminar-report: {'n_perturbations': 10, 'sigma': 0.5" in capsys.readouterr().out
+    with pytest.warns(DeprecationWarning, match="'seed-report' is now 'seminar-report'"):  # the old name still loads
+        main(["train", "--preset", "seed-report", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar"])
     with pytest.warns(NoPresetWarning, match="population_es has no preset for MountainCar-v0"):
         main(["train", "--env", "MountainCar-v0", "--timesteps", "500", "--eval-episodes", "0", "--no-progress-bar"])
     assert "preset None: the constructor defaults" in capsys.readouterr().out
-    with pytest.raises(SystemExit, match="unknown preset 'fast' of PopulationES; accepted: auto, none, seed-report"):
+    with pytest.raises(SystemExit, match="unknown preset 'fast' of PopulationES; accepted: auto, none, seminar-report"):
         main(["train", "--preset", "fast"])
 
 
