@@ -78,7 +78,7 @@ def run_env(config: dict, name: str) -> str:
 
 def torch_threads(config: dict, name: str, seed: int) -> int:
     """The torch threads of a run's seed: the config's ``threads`` (1), or the run's ``threads_by_seed`` entry (a seed
-    that would not fit a session on one thread; its seconds then compare with no seed of one thread)."""
+    that would take too long on one thread; its seconds then compare with no seed of one thread)."""
     return int(config["runs"][name].get("threads_by_seed", {}).get(seed, config.get("threads", 1)))
 
 
