@@ -1,6 +1,8 @@
 site_name: sb3_gradfree
 site_description: Gradient-free reinforcement learning as a Stable-Baselines3 plugin
 docs_dir: docs
+exclude_docs: |
+  hooks/
 site_dir: site
 strict: true
 
@@ -17,12 +19,7 @@ nav:
   - Getting started: getting-started.md
   - Algorithms:
       - Overview: algorithms/index.md
-      - ZerothOrder: algorithms/zeroth_order.md
-      - PopulationES: algorithms/population_es.md
-      - CEM: algorithms/cem.md
-      - PGPE: algorithms/pgpe.md
-      - CMAES: algorithms/cmaes.md
-      - SNES: algorithms/snes.md
+      # one page per algorithm of sb3_gradfree.algorithms.REGISTRY, added here by docs/hooks/algorithms.py
       - Base classes: algorithms/base_classes.md
   - Guides:
       - Architecture: architecture.md
@@ -64,6 +61,9 @@ markdown_extensions:
   - pymdownx.snippets:
       base_path: ["."]
       check_paths: true
+
+hooks:
+  - docs/hooks/algorithms.py
 
 plugins:
   - search

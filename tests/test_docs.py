@@ -14,6 +14,8 @@ from urllib.parse import unquote, urlsplit
 
 import pytest
 
+from sb3_gradfree.algorithms import REGISTRY
+
 pytestmark = pytest.mark.docs
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
@@ -23,7 +25,7 @@ CHROMIUM = next((shutil.which(name) for name in ("chromium", "chromium-browser",
 @pytest.fixture(scope="module")
 def site(tmp_path_factory) -> Path:
     """The site, built with ``mkdocs build --strict`` (any warning fails) from this checkout's docs and docstrings."""
-    pytest.importorskip("mkdocs")
+    pytest.importorskip("mkdocs", reason="the docs tests need requirements/docs.txt (bash .ci/docs installs it)")
     out = tmp_path_factory.mktemp("site")
     env = {**os.environ, "PYTHONPATH": str(REPO_ROOT), "NO_MKDOCS_2_WARNING": "1"}
     result = subprocess.run(
@@ -41,7 +43,7 @@ def site(tmp_path_factory) -> Path:
 def dump_dom(page: Path) -> str:
     """The DOM of ``page`` after Chromium rendered it (scripts run)."""
     if CHROMIUM is None:
-        pytest.skip("no chromium on PATH (apt-get install chromium)")
+        pytest.fail("no chromium on PATH: apt-get install chromium (bash .ci/docs does)")
     result = subprocess.run(
         [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--dump-dom", page.as_uri()],
         capture_output=True,
@@ -129,6 +131,22 @@ def test_algorithm_page_has_generated_parameter_table(site, page, own, shared):
     assert shared not in rows, f"{page}: the shared parameter {shared} belongs on the base classes page"
     base_rows = table_rows((site / "algorithms/base_classes/index.html").read_text(encoding="utf-8"))
     assert shared in base_rows
+
+
+@pytest.mark.parametrize("name", sorted(REGISTRY))
+def test_every_registered_algorithm_has_a_page_with_its_parameters(site, name):
+    """The docs' algorithm list is the registry's (docs/hooks/algorithms.py): each algorithm's page is in the navigation
+    and its parameter table has every parameter its docstring documents."""
+    import importlib
+    import re
+
+    algorithm = getattr(importlib.import_module(REGISTRY[name]), name)
+    page = site / "algorithms" / REGISTRY[name].rsplit(".", 1)[-1] / "index.html"
+    documented = re.findall(r":param (\w+):", algorithm.__doc__)
+    rows = table_rows(page.read_text(encoding="utf-8"))
+    assert documented and all(parameter in rows for parameter in documented), (documented, rows)
+    home = (site / "index.html").read_text(encoding="utf-8")
+    assert f"algorithms/{REGISTRY[name].rsplit('.', 1)[-1]}/" in home  # in the navigation of every page
 
 
 def test_no_broken_internal_link(site):
