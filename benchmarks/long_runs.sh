@@ -4,8 +4,8 @@
 #   lane A: the shipped defaults' seeds of configs/main.yml still to run, SB3 DDPG, the suite runs still to
 #           do (configs/suite.yml), then every preset search still to run (python -m benchmarks.tune, tune.yml's plan;
 #           SEARCHES below);
-#   lane B: the same defaults' seeds, SB3 SAC (about 4 hours a seed: it resumes from its checkpoint in the next
-#           session), the seed report's presets, the suite runs, then the same searches. The two lanes' drivers share
+#   lane B: the same defaults' seeds, SB3 SAC (about 4 hours a seed: it resumes from its checkpoint when started
+#           again), the seminar report's presets, the suite runs, then the same searches. The two lanes' drivers share
 #           the runs of a config through the records folder's claims, and the searches as a queue: a lane that
 #           reaches a search the other one runs finds its study locked and goes on with the next (logged as failed),
 #           and a finished one only rewrites its summary.

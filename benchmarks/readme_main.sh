@@ -10,7 +10,7 @@ record=(sb3-gradfree record lander.zip --output docs/lander.gif)
 {
   echo "# date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo "# command: ${command[*]}"
-  echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(uname -sr)"
+  echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
   echo "# versions: $(python -c 'import sys, sb3_gradfree, stable_baselines3, gymnasium, torch, numpy, Box2D
 print(f"python {sys.version.split()[0]}, sb3_gradfree {sb3_gradfree.__version__}, stable-baselines3 {stable_baselines3.__version__}, "
       f"gymnasium {gymnasium.__version__}, torch {torch.__version__}, numpy {numpy.__version__}, box2d {Box2D.__version__}")')"

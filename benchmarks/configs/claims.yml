@@ -122,7 +122,7 @@ claims:
     value: 225.32
   - figure: Fig. 6
     claim: "adaptive sigma takes more time to reach successful episodes than constant sigma"
-    why: "The two runs of a seed are identical until the rolling mean first reaches 100, so the first success is at the same iteration. As the seed suspected, stochasticity, not annealing."
+    why: "The two runs of a seed are identical until the rolling mean first reaches 100, so the first success is at the same iteration. As the report suspected, stochasticity, not annealing."
     better: pes-adaptive    # the later first success
     worse: pes-base
     metric: first_success

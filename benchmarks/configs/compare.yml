@@ -54,7 +54,7 @@ runs:
     budget_cpu_seconds: 150
     evaluation: {every_steps: 100000}
     hyperparams: {n_perturbations: 10, sigma: 0.1, n_eval_episodes: 3}
-  ddpg-zoo:                 # the zoo trains 300k steps: about 70 min per seed here (72 steps/s); 60k steps fit this issue
+  ddpg-zoo:                 # the zoo trains 300k steps: about 70 min per seed here (72 steps/s); 60k steps fit the CPU budget of this comparison
     algo: ddpg
     budget_steps: 60000
     hyperparams:
@@ -66,7 +66,7 @@ runs:
       train_freq: [1, episode]
       learning_rate: 0.001
       policy_kwargs: {net_arch: [400, 300]}
-  sac-zoo:                  # the zoo trains 500k steps: about 2.7 h per seed here (51 steps/s); 50k steps fit this issue
+  sac-zoo:                  # the zoo trains 500k steps: about 2.7 h per seed here (51 steps/s); 50k steps fit the CPU budget of this comparison
     algo: sac
     budget_steps: 50000       # lin_7.3e-4 decays to 0 over this budget, as the zoo's does over its 500k
     hyperparams:

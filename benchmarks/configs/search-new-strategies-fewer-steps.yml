@@ -1,5 +1,5 @@
 # Second search for the presets of CEM, PGPE and CMAES (`python -m benchmarks.tune --rank` ranks the results), aimed at the
-# strategies issue's goal: the first evaluation >= 200 in fewer env steps (and CPU seconds) than the ZerothOrder
+# goal of the new strategies: the first evaluation >= 200 in fewer env steps (and CPU seconds) than the ZerothOrder
 # preset, then steady landings. Each candidate trains for 1.5M env steps on 3 search seeds under compare.py's protocol
 # (evaluations every 25k steps); the ZerothOrder preset runs beside them as the yardstick. This stage ran beside the
 # long baseline runs, so its clocks are not comparable across stages; compare env steps, solved count and finals.

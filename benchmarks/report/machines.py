@@ -31,6 +31,11 @@ def machine_of(record: dict) -> str:
     return machine_label(machines.pop()) + ("" if threads == 1 else f", {threads} torch threads")
 
 
+def machine_text(machine: str) -> str:
+    """A record's ``machine`` as the written outputs name it: cores, CPU model and label (no kernel)."""
+    return f"{machine_description(machine)}, {machine_label(machine)}"
+
+
 def machine_description(machine: str) -> str:
     """Cores and CPU model of a record's ``machine`` (without its kernel, which only the records keep)."""
     return ", ".join(machine.split(", ")[:2])

@@ -48,7 +48,7 @@ def verdict(claim: dict, runs: dict[str, list[dict]]) -> tuple[str, str]:
         values = per_seed(runs[claim["run"]], metric)
         low, high = bootstrap_ci(values, np.mean)
         value, relation = claim["value"], claim["relation"]
-        measured = f"{claim['run']}: {metric} {values.mean():.2f} [{low:.2f}, {high:.2f}] (seed: {value})"
+        measured = f"{claim['run']}: {metric} {values.mean():.2f} [{low:.2f}, {high:.2f}] (report: {value})"
         if relation == "in_range":  # the report's number is one run: is it a plausible run of our distribution?
             coverage = (len(values) - 1) / (len(values) + 1)
             measured += (

@@ -29,6 +29,7 @@ import numpy as np
 
 from benchmarks.harness.provenance import provenance
 from benchmarks.harness.records import write_atomically
+from benchmarks.report.machines import machine_text
 
 ROOT = Path(__file__).resolve().parents[1]
 MUJOCO = ["Swimmer-v5", "Hopper-v5", "HalfCheetah-v5", "Walker2d-v5"]
@@ -143,7 +144,8 @@ def markdown(record: dict) -> str:
         "# EnvPool against gymnasium: the same task?",
         "",
         f"Command: `{record['command']}`. EnvPool {record['versions'].get('envpool')}, mujoco "
-        f"{record['versions'].get('mujoco')}, gymnasium {record['versions'].get('gymnasium')}; {record['machine']}.",
+        f"{record['versions'].get('mujoco')}, gymnasium {record['versions'].get('gymnasium')}; "
+        f"{machine_text(record['machine'])}.",
         "",
         "## Same start, same actions (reset noise 0)",
         "",

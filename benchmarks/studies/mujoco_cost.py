@@ -33,6 +33,7 @@ import yaml
 
 from benchmarks.harness.provenance import provenance
 from benchmarks.harness.records import write_atomically
+from benchmarks.report.machines import machine_text
 
 ROOT = Path(__file__).resolve().parents[1]
 ENVS = ["Swimmer-v5", "Hopper-v5", "HalfCheetah-v5", "Walker2d-v5", "BipedalWalker-v3"]
@@ -176,7 +177,7 @@ def markdown(record: dict) -> str:
         "",
         f"Command: `{record['command']}`  ",
         f"Date: {environment['date']}, commit {environment['git_commit'][:10]}  ",
-        f"Machine: {environment['machine']}  ",
+        f"Machine: {machine_text(environment['machine'])}  ",
         "Versions: " + ", ".join(f"{k} {v}" for k, v in environment["versions"].items()) + "  ",
         f"Settings: {record['steps']:,} env steps per measurement, {record['repeats']} repeats (medians), seed {SEED}; "
         "ZerothOrder with each env's first search trial as tune.yml had it when measured (the record's settings), "

@@ -57,10 +57,11 @@ import gymnasium as gym
 import numpy as np
 
 from benchmarks.harness.provenance import provenance
+from benchmarks.report.machines import machine_text
 
 ENV_ID = "LunarLanderContinuous-v3"
 SEED = 0
-#: the training run every learn measurement times (hidden 128 = the seed's network)
+#: the training run every learn measurement times (hidden 128 = the seminar report's network)
 TRAIN_KWARGS = dict(n_perturbations=10, sigma=0.1, n_eval_episodes=3, seed=SEED, policy_kwargs={"net_arch": [128]})
 WARMUP_STEPS = 3_000  # workers started, envs built, first iterations done before the clock starts
 EVAL_FREQ, EVAL_EPISODES = 25_000, 5
@@ -138,7 +139,7 @@ def make_model(evaluator: str, evaluator_kwargs: dict):
     from sb3_gradfree import PopulationES
 
     return PopulationES.from_preset(
-        "seed-report", ENV_ID, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs, **TRAIN_KWARGS
+        "seminar-report", ENV_ID, evaluator=evaluator, evaluator_kwargs=evaluator_kwargs, **TRAIN_KWARGS
     )
 
 
@@ -196,7 +197,7 @@ def measure_workload(n_steps: int) -> dict:
 
     log: list = []
     factory = lambda: RecordEpisodes(gym.make(ENV_ID), log)  # noqa: E731 (in-process only: never pickled)
-    model = PopulationES.from_preset("seed-report", ENV_ID, evaluator_kwargs={"env_factory": factory}, **TRAIN_KWARGS)
+    model = PopulationES.from_preset("seminar-report", ENV_ID, evaluator_kwargs={"env_factory": factory}, **TRAIN_KWARGS)
     model.learn(WARMUP_STEPS)
     log.clear()
     model.learn(n_steps, reset_num_timesteps=False)
@@ -242,7 +243,7 @@ def measure_memory(backend: str, n_iterations: int) -> dict:
 
     evaluator, kwargs = LEARN_BACKENDS[backend]
     model = PopulationES.from_preset(
-        "seed-report", ENV_ID, n_perturbations=2, sigma=0.1, seed=SEED, evaluator=evaluator, evaluator_kwargs=kwargs
+        "seminar-report", ENV_ID, n_perturbations=2, sigma=0.1, seed=SEED, evaluator=evaluator, evaluator_kwargs=kwargs
     )
     samples: list[tuple[int, float]] = []
 
@@ -497,7 +498,7 @@ def write_markdown(record: dict, path: Path) -> None:
         "",
         f"Command: `{record['command']}`  ",
         f"Date: {record['environment']['date']}, commit {record['environment']['git_commit'][:10]}  ",
-        f"Machine: {record['environment']['machine']}  ",
+        f"Machine: {machine_text(record['environment']['machine'])}  ",
         "Versions: " + ", ".join(f"{k} {v}" for k, v in record["environment"]["versions"].items()) + "  ",
         f"Settings: {json.dumps(record['settings'])}",
         "",
@@ -556,7 +557,7 @@ def write_presets_markdown(record: dict, path: Path) -> None:
         "",
         f"Command: `{record['command']}`  ",
         f"Date: {environment['date']}, commit {environment['git_commit'][:10]}  ",
-        f"Machine: {environment['machine']}  ",
+        f"Machine: {machine_text(environment['machine'])}  ",
         "Versions: " + ", ".join(f"{k} {v}" for k, v in environment["versions"].items()) + "  ",
         f"Settings: {json.dumps(record['settings'])}",
         "",

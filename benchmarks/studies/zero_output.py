@@ -19,6 +19,7 @@ import gymnasium as gym
 
 from benchmarks.harness.provenance import provenance
 from benchmarks.harness.records import write_atomically
+from benchmarks.report.machines import machine_text
 from sb3_gradfree import CEM
 from sb3_gradfree.hyperparams import load_preset
 
@@ -71,7 +72,8 @@ def markdown(record: dict) -> str:
         f"# {ENV_ID}: CEM's preset from its random output layer and from a zero one",
         "",
         f"Command: `{record['command']}`  ",
-        f"Date: {environment['date']}, commit {environment['git_commit'][:10]}, machine {environment['machine']}  ",
+        f"Date: {environment['date']}, commit {environment['git_commit'][:10]}, "
+        f"machine {machine_text(environment['machine'])}  ",
         "Versions: " + ", ".join(f"{k} {v}" for k, v in environment["versions"].items()) + "  ",
         f"Each run: the preset's n_timesteps from the seed, then {EPISODES} fixed-seed episodes (mean return); a run "
         f"below {FLAG:.0f} has not learnt to reach the flag.",

@@ -4,11 +4,12 @@
 - ``jobs``: the job protocol (``IterationTask``, ``JobResults``) and the engine
   loop, K raw envs stepped in lockstep with one batched forward pass;
 - ``noise``: the iteration's randomness, a pure function of a few integers;
-- the backends, one module each (``batched``, ``vecenv``, ``processes``, ``ray_actors``), and
+- the backends, one module each (``batched``, ``vecenv``, ``processes``, ``ray_actors``, ``envpool_batch``), and
   ``registry``, which selects them by name.
 
-Every backend but ``"vecenv"`` runs the same engine loop on the same job seeds, so theta after N iterations is
-bit-identical on them, whatever the number of workers or envs.
+Every backend but ``"vecenv"`` and ``"envpool"`` (another simulator) runs the same engine loop on the same job seeds,
+so on one CPU model theta after N iterations is bit-identical on them, whatever the number of workers or envs, and
+after a resume.
 """
 
 from sb3_gradfree.engine.base import Evaluator, WorkerError, WorkerRestartWarning
