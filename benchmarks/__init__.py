@@ -1,7 +1,8 @@
 """The benchmarks of sb3_gradfree (not part of the installed package; run from the repository root).
 
 - ``python -m benchmarks.compare``: trains and evaluates the runs of a config (benchmarks/configs) under one protocol;
-- ``python -m benchmarks.report``: REPORT.md, its figures and README's headline block from the records;
+- ``python -m benchmarks.report``: REPORT.md, its figures, README's results table and docs/benchmarks.md's
+  headline and suite blocks from the records;
 - ``python -m benchmarks.summary FOLDER``: one results folder's SUMMARY.md;
 - ``python -m benchmarks.tune``: the preset search (Optuna);
 - ``benchmarks.harness``: the protocol, runs, records, checkpoints and provenance the commands share;

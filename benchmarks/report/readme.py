@@ -30,7 +30,7 @@ from benchmarks.report.tables import (
     seeds_text,
 )
 
-#: the main comparison's runs as README's headline names them, in its order
+#: the main comparison's runs as the headline block names them, in its order
 README_NAMES = {
     "pgpe": "PGPE (defaults)",
     "zeroth_order": "ZerothOrder (defaults)",
@@ -169,8 +169,8 @@ def headline_sentences(runs: dict[str, list[dict]]) -> list[str]:
 
 
 def headline_lines(runs: dict[str, list[dict]]) -> list[str]:
-    """README's headline block: who wins on env steps and on CPU seconds, the returns over all seeds, the seconds
-    per machine and the ratios with their CIs."""
+    """The headline block (docs/benchmarks.md): who wins on env steps and on CPU seconds, the returns over all seeds,
+    the seconds per machine and the ratios with their CIs."""
     names = {name: README_NAMES.get(name, name) for name in runs}
     return [
         README_START,
