@@ -22,6 +22,7 @@ import argparse
 import json
 import time
 from pathlib import Path
+from typing import cast
 
 import envpool
 import gymnasium as gym
@@ -43,15 +44,21 @@ def linear_policy(seed: int, obs_dim: int, action_space: gym.spaces.Box):
     return lambda obs: np.clip(np.tanh(obs @ weights.T + bias) * action_space.high, action_space.low, action_space.high)
 
 
+def obs_size(env: gym.Env) -> int:
+    return int(np.prod(cast(gym.spaces.Box, env.observation_space).shape))
+
+
 def same_start(env_id: str, policy_seed: int) -> dict:
     """One episode on each simulator from the same initial state, with the same policy."""
     env = gym.make(env_id, reset_noise_scale=0.0)
     pool = envpool.make_gymnasium(env_id, num_envs=1, seed=0, reset_noise_scale=0.0)
-    policy = linear_policy(policy_seed, env.observation_space.shape[0], env.action_space)
+    policy = linear_policy(policy_seed, obs_size(env), cast(gym.spaces.Box, env.action_space))
     gym_obs, _ = env.reset(seed=0)
     pool_obs = pool.reset()[0][0]
     start_diff = float(np.abs(gym_obs - pool_obs).max())
-    returns, ends, first_apart, early_diff = [0.0, 0.0], [None, None], None, 0.0
+    returns, first_apart, early_diff = [0.0, 0.0], None, 0.0
+    ends: list[list[int | str] | None] = [None, None]
+    assert env.spec is not None and env.spec.max_episode_steps is not None
     for step in range(env.spec.max_episode_steps):
         gym_obs, gym_reward, gym_term, gym_trunc, _ = env.step(policy(gym_obs))
         pool_obs, pool_reward, pool_term, pool_trunc, _ = pool.step(policy(pool_obs)[None])
@@ -123,7 +130,7 @@ def envpool_episodes(env_id: str, policy, episodes: int) -> tuple[list[float], l
 
 def random_starts(env_id: str, policy_seed: int, episodes: int) -> dict:
     spaces = gym.make(env_id)
-    policy = linear_policy(policy_seed, spaces.observation_space.shape[0], spaces.action_space)
+    policy = linear_policy(policy_seed, obs_size(spaces), cast(gym.spaces.Box, spaces.action_space))
     sides = {"gymnasium": gymnasium_episodes(env_id, policy, episodes), "envpool": envpool_episodes(env_id, policy, episodes)}
     result: dict = {"policy_seed": policy_seed}
     for side, (returns, lengths) in sides.items():

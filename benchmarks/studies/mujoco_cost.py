@@ -28,6 +28,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import cast
 
 import yaml
 
@@ -79,7 +80,8 @@ def measure_random(env_id: str, simulator: str, n_steps: int) -> dict:
     if simulator == "gymnasium":
         env = gym.make(env_id)
         env.reset(seed=SEED)
-        low, high = env.action_space.low, env.action_space.high
+        box = cast(gym.spaces.Box, env.action_space)
+        low, high = box.low, box.high
         cpu = time.process_time()
         for _ in range(n_steps):
             _, _, terminated, truncated, _ = env.step(rng.uniform(low, high))

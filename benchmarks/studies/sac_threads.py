@@ -55,7 +55,8 @@ def main() -> None:
                 capture_output=True,
                 text=True,
             )
-            times[threads].append(tuple(float(value) for value in output.stdout.split()))
+            step, total = (float(value) for value in output.stdout.split())
+            times[threads].append((step, total))
     lines = [
         f"# {' '.join(sys.argv)}",
         *(f"# {key}: {value}" for key, value in provenance().items()),

@@ -52,12 +52,16 @@ import sys
 import time
 from pathlib import Path
 from time import perf_counter
+from typing import TYPE_CHECKING, Any, cast
 
 import gymnasium as gym
 import numpy as np
 
 from benchmarks.harness.provenance import provenance
 from benchmarks.report.machines import machine_text
+
+if TYPE_CHECKING:
+    from sb3_gradfree.common.population import PopulationBasedAlgorithm
 
 ENV_ID = "LunarLanderContinuous-v3"
 SEED = 0
@@ -75,7 +79,7 @@ LEARN_BACKENDS = {
 RESULTS = Path(__file__).resolve().parents[1] / "results"
 #: the presets suite: both algorithms with their shipped defaults, on each backend
 PRESET_ALGOS = ("population_es", "zeroth_order")
-PRESET_BACKENDS = {
+PRESET_BACKENDS: dict[str, tuple[str, dict[str, Any]]] = {
     "batched": ("auto", {}),
     "processes-1": ("processes", {"n_workers": 1}),
     "processes-2": ("processes", {"n_workers": 2}),
@@ -103,7 +107,7 @@ def rss_mb(pid: int) -> float:
 def step_constant(n_steps: int) -> float:
     """Seconds to step the env ``n_steps`` times with a constant action (resets included)."""
     env = gym.make(ENV_ID)
-    action = np.zeros(env.action_space.shape, dtype=np.float32)
+    action = np.zeros(cast(gym.spaces.Box, env.action_space).shape, dtype=np.float32)
     env.reset(seed=SEED)
     start = time.perf_counter()
     for _ in range(n_steps):
@@ -249,12 +253,13 @@ def measure_memory(backend: str, n_iterations: int) -> dict:
 
     class SampleMemory(BaseCallback):
         def _on_rollout_end(self) -> None:
-            if self.model.iteration % 100 == 0:
-                pids = [os.getpid(), *worker_pids(self.model)]
-                samples.append((self.model.iteration, sum(rss_mb(pid) for pid in pids)))
+            model = cast("PopulationBasedAlgorithm", self.model)
+            if model.iteration % 100 == 0:
+                pids = [os.getpid(), *worker_pids(model)]
+                samples.append((model.iteration, sum(rss_mb(pid) for pid in pids)))
 
         def _on_step(self) -> bool:
-            return self.model.iteration < n_iterations
+            return cast("PopulationBasedAlgorithm", self.model).iteration < n_iterations
 
     model.learn(10**9, callback=SampleMemory())
     model.close()
@@ -303,7 +308,7 @@ def time_pool_steps() -> None:
         TimedEnv.seconds += perf_counter() - start
         return result
 
-    PoolStep.__call__ = timed_call
+    PoolStep.__call__ = timed_call  # type: ignore[method-assign]
 
 
 def measure_preset(algo: str, backend: str, n_steps: int, timed: bool = False, envs: int | None = None) -> dict:
@@ -368,11 +373,12 @@ def measure_soak_iterations(n_iterations: int) -> dict:
 
     class Sample(BaseCallback):
         def _on_rollout_end(self) -> None:
-            if self.model.iteration % (n_iterations // 10) == 0:
-                samples.append(soak_sample(self.model.iteration))
+            iteration = cast("PopulationBasedAlgorithm", self.model).iteration
+            if iteration % (n_iterations // 10) == 0:
+                samples.append(soak_sample(iteration))
 
         def _on_step(self) -> bool:
-            return self.model.iteration < n_iterations
+            return cast("PopulationBasedAlgorithm", self.model).iteration < n_iterations
 
     model.learn(10**9, callback=Sample())
     return {"samples": samples, "iterations": model.iteration}
@@ -534,7 +540,7 @@ def summarise_presets(runs: dict[str, list[dict]], soak: dict[str, dict]) -> dic
         }
         for name, results in runs.items()
     }
-    targets = {}
+    targets: dict[str, Any] = {}
     for algo in PRESET_ALGOS:
         speed = {backend: medians[f"preset-{algo}-{backend}"] for backend in PRESET_BACKENDS}
         targets |= {

@@ -49,7 +49,7 @@ def run(seed: int, zero_output: bool) -> float:
 
 
 def main() -> None:
-    finals = {variant: {} for variant in ("random", "zero_output")}
+    finals: dict[str, dict] = {variant: {} for variant in ("random", "zero_output")}
     for seed in SEEDS:
         for variant in finals:
             finals[variant][seed] = run(seed, variant == "zero_output")
