@@ -143,14 +143,11 @@ runs:
                           evaluation: {every_steps: 250000}}
   BipedalWalker-v3.pgpe.15M: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000, seeds: *recommended,
                               hyperparams: {evaluator: envpool}, evaluation: {every_steps: 250000}}
-  # the same at the same budgets with the centre's learning rate decaying linearly to 0 over the run (rl-zoo's
-  # lin_X): the last iterate settles instead of moving with the step size it trained at
+  # Swimmer-v5's at the same budget with the centre's learning rate decaying linearly to 0 over the run (rl-zoo's
+  # lin_X), so that the last iterate settles; seed 0 only (354.3 against 357.2 at a constant rate): not pursued
   Swimmer-v5.zeroth_order.zoo-budget-lr-decay: {env: Swimmer-v5, algo: zeroth_order, preset: auto, budget_steps: 2000000,
-                                                seeds: *recommended, hyperparams: {learning_rate: lin_0.442},
+                                                seeds: [0], hyperparams: {learning_rate: lin_0.442},
                                                 evaluation: {every_steps: 50000}}
-  BipedalWalker-v3.pgpe.15M-lr-decay: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000,
-                                       seeds: *recommended, hyperparams: {evaluator: envpool, learning_rate: lin_0.0247},
-                                       evaluation: {every_steps: 250000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare

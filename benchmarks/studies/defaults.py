@@ -1,0 +1,208 @@
+"""The constructor defaults on envs that ship no preset: every registered algorithm, built as a user builds it
+(``Algo("MlpPolicy", env_id, seed=seed)``), trains for one minute of CPU time on one core, then plays 100 held-out
+episodes. An env counts as solved by a run whose held-out mean reaches gymnasium's ``reward_threshold`` for it.
+
+Read top to bottom: settings, one run (a child process pinned to one CPU, torch on one thread), the driver that runs
+the missing (env, algorithm, seed) triples two at a time, and the table. Each run's record is written on its own
+(``benchmarks/results/defaults/runs/``), so an interrupted study resumes where it stopped; the table
+(``defaults.md``) is regenerated from the records with the command, versions and machine.
+
+    python -m benchmarks.studies.defaults --jobs 2
+    python -m benchmarks.studies.defaults --envs CartPole-v0 --seeds 0   # another env, one seed
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+#: envs without a preset, with the threshold of gymnasium's registration
+ENVS = ["InvertedPendulum-v5", "InvertedDoublePendulum-v5", "Reacher-v5"]
+SEEDS = [0, 1, 2]
+TRAIN_CPU_SECONDS = 60.0
+EPISODES, EVAL_SEED_OFFSET = 100, 10_000_000
+OUT = Path(__file__).resolve().parents[1] / "results" / "defaults"
+COMMAND = "python -m benchmarks.studies.defaults --jobs 2"
+
+
+def record_path(env_id: str, algo: str, seed: int) -> Path:
+    return OUT / "runs" / f"{env_id}.{algo}.seed{seed}.json"
+
+
+def held_out_returns(model, env_id: str) -> list[float]:
+    import gymnasium as gym
+
+    env = gym.make(env_id)
+    returns = []
+    for episode in range(EPISODES):
+        obs, _ = env.reset(seed=EVAL_SEED_OFFSET + episode)
+        done, total = False, 0.0
+        while not done:
+            action, _ = model.predict(obs, deterministic=True)
+            obs, reward, terminated, truncated, _ = env.step(action)
+            total, done = total + float(reward), terminated or truncated
+        returns.append(total)
+    env.close()
+    return returns
+
+
+def run_one(env_id: str, algo: str, seed: int) -> dict:
+    """One user's minute: the defaults, ``TRAIN_CPU_SECONDS`` of this process's CPU time, then the held-out episodes."""
+    import torch
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    import sb3_gradfree
+    from benchmarks.harness.provenance import provenance
+
+    torch.set_num_threads(1)
+
+    class CpuTimeLimit(BaseCallback):
+        def _on_training_start(self) -> None:
+            self.start = time.process_time()
+
+        def _on_step(self) -> bool:
+            return time.process_time() - self.start < TRAIN_CPU_SECONDS
+
+    model = getattr(sb3_gradfree, algo)("MlpPolicy", env_id, seed=seed)
+    cpu_start, wall_start = time.process_time(), time.perf_counter()
+    model.learn(10**9, callback=CpuTimeLimit())
+    train_cpu, train_wall = time.process_time() - cpu_start, time.perf_counter() - wall_start
+    returns = held_out_returns(model, env_id)
+    model.env.close()
+    return {
+        "command": COMMAND,
+        "environment": {"date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **provenance()},
+        "settings": {
+            "env": env_id,
+            "algo": algo,
+            "seed": seed,
+            "train_cpu_seconds": TRAIN_CPU_SECONDS,
+            "episodes": EPISODES,
+            "eval_seed_offset": EVAL_SEED_OFFSET,
+            "evaluator": model.evaluator,
+        },
+        "env_steps": int(model.num_timesteps),
+        "train_cpu_s": round(train_cpu, 2),
+        "train_wall_s": round(train_wall, 2),
+        "returns": returns,
+        "mean": statistics.mean(returns),
+        "min": min(returns),
+    }
+
+
+def run_child(env_id: str, algo: str, seed: int, cpu: int) -> subprocess.Popen[bytes]:
+    command = [sys.executable, "-m", "benchmarks.studies.defaults", "--single", env_id, algo, str(seed)]
+    environment = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+    return subprocess.Popen(["taskset", "-c", str(cpu), *command], env=environment)
+
+
+def run_missing(envs: list[str], algos: list[str], seeds: list[int], jobs: int) -> None:
+    todo = [(e, a, s) for e in envs for a in algos for s in seeds if not record_path(e, a, s).exists()]
+    print(f"{len(todo)} runs to do", flush=True)
+    cpus = sorted(os.sched_getaffinity(0))[:jobs]
+    running: dict[int, tuple[subprocess.Popen[bytes], str]] = {}  # cpu -> (child, what it runs)
+    while todo or running:
+        for cpu in cpus:
+            if cpu not in running and todo:
+                env_id, algo, seed = todo.pop(0)
+                running[cpu] = run_child(env_id, algo, seed, cpu), f"{env_id} {algo} seed {seed}"
+        time.sleep(1)
+        for cpu, (child, what) in list(running.items()):
+            if child.poll() is not None:
+                if child.returncode != 0:
+                    raise SystemExit(f"the run of {what} failed (exit status {child.returncode})")
+                del running[cpu]
+
+
+def threshold(env_id: str) -> float:
+    import gymnasium as gym
+
+    value = gym.spec(env_id).reward_threshold
+    if value is None:
+        raise ValueError(f"env {env_id} registers no reward_threshold: the study counts a run as solved by it")
+    return float(value)
+
+
+def markdown(records: list[dict]) -> str:
+    first = records[0]["environment"]
+    from benchmarks.report.machines import machine_text
+
+    envs = list(dict.fromkeys(r["settings"]["env"] for r in records))
+    algos = list(dict.fromkeys(r["settings"]["algo"] for r in records))
+    lines = [
+        "# The constructor defaults on envs without a preset: one minute of training on one core",
+        "",
+        f"Command: `{COMMAND}`  ",
+        f"Dates: {min(r['environment']['date'] for r in records)} to {max(r['environment']['date'] for r in records)},"
+        f" commits {', '.join(sorted({r['environment']['git_commit'][:10] for r in records}))}, "
+        f"machine {machine_text(first['machine'])}  ",
+        "Versions: " + ", ".join(f"{k} {v}" for k, v in first["versions"].items()) + "  ",
+        f'Each run: `Algo("MlpPolicy", env_id, seed=seed)`, {TRAIN_CPU_SECONDS:.0f} s of the process\'s CPU time on one'
+        f" core (torch on one thread), then {EPISODES} held-out episodes (env seeds {EVAL_SEED_OFFSET} + i). A cell: the"
+        " held-out mean of each seed; solved: seeds whose mean reaches gymnasium's threshold; steps: the env steps"
+        " trained in the minute (mean over the seeds).",
+        "",
+    ]
+    for env_id in envs:
+        lines += [
+            f"## {env_id} (threshold {threshold(env_id):g})",
+            "",
+            "| algorithm | held-out mean per seed | solved | worst episode | env steps |",
+            "|---|---|---:|---:|---:|",
+        ]
+        for algo in algos:
+            runs = sorted(
+                (r for r in records if r["settings"]["env"] == env_id and r["settings"]["algo"] == algo),
+                key=lambda r: r["settings"]["seed"],
+            )
+            if not runs:
+                continue
+            means = ", ".join(f"{r['mean']:.1f}" for r in runs)
+            solved = sum(r["mean"] >= threshold(env_id) for r in runs)
+            steps = statistics.mean(r["env_steps"] for r in runs)
+            lines.append(f"| {algo} | {means} | {solved}/{len(runs)} | {min(r['min'] for r in runs):.1f} | {steps:,.0f} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def write_table() -> None:
+    from benchmarks.harness.records import write_atomically
+
+    records = [json.loads(path.read_text()) for path in sorted((OUT / "runs").glob("*.json"))]
+    if records:
+        write_atomically(OUT / "defaults.md", markdown(records).encode())
+        print(markdown(records))
+
+
+def main() -> None:
+    from sb3_gradfree.algorithms import REGISTRY
+
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--envs", nargs="+", default=ENVS)
+    parser.add_argument("--algos", nargs="+", default=list(REGISTRY))
+    parser.add_argument("--seeds", nargs="+", type=int, default=SEEDS)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--single", nargs=3, metavar=("ENV", "ALGO", "SEED"), help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.single:
+        env_id, algo, seed = args.single
+        record = run_one(env_id, algo, int(seed))
+        from benchmarks.harness.records import write_atomically
+
+        path = record_path(env_id, algo, int(seed))
+        path.parent.mkdir(parents=True, exist_ok=True)
+        write_atomically(path, (json.dumps(record) + "\n").encode())
+        print(f"{env_id} {algo} seed {seed}: {record['mean']:.1f} after {record['env_steps']} steps", flush=True)
+        return
+    run_missing(args.envs, args.algos, args.seeds, args.jobs)
+    write_table()
+
+
+if __name__ == "__main__":
+    main()
