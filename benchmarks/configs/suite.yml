@@ -148,6 +148,11 @@ runs:
   Swimmer-v5.zeroth_order.zoo-budget-lr-decay: {env: Swimmer-v5, algo: zeroth_order, preset: auto, budget_steps: 2000000,
                                                 seeds: [0], hyperparams: {learning_rate: lin_0.442},
                                                 evaluation: {every_steps: 50000}}
+  # BipedalWalker-v3's at 15M with each candidate scored on 2 episodes instead of 1: the 15M runs fall in 7-18% of the
+  # held-out episodes (one seed in none), and a candidate that is lucky on one terrain is selected less often
+  BipedalWalker-v3.pgpe.15M-2-episodes: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000,
+                                         seeds: *recommended, hyperparams: {evaluator: envpool, n_eval_episodes: 2},
+                                         evaluation: {every_steps: 250000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare

@@ -19,6 +19,23 @@ def make_env(env_id: str) -> gym.Env:
     return gym.make(env_id)
 
 
+def held_out_returns(model: Any, env_id: str, episodes: int, seed_offset: int) -> list[float]:
+    """The returns of ``model``'s deterministic policy over ``episodes`` episodes of a fresh env, seeded
+    ``seed_offset + i``: the held-out episodes of the studies."""
+    env = make_env(env_id)
+    returns = []
+    for episode in range(episodes):
+        obs, _ = env.reset(seed=seed_offset + episode)
+        done, total = False, 0.0
+        while not done:
+            action, _ = model.predict(obs, deterministic=True)
+            obs, reward, terminated, truncated, _ = env.step(action)
+            total, done = total + float(reward), terminated or truncated
+        returns.append(total)
+    env.close()
+    return returns
+
+
 class ReplayableReset(gym.Wrapper):
     """Remembers the env's RNG state before its last reset, so that a resumed run can redo that reset and go on with
     the same stream of episodes (a Box2D world cannot be pickled, its RNG can)."""

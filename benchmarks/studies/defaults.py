@@ -35,29 +35,13 @@ def record_path(env_id: str, algo: str, seed: int) -> Path:
     return OUT / "runs" / f"{env_id}.{algo}.seed{seed}.json"
 
 
-def held_out_returns(model, env_id: str) -> list[float]:
-    import gymnasium as gym
-
-    env = gym.make(env_id)
-    returns = []
-    for episode in range(EPISODES):
-        obs, _ = env.reset(seed=EVAL_SEED_OFFSET + episode)
-        done, total = False, 0.0
-        while not done:
-            action, _ = model.predict(obs, deterministic=True)
-            obs, reward, terminated, truncated, _ = env.step(action)
-            total, done = total + float(reward), terminated or truncated
-        returns.append(total)
-    env.close()
-    return returns
-
-
 def run_one(env_id: str, algo: str, seed: int) -> dict:
     """One user's minute: the defaults, ``TRAIN_CPU_SECONDS`` of this process's CPU time, then the held-out episodes."""
     import torch
     from stable_baselines3.common.callbacks import BaseCallback
 
     import sb3_gradfree
+    from benchmarks.harness.models import held_out_returns
     from benchmarks.harness.provenance import provenance
 
     torch.set_num_threads(1)
@@ -73,7 +57,7 @@ def run_one(env_id: str, algo: str, seed: int) -> dict:
     cpu_start, wall_start = time.process_time(), time.perf_counter()
     model.learn(10**9, callback=CpuTimeLimit())
     train_cpu, train_wall = time.process_time() - cpu_start, time.perf_counter() - wall_start
-    returns = held_out_returns(model, env_id)
+    returns = held_out_returns(model, env_id, EPISODES, EVAL_SEED_OFFSET)
     model.env.close()
     return {
         "command": COMMAND,

@@ -15,8 +15,7 @@ import statistics
 import time
 from pathlib import Path
 
-import gymnasium as gym
-
+from benchmarks.harness.models import held_out_returns
 from benchmarks.harness.provenance import provenance
 from benchmarks.harness.records import write_atomically
 from benchmarks.report.machines import machine_text
@@ -35,16 +34,7 @@ def run(seed: int, zero_output: bool) -> float:
     extra = {"policy_kwargs": {"zero_output": True}} if zero_output else {}  # updates the preset's policy_kwargs
     model = CEM.from_preset(ENV_ID, ENV_ID, seed=seed, **extra)
     model.learn(load_preset("cem", ENV_ID)["n_timesteps"])
-    env = gym.make(ENV_ID)
-    returns = []
-    for episode in range(EPISODES):
-        obs, _ = env.reset(seed=EVAL_SEED_OFFSET + episode)
-        done, total = False, 0.0
-        while not done:
-            action, _ = model.predict(obs, deterministic=True)
-            obs, reward, terminated, truncated, _ = env.step(action)
-            total, done = total + float(reward), terminated or truncated
-        returns.append(total)
+    returns = held_out_returns(model, ENV_ID, EPISODES, EVAL_SEED_OFFSET)
     return statistics.mean(returns)
 
 
