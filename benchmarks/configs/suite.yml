@@ -144,9 +144,9 @@ runs:
   BipedalWalker-v3.pgpe.15M: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000, seeds: *recommended,
                               hyperparams: {evaluator: envpool}, evaluation: {every_steps: 250000}}
   # Swimmer-v5's at the same budget with the centre's learning rate decaying linearly to 0 over the run (rl-zoo's
-  # lin_X), so that the last iterate settles; seed 0 only (354.3 against 357.2 at a constant rate): not pursued
+  # lin_X), so that the last iterate settles
   Swimmer-v5.zeroth_order.zoo-budget-lr-decay: {env: Swimmer-v5, algo: zeroth_order, preset: auto, budget_steps: 2000000,
-                                                seeds: [0], hyperparams: {learning_rate: lin_0.442},
+                                                seeds: *recommended, hyperparams: {learning_rate: lin_0.442},
                                                 evaluation: {every_steps: 50000}}
   # BipedalWalker-v3's at 15M with each candidate scored on 2 episodes instead of 1: the 15M runs fall in 7-18% of the
   # held-out episodes (one seed in none), and a candidate that is lucky on one terrain is selected less often

@@ -46,6 +46,15 @@ def own_budget(records: list[dict]) -> bool:
     return preset_steps is not None and spec["budget_steps"] > preset_steps
 
 
+#: hyperparameters a suite run may set and still be its preset as shipped: where training steps its envs
+SHIPPED_OVERRIDES = {"evaluator"}
+
+
+def as_shipped(records: list[dict]) -> bool:
+    """Whether a suite run trains its preset as shipped (a run that changes a hyperparameter measures a variant)."""
+    return set(records[0]["settings"].get("hyperparams", {})) <= SHIPPED_OVERRIDES
+
+
 def by_env(suite: dict[str, list[dict]]) -> dict[str, dict[str, list[dict]]]:
     grouped: dict[str, dict[str, list[dict]]] = defaultdict(dict)
     for name, records in suite.items():
@@ -59,14 +68,22 @@ def recommended_by_records(runs: dict[str, list[dict]]) -> str | None:
     candidates = {
         records[0]["algo"]: float(np.mean([record["final_mean"] for record in records]))
         for records in runs.values()
-        if records[0]["algo"] in CLASS_NAMES and not own_budget(records) and len(records) >= CANDIDATE_SEEDS
+        if records[0]["algo"] in CLASS_NAMES
+        and not own_budget(records)
+        and as_shipped(records)
+        and len(records) >= CANDIDATE_SEEDS
     }
     return max(candidates, key=candidates.__getitem__) if candidates else None
 
 
 def longest_run(runs: dict[str, list[dict]], algo: str) -> list[dict]:
-    """The records of ``algo``'s run with the largest budget among those with at least CANDIDATE_SEEDS seeds."""
-    runs_of = [records for records in runs.values() if records[0]["algo"] == algo and len(records) >= CANDIDATE_SEEDS]
+    """The records of ``algo``'s run of its preset as shipped with the largest budget among those with at least
+    CANDIDATE_SEEDS seeds."""
+    runs_of = [
+        records
+        for records in runs.values()
+        if records[0]["algo"] == algo and len(records) >= CANDIDATE_SEEDS and as_shipped(records)
+    ]
     return max(runs_of, key=lambda records: records[0]["settings"]["budget_steps"])
 
 

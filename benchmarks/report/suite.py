@@ -16,6 +16,7 @@ from benchmarks.report.machines import (
     on_machine,
     seconds_records,
 )
+from benchmarks.report.results_table import SHIPPED_OVERRIDES, as_shipped
 from benchmarks.report.statistics import (
     summary_row,
     threshold,
@@ -50,6 +51,14 @@ SUITE_CPU_SHARE = 0.2
 OTHER_MACHINE = "other machine"
 
 
+def variant(records: list[dict]) -> str:
+    """What a run changes in its preset (empty for the preset as shipped)."""
+    if as_shipped(records):
+        return ""
+    changed = records[0]["settings"]["hyperparams"]
+    return ", with " + ", ".join(f"{key} {value}" for key, value in changed.items() if key not in SHIPPED_OVERRIDES)
+
+
 def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | None, zoo: dict | None) -> list[str]:
     """The rows of one env: each run of the suite (the recommended algorithm first), then the zoo's published ARS."""
     solved = threshold(env_id)
@@ -62,7 +71,8 @@ def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | 
         records, row = runs[name], summary_row(name, runs[name], solved)
         timed, where = seconds_records(records, among=ours if records[0]["algo"] == "ars" else None)
         seconds = summary_row(name, timed, solved) if timed else {"solve_cpu_s": None, "train_cpu_s": None}
-        algo = records[0]["algo"] + (" (recommended)" if records[0]["algo"] == recommended else "") + mark(records)
+        algo = records[0]["algo"] + (" (recommended)" if records[0]["algo"] == recommended else "") + variant(records)
+        algo += mark(records)
         if records[0]["algo"] == "ars":
             algo = "ARS, the zoo's settings (run here)"
         cpu_share = "-" if ars is None or records[0]["algo"] == "ars" else suite_cpu_share(records, ars)

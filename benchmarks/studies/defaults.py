@@ -8,7 +8,9 @@ the missing (env, algorithm, seed) triples two at a time, and the table. Each ru
 (``defaults.md``) is regenerated from the records with the command, versions and machine.
 
     python -m benchmarks.studies.defaults --jobs 2
-    python -m benchmarks.studies.defaults --envs CartPole-v0 --seeds 0   # another env, one seed
+    python -m benchmarks.studies.defaults --envs InvertedPendulum-v5 --seeds 0   # another env, one seed
+
+With every record there, the first command only rewrites the table.
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ import time
 from pathlib import Path
 
 #: envs without a preset, with the threshold of gymnasium's registration
-ENVS = ["InvertedPendulum-v5", "InvertedDoublePendulum-v5", "Reacher-v5"]
+ENVS = ["InvertedDoublePendulum-v5", "Reacher-v5"]
 SEEDS = [0, 1, 2]
 TRAIN_CPU_SECONDS = 60.0
 EPISODES, EVAL_SEED_OFFSET = 100, 10_000_000
@@ -113,54 +115,83 @@ def threshold(env_id: str) -> float:
     return float(value)
 
 
-def markdown(records: list[dict]) -> str:
-    first = records[0]["environment"]
-    from benchmarks.report.machines import machine_text
+DOCS_START = "<!-- defaults: written by python -m benchmarks.studies.defaults; do not edit by hand -->"
+DOCS_END = "<!-- /defaults -->"
+DOCS = Path(__file__).resolve().parents[2] / "docs" / "presets.md"
 
-    envs = list(dict.fromkeys(r["settings"]["env"] for r in records))
-    algos = list(dict.fromkeys(r["settings"]["algo"] for r in records))
-    lines = [
-        "# The constructor defaults on envs without a preset: one minute of training on one core",
-        "",
-        f"Command: `{COMMAND}`  ",
-        f"Dates: {min(r['environment']['date'] for r in records)} to {max(r['environment']['date'] for r in records)},"
-        f" commits {', '.join(sorted({r['environment']['git_commit'][:10] for r in records}))}, "
-        f"machine {machine_text(first['machine'])}  ",
-        "Versions: " + ", ".join(f"{k} {v}" for k, v in first["versions"].items()) + "  ",
-        f'Each run: `Algo("MlpPolicy", env_id, seed=seed)`, {TRAIN_CPU_SECONDS:.0f} s of the process\'s CPU time on one'
-        f" core (torch on one thread), then {EPISODES} held-out episodes (env seeds {EVAL_SEED_OFFSET} + i). A cell: the"
-        " held-out mean of each seed; solved: seeds whose mean reaches gymnasium's threshold; steps: the env steps"
-        " trained in the minute (mean over the seeds).",
-        "",
-    ]
-    for env_id in envs:
+
+def load_records() -> list[dict]:
+    return [json.loads(path.read_text()) for path in sorted((OUT / "runs").glob("*.json"))]
+
+
+def env_tables(records: list[dict]) -> list[str]:
+    """Per env: each algorithm's held-out mean per seed, the seeds that solved it, its worst episode and its steps."""
+    lines = []
+    for env_id in dict.fromkeys(r["settings"]["env"] for r in records):
+        limit = threshold(env_id)
         lines += [
-            f"## {env_id} (threshold {threshold(env_id):g})",
+            f"**{env_id}** (threshold {limit:g})",
             "",
-            "| algorithm | held-out mean per seed | solved | worst episode | env steps |",
+            "| algorithm | held-out mean per seed | solved | worst episode | env steps in the minute |",
             "|---|---|---:|---:|---:|",
         ]
-        for algo in algos:
+        for algo in dict.fromkeys(r["settings"]["algo"] for r in records):
             runs = sorted(
                 (r for r in records if r["settings"]["env"] == env_id and r["settings"]["algo"] == algo),
                 key=lambda r: r["settings"]["seed"],
             )
-            if not runs:
-                continue
-            means = ", ".join(f"{r['mean']:.1f}" for r in runs)
-            solved = sum(r["mean"] >= threshold(env_id) for r in runs)
-            steps = statistics.mean(r["env_steps"] for r in runs)
-            lines.append(f"| {algo} | {means} | {solved}/{len(runs)} | {min(r['min'] for r in runs):.1f} | {steps:,.0f} |")
+            if runs:
+                means = ", ".join(f"{r['mean']:.1f}" for r in runs)
+                solved = sum(r["mean"] >= limit for r in runs)
+                steps = statistics.mean(r["env_steps"] for r in runs)
+                worst = min(r["min"] for r in runs)
+                lines.append(f"| {algo} | {means} | {solved}/{len(runs)} | {worst:.1f} | {steps:,.0f} |")
         lines.append("")
+    return lines
+
+
+def protocol_line() -> str:
+    return (
+        f'Each run: `Algo("MlpPolicy", env_id, seed=seed)`, {TRAIN_CPU_SECONDS:.0f} s of the process\'s CPU time on'
+        f" one core (torch on one thread), then {EPISODES} held-out episodes (env seeds {EVAL_SEED_OFFSET} + i)."
+        " Solved: the seeds whose held-out mean reaches gymnasium's threshold."
+    )
+
+
+def markdown(records: list[dict]) -> str:
+    from benchmarks.report.machines import machine_text
+
+    dates = sorted(r["environment"]["date"] for r in records)
+    commits = ", ".join(sorted({r["environment"]["git_commit"][:10] for r in records}))
+    lines = [
+        "# The constructor defaults on envs without a preset: one minute of training on one core",
+        "",
+        f"Command: `{COMMAND}`  ",
+        f"Dates: {dates[0]} to {dates[-1]}, commits {commits}, machine {machine_text(records[0]['environment']['machine'])}  ",
+        "Versions: " + ", ".join(f"{k} {v}" for k, v in records[0]["environment"]["versions"].items()) + "  ",
+        protocol_line(),
+        "",
+        *env_tables(records),
+    ]
     return "\n".join(lines)
+
+
+def docs_block(records: list[dict]) -> list[str]:
+    from benchmarks.report.machines import machine_text
+
+    machine = machine_text(records[0]["environment"]["machine"])
+    source = f"`{COMMAND}`, machine {machine}; the records: `benchmarks/results/defaults/`"
+    return [DOCS_START, protocol_line() + f" From {source}.", "", *env_tables(records), DOCS_END]
 
 
 def write_table() -> None:
     from benchmarks.harness.records import write_atomically
+    from benchmarks.report.results_table import write_between
 
-    records = [json.loads(path.read_text()) for path in sorted((OUT / "runs").glob("*.json"))]
+    records = load_records()
     if records:
         write_atomically(OUT / "defaults.md", markdown(records).encode())
+        write_between(DOCS, DOCS_START, DOCS_END, docs_block(records))
         print(markdown(records))
 
 
