@@ -9,6 +9,7 @@ the missing (env, algorithm, seed) triples two at a time, and the table. Each ru
 
     python -m benchmarks.studies.defaults --jobs 2
     python -m benchmarks.studies.defaults --envs InvertedPendulum-v5 --seeds 0   # another env, one seed
+    python -m benchmarks.studies.defaults --algos ZerothOrder@Hopper-v5   # with another env's preset
 
 With every record there, the first command only rewrites the table.
 """
@@ -23,6 +24,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 #: envs without a preset, with the threshold of gymnasium's registration
 ENVS = ["InvertedDoublePendulum-v5", "Reacher-v5"]
@@ -31,10 +33,30 @@ TRAIN_CPU_SECONDS = 60.0
 EPISODES, EVAL_SEED_OFFSET = 100, 10_000_000
 OUT = Path(__file__).resolve().parents[1] / "results" / "defaults"
 COMMAND = "python -m benchmarks.studies.defaults --jobs 2"
+#: ``Algo@preset``: the algorithm with another env's preset, ``Algo.from_preset(preset, env_id)``
+BORROWED = "@"
+#: the reference row: no training, the midpoint of the action bounds at every step (what a zero output layer plays)
+MIDPOINT = "midpoint action"
+
+
+class MidpointAction:
+    """A policy without parameters: the midpoint of the Box action bounds whatever the observation."""
+
+    def __init__(self, env_id: str) -> None:
+        import gymnasium as gym
+
+        space = gym.make(env_id).action_space
+        if not isinstance(space, gym.spaces.Box):
+            raise ValueError(f"the midpoint action needs a Box action space; {env_id} has {space}")
+        self.action = (space.low + space.high) / 2
+        self.num_timesteps, self.evaluator = 0, None
+
+    def predict(self, obs, deterministic: bool = True):
+        return self.action, None
 
 
 def record_path(env_id: str, algo: str, seed: int) -> Path:
-    return OUT / "runs" / f"{env_id}.{algo}.seed{seed}.json"
+    return OUT / "runs" / f"{env_id}.{algo.replace(' ', '-').replace(BORROWED, '.with-')}.seed{seed}.json"
 
 
 def run_one(env_id: str, algo: str, seed: int) -> dict:
@@ -55,14 +77,19 @@ def run_one(env_id: str, algo: str, seed: int) -> dict:
         def _on_step(self) -> bool:
             return time.process_time() - self.start < TRAIN_CPU_SECONDS
 
-    model = getattr(sb3_gradfree, algo)("MlpPolicy", env_id, seed=seed)
     cpu_start, wall_start = time.process_time(), time.perf_counter()
-    model.learn(10**9, callback=CpuTimeLimit())
+    if algo == MIDPOINT:
+        model: Any = MidpointAction(env_id)
+    else:
+        name, _, preset = algo.partition(BORROWED)
+        cls = getattr(sb3_gradfree, name)
+        model = cls.from_preset(preset, env_id, seed=seed) if preset else cls("MlpPolicy", env_id, seed=seed)
+        model.learn(10**9, callback=CpuTimeLimit())
+        model.env.close()
     train_cpu, train_wall = time.process_time() - cpu_start, time.perf_counter() - wall_start
     returns = held_out_returns(model, env_id, EPISODES, EVAL_SEED_OFFSET)
-    model.env.close()
     return {
-        "command": COMMAND,
+        "command": COMMAND if BORROWED not in algo else f"python -m benchmarks.studies.defaults --algos {algo}",
         "environment": {"date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **provenance()},
         "settings": {
             "env": env_id,
@@ -89,7 +116,8 @@ def run_child(env_id: str, algo: str, seed: int, cpu: int) -> subprocess.Popen[b
 
 
 def run_missing(envs: list[str], algos: list[str], seeds: list[int], jobs: int) -> None:
-    todo = [(e, a, s) for e in envs for a in algos for s in seeds if not record_path(e, a, s).exists()]
+    triples = [(e, a, s) for e in envs for a in algos for s in seeds] + [(e, MIDPOINT, 0) for e in envs]
+    todo = [triple for triple in triples if not record_path(*triple).exists()]
     print(f"{len(todo)} runs to do", flush=True)
     cpus = sorted(os.sched_getaffinity(0))[:jobs]
     running: dict[int, tuple[subprocess.Popen[bytes], str]] = {}  # cpu -> (child, what it runs)
@@ -145,16 +173,23 @@ def env_tables(records: list[dict]) -> list[str]:
                 solved = sum(r["mean"] >= limit for r in runs)
                 steps = statistics.mean(r["env_steps"] for r in runs)
                 worst = min(r["min"] for r in runs)
-                lines.append(f"| {algo} | {means} | {solved}/{len(runs)} | {worst:.1f} | {steps:,.0f} |")
+                lines.append(f"| {label(algo)} | {means} | {solved}/{len(runs)} | {worst:.1f} | {steps:,.0f} |")
         lines.append("")
     return lines
+
+
+def label(algo: str) -> str:
+    name, _, preset = algo.partition(BORROWED)
+    return f"{name}, {preset}'s preset" if preset else algo
 
 
 def protocol_line() -> str:
     return (
         f'Each run: `Algo("MlpPolicy", env_id, seed=seed)`, {TRAIN_CPU_SECONDS:.0f} s of the process\'s CPU time on'
         f" one core (torch on one thread), then {EPISODES} held-out episodes (env seeds {EVAL_SEED_OFFSET} + i)."
-        " Solved: the seeds whose held-out mean reaches gymnasium's threshold."
+        " Solved: the seeds whose held-out mean reaches gymnasium's threshold. The midpoint-action row: no training,"
+        " the midpoint of the action bounds at every step; a row naming another env's preset:"
+        " `Algo.from_preset(that_env, env_id, seed=seed)`."
     )
 
 
@@ -166,7 +201,7 @@ def markdown(records: list[dict]) -> str:
     lines = [
         "# The constructor defaults on envs without a preset: one minute of training on one core",
         "",
-        f"Command: `{COMMAND}`  ",
+        "Commands: " + ", ".join(f"`{command}`" for command in sorted({r["command"] for r in records})) + "  ",
         f"Dates: {dates[0]} to {dates[-1]}, commits {commits}, machine {machine_text(records[0]['environment']['machine'])}  ",
         "Versions: " + ", ".join(f"{k} {v}" for k, v in records[0]["environment"]["versions"].items()) + "  ",
         protocol_line(),
@@ -180,7 +215,8 @@ def docs_block(records: list[dict]) -> list[str]:
     from benchmarks.report.machines import machine_text
 
     machine = machine_text(records[0]["environment"]["machine"])
-    source = f"`{COMMAND}`, machine {machine}; the records: `benchmarks/results/defaults/`"
+    commands = ", ".join(f"`{command}`" for command in sorted({r["command"] for r in records}))
+    source = f"{commands}, machine {machine}; the records: `benchmarks/results/defaults/`"
     return [DOCS_START, protocol_line() + f" From {source}.", "", *env_tables(records), DOCS_END]
 
 
