@@ -56,6 +56,18 @@ def test_readme_results_table_is_what_the_report_makes_of_the_records():
     assert block_of(REPO_ROOT / "README.md", RESULTS_START, RESULTS_END) == expected, "run: python -m benchmarks.report"
 
 
+def test_the_defaults_study_tables_are_what_it_makes_of_its_records():
+    """benchmarks/results/defaults/defaults.md and the docs' block on envs without a preset come from the study's
+    records (`python -m benchmarks.studies.defaults` rewrites both)."""
+    from benchmarks.studies import defaults
+
+    records = defaults.load_records()
+    assert records, "no records in benchmarks/results/defaults/runs"
+    assert (defaults.OUT / "defaults.md").read_text() == defaults.markdown(records)
+    block = block_of(defaults.DOCS, defaults.DOCS_START, defaults.DOCS_END)
+    assert block == "\n".join(defaults.docs_block(records)), "run: python -m benchmarks.studies.defaults"
+
+
 def test_the_recommended_algorithm_of_each_env_has_the_best_mean_over_the_benchmark_seeds():
     """suite.yml's recommendation is the rule README states: the best mean final among the algorithms with at least
     5 benchmark seeds at their presets' budgets."""
