@@ -263,3 +263,26 @@ def test_the_headline_says_who_needs_fewer_env_steps_and_who_fewer_cpu_seconds_p
     one_seed = headline_returns_lines({"random": [record("a", None, -200.0)]})[2]
     assert "| -200.0 [-] (one seed) |" in one_seed
     assert headline_sentences({"sac-zoo": runs["sac-zoo"]}) == []  # ours missing: nothing to compare with
+
+
+def suite_records(algo: str, budget: int, finals: list[float], hyperparams: dict | None = None) -> list[dict]:
+    settings = {"budget_steps": budget, "hyperparams": hyperparams or {}}
+    return [
+        {"algo": algo, "settings": settings, "final_mean": final, "preset_hyperparams": {"n_timesteps": 1_000_000}}
+        for final in finals
+    ]
+
+
+def test_a_variant_of_a_preset_never_stands_for_it_in_readme_or_the_recommendation():
+    from benchmarks.report.results_table import as_shipped, longest_run, recommended_by_records
+    from benchmarks.report.suite import variant
+
+    shipped = suite_records("zeroth_order", 1_000_000, [350.0] * 5, {"evaluator": "envpool"})
+    longer = suite_records("zeroth_order", 2_000_000, [352.0] * 5)
+    better = suite_records("zeroth_order", 2_000_000, [360.0] * 5, {"learning_rate": "lin_0.4", "evaluator": "envpool"})
+    tuned = suite_records("cem", 1_000_000, [400.0] * 5, {"n_eval_episodes": 2})
+    runs = {"zo": shipped, "zo.variant": better, "zo.long": longer, "cem.variant": tuned}
+    assert [as_shipped(records) for records in runs.values()] == [True, False, True, False]
+    assert longest_run(runs, "zeroth_order") is longer  # the longest run of the preset, not the better variant
+    assert recommended_by_records(runs) == "zeroth_order"  # CEM's only run is a variant
+    assert variant(better) == ", with learning_rate lin_0.4" and variant(longer) == ""
