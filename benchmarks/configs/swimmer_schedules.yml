@@ -1,0 +1,20 @@
+# Swimmer-v5's ZerothOrder preset at the zoo's ARS budget (2M env steps) ends at 354.5 +/- 4.6 over the benchmark seeds
+# with its constant step size, 357.3 +/- 2.3 on the same seeds with the step size decaying linearly to 0 over the run
+# (suite.yml's Swimmer-v5.zeroth_order.zoo-budget-lr-decay; RL Zoo's published ARS: 355.3). Does the decay hold on
+# the search seeds 100-104 (the suite's benchmark seeds are 0-9), under the suite's protocol?
+#   python -m benchmarks.compare --config benchmarks/configs/swimmer_schedules.yml \
+#     --out benchmarks/results/swimmer_schedules --checkpoints /work/bench-state/swimmer-schedules-checkpoints --jobs 2
+#   python -m benchmarks.summary benchmarks/results/swimmer_schedules     # -> SUMMARY.md
+env: Swimmer-v5
+seeds: [100, 101, 102, 103, 104]
+checkpoint_every_seconds: 600
+evaluation:
+  every_steps: 50000
+  episodes: 10
+  final_episodes: 100       # env seeds final_seed_offset + i: disjoint from every training and periodic-eval seed
+  final_seed_offset: 10000000
+  periodic_seed_offset: 20000000
+
+runs:
+  preset-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000}
+  preset-lr-lin-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000, hyperparams: {learning_rate: lin_0.442}}
