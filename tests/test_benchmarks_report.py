@@ -265,10 +265,14 @@ def test_the_headline_says_who_needs_fewer_env_steps_and_who_fewer_cpu_seconds_p
     assert headline_sentences({"sac-zoo": runs["sac-zoo"]}) == []  # ours missing: nothing to compare with
 
 
-def suite_records(algo: str, budget: int, finals: list[float], hyperparams: dict | None = None) -> list[dict]:
-    settings = {"budget_steps": budget, "hyperparams": hyperparams or {}}
+def suite_records(algo: str, budget: int, finals: list[float], hyperparams: dict | None = None, **made) -> list[dict]:
+    """Records of a Swimmer-v5 suite run of ``algo``, made with its shipped preset updated by ``made``."""
+    from sb3_gradfree.hyperparams import load_preset
+
+    settings = {"budget_steps": budget, "hyperparams": hyperparams or {}, "preset": "auto"}
+    preset = {**load_preset(algo, "Swimmer-v5"), **made}
     return [
-        {"algo": algo, "settings": settings, "final_mean": final, "preset_hyperparams": {"n_timesteps": 1_000_000}}
+        {"algo": algo, "env": "Swimmer-v5", "settings": settings, "final_mean": final, "preset_hyperparams": preset}
         for final in finals
     ]
 
@@ -280,9 +284,11 @@ def test_a_variant_of_a_preset_never_stands_for_it_in_readme_or_the_recommendati
     shipped = suite_records("zeroth_order", 1_000_000, [350.0] * 5, {"evaluator": "envpool"})
     longer = suite_records("zeroth_order", 2_000_000, [352.0] * 5)
     better = suite_records("zeroth_order", 2_000_000, [360.0] * 5, {"learning_rate": "lin_0.4", "evaluator": "envpool"})
+    older = suite_records("zeroth_order", 3_000_000, [370.0] * 5, sigma=0.01)  # made before the preset's sigma changed
     tuned = suite_records("cem", 1_000_000, [400.0] * 5, {"n_eval_episodes": 2})
-    runs = {"zo": shipped, "zo.variant": better, "zo.long": longer, "cem.variant": tuned}
-    assert [as_shipped(records) for records in runs.values()] == [True, False, True, False]
-    assert longest_run(runs, "zeroth_order") is longer  # the longest run of the preset, not the better variant
+    runs = {"zo": shipped, "zo.variant": better, "zo.long": longer, "zo.older": older, "cem.variant": tuned}
+    assert [as_shipped(records) for records in runs.values()] == [True, False, True, False, False]
+    assert longest_run(runs, "zeroth_order") is longer  # the longest run of the preset as shipped, not a variant
     assert recommended_by_records(runs) == "zeroth_order"  # CEM's only run is a variant
-    assert variant(better) == ", with learning_rate lin_0.4" and variant(longer) == ""
+    assert variant(better) == ", with learning_rate lin_0.4" and variant(older) == ", with sigma 0.01"
+    assert variant(longer) == ""

@@ -9,7 +9,9 @@ must agree (a results test checks it).
 
 from __future__ import annotations
 
+import json
 from collections import defaultdict
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -40,19 +42,52 @@ def steps_text(steps: float) -> str:
 
 
 def own_budget(records: list[dict]) -> bool:
-    """Whether a suite run trains past its preset's budget (a run at a reference budget)."""
-    spec = records[0]["settings"]
-    preset_steps = records[0].get("preset_hyperparams", {}).get("n_timesteps")
-    return preset_steps is not None and spec["budget_steps"] > preset_steps
+    """Whether a suite run trains past its preset's budget (a run at a reference budget): the preset's ``n_timesteps``
+    as shipped now, else as the run recorded it."""
+    preset = shipped_preset(records) or records[0].get("preset_hyperparams", {})
+    preset_steps = preset.get("n_timesteps")
+    return preset_steps is not None and records[0]["settings"]["budget_steps"] > preset_steps
 
 
 #: hyperparameters a suite run may set and still be its preset as shipped: where training steps its envs
 SHIPPED_OVERRIDES = {"evaluator"}
 
 
+@cache
+def preset_text(algo: str, name: str) -> str | None:
+    from sb3_gradfree.hyperparams import load_preset
+
+    try:
+        return json.dumps(load_preset(algo, name))
+    except (KeyError, ValueError):
+        return None
+
+
+def shipped_preset(records: list[dict]) -> dict | None:
+    """The preset a suite run of ours trained, as the package ships it now (None: no preset, or not ours)."""
+    record = records[0]
+    if record["algo"] not in CLASS_NAMES or "preset_hyperparams" not in record:
+        return None
+    name = record["settings"].get("preset", "auto")
+    text = preset_text(record["algo"], record["env"] if name == "auto" else name)
+    return None if text is None else json.loads(text)
+
+
+def changes(records: list[dict]) -> dict:
+    """What a suite run trained differently from its preset as shipped now: its own hyperparameters (``evaluator``
+    aside), and the values it was made with where the shipped preset has changed since (the budget aside)."""
+    overrides = {k: v for k, v in records[0]["settings"].get("hyperparams", {}).items() if k not in SHIPPED_OVERRIDES}
+    shipped = shipped_preset(records)
+    if shipped is None:
+        return overrides
+    made = json.loads(json.dumps({**records[0]["preset_hyperparams"], **overrides}))  # as JSON compares: lists, not tuples
+    keys = sorted((set(made) | set(shipped)) - {"n_timesteps"})
+    return {key: made.get(key) for key in keys if made.get(key) != shipped.get(key)}
+
+
 def as_shipped(records: list[dict]) -> bool:
-    """Whether a suite run trains its preset as shipped (a run that changes a hyperparameter measures a variant)."""
-    return set(records[0]["settings"].get("hyperparams", {})) <= SHIPPED_OVERRIDES
+    """Whether a suite run trained its preset as shipped now (a run that differs measures a variant)."""
+    return not changes(records)
 
 
 def by_env(suite: dict[str, list[dict]]) -> dict[str, dict[str, list[dict]]]:

@@ -16,7 +16,7 @@ from benchmarks.report.machines import (
     on_machine,
     seconds_records,
 )
-from benchmarks.report.results_table import SHIPPED_OVERRIDES, as_shipped
+from benchmarks.report.results_table import changes
 from benchmarks.report.statistics import (
     summary_row,
     threshold,
@@ -52,11 +52,9 @@ OTHER_MACHINE = "other machine"
 
 
 def variant(records: list[dict]) -> str:
-    """What a run changes in its preset (empty for the preset as shipped)."""
-    if as_shipped(records):
-        return ""
-    changed = records[0]["settings"]["hyperparams"]
-    return ", with " + ", ".join(f"{key} {value}" for key, value in changed.items() if key not in SHIPPED_OVERRIDES)
+    """What a run changes in its preset as shipped (empty for the preset as shipped)."""
+    changed = changes(records)
+    return ", with " + ", ".join(f"{key} {value}" for key, value in changed.items()) if changed else ""
 
 
 def suite_env_rows(env_id: str, runs: dict[str, list[dict]], recommended: str | None, zoo: dict | None) -> list[str]:
