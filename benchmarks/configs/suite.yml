@@ -144,7 +144,7 @@ runs:
   BipedalWalker-v3.pgpe.15M: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000, seeds: *recommended,
                               hyperparams: {evaluator: envpool}, evaluation: {every_steps: 250000}}
   # Swimmer-v5's at the same budget with the centre's learning rate decaying linearly to 0 over the run (rl-zoo's
-  # lin_X), so that the last iterate settles
+  # lin_X), so that the last iterate settles; on the search seeds it did not (configs/swimmer_schedules.yml)
   Swimmer-v5.zeroth_order.zoo-budget-lr-decay: {env: Swimmer-v5, algo: zeroth_order, preset: auto, budget_steps: 2000000,
                                                 seeds: *recommended, hyperparams: {learning_rate: lin_0.442},
                                                 evaluation: {every_steps: 50000}}

@@ -5,6 +5,8 @@
 #   python -m benchmarks.compare --config benchmarks/configs/swimmer_schedules.yml \
 #     --out benchmarks/results/swimmer_schedules --checkpoints /work/bench-state/swimmer-schedules-checkpoints --jobs 2
 #   python -m benchmarks.summary benchmarks/results/swimmer_schedules     # -> SUMMARY.md
+# Result (SUMMARY.md): 356.5 +/- 3.9 with the decay against 355.8 +/- 4.0 (per seed -0.6, -5.2, +2.5, -4.5, +10.9):
+# not steadier and within the seeds' spread, so the preset keeps its constant step size.
 env: Swimmer-v5
 seeds: [100, 101, 102, 103, 104]
 checkpoint_every_seconds: 600
