@@ -59,6 +59,13 @@ def record_path(env_id: str, algo: str, seed: int) -> Path:
     return OUT / "runs" / f"{env_id}.{algo.replace(' ', '-').replace(BORROWED, '.with-')}.seed{seed}.json"
 
 
+def command_for(env_id: str, algo: str) -> str:
+    """The study's command that makes this run: the default one, or with the env or the borrowed preset it names."""
+    if BORROWED in algo:
+        return f"python -m benchmarks.studies.defaults --algos {algo}"
+    return COMMAND if env_id in ENVS else f"{COMMAND} --envs {env_id}"
+
+
 def run_one(env_id: str, algo: str, seed: int) -> dict:
     """One user's minute: the defaults, ``TRAIN_CPU_SECONDS`` of this process's CPU time, then the held-out episodes."""
     import torch
@@ -89,7 +96,7 @@ def run_one(env_id: str, algo: str, seed: int) -> dict:
     train_cpu, train_wall = time.process_time() - cpu_start, time.perf_counter() - wall_start
     returns = held_out_returns(model, env_id, EPISODES, EVAL_SEED_OFFSET)
     return {
-        "command": COMMAND if BORROWED not in algo else f"python -m benchmarks.studies.defaults --algos {algo}",
+        "command": command_for(env_id, algo),
         "environment": {"date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **provenance()},
         "settings": {
             "env": env_id,
