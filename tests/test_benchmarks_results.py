@@ -62,7 +62,7 @@ def test_the_defaults_study_tables_are_what_it_makes_of_its_records():
     from benchmarks.studies import defaults
 
     records = defaults.load_records()
-    assert records, "no records in benchmarks/results/defaults/runs"
+    assert records, "no records in benchmarks/results/defaults/records"
     assert (defaults.OUT / "defaults.md").read_text() == defaults.markdown(records)
     block = block_of(defaults.DOCS, defaults.DOCS_START, defaults.DOCS_END)
     assert block == "\n".join(defaults.docs_block(records)), "run: python -m benchmarks.studies.defaults"

@@ -4,7 +4,7 @@ episodes. An env counts as solved by a run whose held-out mean reaches gymnasium
 
 Read top to bottom: settings, one run (a child process pinned to one CPU, torch on one thread), the driver that runs
 the missing (env, algorithm, seed) triples two at a time, and the table. Each run's record is written on its own
-(``benchmarks/results/defaults/runs/``), so an interrupted study resumes where it stopped; the table
+(``benchmarks/results/defaults/records/``), so an interrupted study resumes where it stopped; the table
 (``defaults.md``) is regenerated from the records with the command, versions and machine.
 
     python -m benchmarks.studies.defaults --jobs 2
@@ -56,7 +56,7 @@ class MidpointAction:
 
 
 def record_path(env_id: str, algo: str, seed: int) -> Path:
-    return OUT / "runs" / f"{env_id}.{algo.replace(' ', '-').replace(BORROWED, '.with-')}.seed{seed}.json"
+    return OUT / "records" / f"{env_id}.{algo.replace(' ', '-').replace(BORROWED, '.with-')}.seed{seed}.json"
 
 
 def command_for(env_id: str, algo: str) -> str:
@@ -156,7 +156,7 @@ DOCS = Path(__file__).resolve().parents[2] / "docs" / "presets.md"
 
 
 def load_records() -> list[dict]:
-    return [json.loads(path.read_text()) for path in sorted((OUT / "runs").glob("*.json"))]
+    return [json.loads(path.read_text()) for path in sorted((OUT / "records").glob("*.json"))]
 
 
 def env_tables(records: list[dict]) -> list[str]:
