@@ -55,11 +55,12 @@ SHIPPED_OVERRIDES = {"evaluator"}
 
 @cache
 def preset_text(algo: str, name: str) -> str | None:
+    """The shipped preset as JSON (cached; a fresh dict per caller), None where the algorithm ships none by that name."""
     from sb3_gradfree.hyperparams import load_preset
 
     try:
         return json.dumps(load_preset(algo, name))
-    except (KeyError, ValueError):
+    except ValueError:  # load_preset's unknown preset name
         return None
 
 
