@@ -153,6 +153,14 @@ runs:
   BipedalWalker-v3.pgpe.15M-2-episodes: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000,
                                          seeds: *recommended, hyperparams: {evaluator: envpool, n_eval_episodes: 2},
                                          evaluation: {every_steps: 250000}}
+  # BipedalWalker-v3's at 15M with the centre's learning rate decaying linearly to 0 over the run (as PGPE's default
+  # does): the 15M runs pass 300 on the periodic checks and then fall back in their last millions of steps
+  BipedalWalker-v3.pgpe.15M-lr-decay: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000,
+                                       seeds: *recommended, hyperparams: {evaluator: envpool, learning_rate: lin_0.0247},
+                                       evaluation: {every_steps: 250000}}
+  # Swimmer-v5's CMAES preset at the zoo's budget: at 1M its two seeds were the steadiest (352.2 +/- 0.3)
+  Swimmer-v5.cmaes.zoo-budget: {env: Swimmer-v5, algo: cmaes, preset: auto, budget_steps: 2000000, seeds: *recommended,
+                                evaluation: {every_steps: 50000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare
