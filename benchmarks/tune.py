@@ -5,8 +5,9 @@ search seed, pruned on its periodic evaluations; then the best trials again on e
 Read top to bottom: settings (benchmarks/configs/tune.yml), one trial, the search, the confirmation, the summary.
 
 - A trial trains on search seed ``seeds[trial.number % len(seeds)]`` (never a benchmark seed) for the env's
-  ``budget_steps``. Its periodic evaluations (the protocol's fixed-seed episodes) go to Optuna's pruner (median,
-  after the env's warm-up evaluations); its value is the mean return of the final policy over ``final_episodes``
+  ``budget_steps``. Its periodic evaluations (the protocol's fixed-seed episodes) go to the pruner (Optuna's median
+  pruner, or where the env names it the margin pruner, which stops only trials far behind the best; both after the
+  env's warm-up evaluations); its value is the mean return of the final policy over ``final_episodes``
   held-out episodes.
 - The study lives in an SQLite file under ``--storage`` (outside the checkout): a killed search resumes with the
   next trial when started again (the trial that was running is marked failed and not counted). The summary is
@@ -72,9 +73,9 @@ def load_settings(path: Path, env_id: str, algo: str, budget_steps: int | None =
         raise SystemExit(f"--env: {env_id} is not in {path}; its envs: {', '.join(config['envs'])}")
     if algo not in SEARCH_SPACES:
         raise SystemExit(f"--algo: {algo!r} has no search space; accepted: {', '.join(SEARCH_SPACES)}")
-    env = config["envs"][env_id]
     if budget_steps is not None and budget_steps < 1:
         raise SystemExit(f"--budget-steps must be a positive number of env steps, got {budget_steps}")
+    env = env_config(config, env_id, budget_steps)
     name = algo if budget_steps is None else f"{algo}-{budget_steps}steps"
     return {
         "env": env_id,
@@ -89,14 +90,50 @@ def load_settings(path: Path, env_id: str, algo: str, budget_steps: int | None =
         "evaluation": {**config["evaluation"], **env.get("evaluation", {})},
         "warmup_evaluations": env.get("warmup_evaluations", config["warmup_evaluations"]),
         "startup_trials": env.get("startup_trials", config["startup_trials"]),
+        "pruner": pruner_settings({**config.get("pruner", {"kind": "median"}), **env.get("pruner", {})}, env_id),
     }
 
 
-def load_plan(path: Path, env_id: str, algo: str) -> dict[str, int]:
+#: what an env's search of its own (``--budget-steps N``, the env's ``searches: {N: ...}``) may set apart from its
+#: env's search
+OWN_SEARCH_SETTINGS = ("evaluation", "warmup_evaluations", "startup_trials", "pruner", "plan", "engine", "first_trials")
+
+
+def env_config(config: dict, env_id: str, budget_steps: int | None) -> dict:
+    """The env's entry of tune.yml, with what its search at ``budget_steps`` sets apart where it has its own."""
+    env = config["envs"][env_id]
+    own = env.get("searches", {}).get(budget_steps, {})
+    unknown = sorted(set(own) - set(OWN_SEARCH_SETTINGS))
+    if unknown:
+        raise SystemExit(
+            f"tune.yml envs.{env_id}.searches.{budget_steps}: {unknown} are not a search's own; accepted: "
+            f"{', '.join(OWN_SEARCH_SETTINGS)}"
+        )
+    return {**env, **own}
+
+
+#: the pruners a search may use, and the settings each takes besides ``kind``
+PRUNERS = {"median": (), "margin": ("margin",)}
+
+
+def pruner_settings(pruner: dict, env_id: str) -> dict:
+    kind = pruner.get("kind")
+    if kind not in PRUNERS:
+        raise SystemExit(f"tune.yml envs.{env_id}.pruner.kind: {kind!r} is not a pruner; accepted: {', '.join(PRUNERS)}")
+    given, accepted = set(pruner) - {"kind"}, set(PRUNERS[kind])
+    if given != accepted:
+        raise SystemExit(f"tune.yml envs.{env_id}.pruner: the {kind} pruner takes {sorted(accepted)}, got {sorted(given)}")
+    margin = pruner.get("margin")
+    if kind == "margin" and (isinstance(margin, bool) or not isinstance(margin, (int, float)) or margin <= 0):
+        raise SystemExit(f"tune.yml envs.{env_id}.pruner.margin: a positive fraction of the best report, got {margin!r}")
+    return pruner
+
+
+def load_plan(path: Path, env_id: str, algo: str, budget_steps: int | None = None) -> dict[str, int]:
     """How many trials a search of the algorithm runs, and how many of its best it confirms: tune.yml's plan, where
-    the env's own ``plan`` may change a count."""
+    the env's own ``plan`` (or that of its search at ``budget_steps``) may change a count."""
     config = yaml.safe_load(path.read_text())
-    env_plan = config.get("envs", {}).get(env_id, {}).get("plan", {})
+    env_plan = env_config(config, env_id, budget_steps).get("plan", {}) if env_id in config.get("envs", {}) else {}
     counts = {}
     for key in ("trials", "confirm"):
         named = {**config.get("plan", {}).get(key, {}), **env_plan.get(key, {})}
@@ -205,11 +242,46 @@ def open_study(settings: dict, database: Path) -> optuna.Study:
         storage=f"sqlite:///{database}",
         load_if_exists=True,
         direction="maximize",
-        pruner=optuna.pruners.MedianPruner(
-            n_startup_trials=settings["startup_trials"],
-            n_warmup_steps=settings["warmup_evaluations"] * settings["evaluation"]["every_steps"],
-        ),
+        pruner=pruner(settings),
     )
+
+
+def pruner(settings: dict) -> optuna.pruners.BasePruner:
+    waits = {
+        "n_startup_trials": settings["startup_trials"],
+        "n_warmup_steps": settings["warmup_evaluations"] * settings["evaluation"]["every_steps"],
+    }
+    if settings["pruner"]["kind"] == "margin":
+        return MarginPruner(settings["pruner"]["margin"], **waits)
+    return optuna.pruners.MedianPruner(**waits)
+
+
+class MarginPruner(optuna.pruners.BasePruner):
+    """Prunes a trial whose report is more than ``margin`` (a fraction of the best report's size) below the best
+    report of the finished trials at the same env step. Where many trials are near the ceiling, the median pruner
+    stops half of them by chance; this one stops only the trials far behind the best, so that long trials which
+    climb late are not judged by where they stood early.
+
+    :param margin: how far below the best report a trial may fall, as a fraction of the best's magnitude
+    :param n_startup_trials: finished trials before any trial is pruned
+    :param n_warmup_steps: the first step at which a trial may be pruned
+    """
+
+    def __init__(self, margin: float, n_startup_trials: int, n_warmup_steps: int):
+        self.margin, self.n_startup_trials, self.n_warmup_steps = margin, n_startup_trials, n_warmup_steps
+
+    def prune(self, study: optuna.Study, trial: optuna.trial.FrozenTrial) -> bool:
+        step = trial.last_step
+        if step is None or step < self.n_warmup_steps:
+            return False
+        finished = study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
+        if len(finished) < self.n_startup_trials:
+            return False
+        reports = [other.intermediate_values[step] for other in finished if step in other.intermediate_values]
+        if not reports:
+            return False
+        best = max(reports)
+        return trial.intermediate_values[step] < best - self.margin * abs(best)
 
 
 def space_change(the_study: optuna.Study, algo: str) -> str | None:
@@ -425,7 +497,8 @@ def summary_markdown(record: dict, presets: Path) -> str:
         "",
         f"Command: `{record['command']}` (settings in benchmarks/configs/tune.yml)  ",
         f"Budget {record['settings']['budget_steps']:,} env steps per trial, search seeds {record['settings']['seeds']}."
-        + engine_line(record["settings"].get("engine", {})),
+        + engine_line(record["settings"].get("engine", {}))
+        + pruner_line(record["settings"].get("pruner", {"kind": "median"})),
         "",
         "| trial | state | seed | final (held-out) | CPU s | confirmation finals | parameters |",
         "|---:|---|---:|---:|---:|---|---|",
@@ -448,6 +521,12 @@ def summary_markdown(record: dict, presets: Path) -> str:
         lines += [yaml.safe_dump({record["settings"]["env"]: chosen["preset"]}, sort_keys=False).strip(), "```", ""]
         lines.append(shipped_line(record, presets))
     return "\n".join(lines) + "\n"
+
+
+def pruner_line(pruner: dict) -> str:
+    if pruner["kind"] != "margin":
+        return ""  # the median pruner, as every search before the margin pruner
+    return f" Pruned only where a trial's report is more than {pruner['margin']:.0%} below the best finished trial's."
 
 
 def engine_line(engine: dict) -> str:
@@ -552,7 +631,11 @@ def main() -> None:
 
     if not args.summary:
         given = {"trials": args.trials or 0, "confirm": args.confirm or 0}  # one count given: the other is none
-        counts = load_plan(args.config, args.env, args.algo) if args.trials is None and args.confirm is None else given
+        counts = (
+            load_plan(args.config, args.env, args.algo, args.budget_steps)
+            if args.trials is None and args.confirm is None
+            else given
+        )
         search(the_study, settings, counts["trials"], after_each=write)
         confirm(the_study, settings, counts["confirm"], after_each=write)
     record = summary(the_study, settings)

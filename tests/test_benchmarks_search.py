@@ -22,8 +22,9 @@ def run(*args: str) -> subprocess.CompletedProcess:
 
 
 def test_every_first_trial_of_the_searches_is_a_point_of_its_search_space():
-    """The known settings a search starts from (tune.yml's first_trials) must be values its space can draw: Optuna
-    would otherwise warn and run them anyway, and TPE would learn from a point outside its space."""
+    """The known settings a search starts from (tune.yml's first_trials, an env's and its own-budget searches') must be
+    values its space can draw: Optuna would otherwise warn and run them anyway, and TPE would learn from a point
+    outside its space."""
     import warnings
 
     import optuna
@@ -31,11 +32,10 @@ def test_every_first_trial_of_the_searches_is_a_point_of_its_search_space():
     from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
 
     config = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())
+    searches = list(config["envs"].values())
+    searches += [own for env in config["envs"].values() for own in env.get("searches", {}).values()]
     first_trials = [
-        (algo, params)
-        for env in config["envs"].values()
-        for algo, trials in env.get("first_trials", {}).items()
-        for params in trials
+        (algo, params) for search in searches for algo, trials in search.get("first_trials", {}).items() for params in trials
     ]
     assert len(first_trials) >= 6
     for env_id in ("Swimmer-v5", "Hopper-v5", "HalfCheetah-v5", "Walker2d-v5", "BipedalWalker-v3"):
@@ -286,3 +286,78 @@ def test_a_resumed_search_draws_anew_and_a_study_of_an_older_space_is_rebuilt(tm
     draw(rebuilt)  # a new trial beside the rebuilt ones
     tune.search(rebuilt, {**settings, "first_trials": [first]}, n_trials=0)
     assert not rebuilt.get_trials(states=(optuna.trial.TrialState.WAITING,))  # the first trial that raised is not redone
+
+
+def test_the_margin_pruner_stops_only_trials_far_behind_the_best_finished_one():
+    """Optuna's median pruner stops half of a crowd of near-ceiling trials; the margin pruner stops a trial only where
+    its report is more than the margin below the best finished trial's at that step, after the startup trials and the
+    warm-up steps."""
+    import optuna
+
+    pruner = tune.MarginPruner(0.2, n_startup_trials=2, n_warmup_steps=200)
+    the_study = optuna.create_study(direction="maximize", pruner=pruner)
+    unit = optuna.distributions.FloatDistribution(0.0, 1.0)
+
+    def finished(reports: dict[int, float]) -> None:
+        the_study.add_trial(
+            optuna.trial.create_trial(params={"x": 0.5}, distributions={"x": unit}, value=0.0, intermediate_values=reports)
+        )
+
+    def stopped(step: int, value: float) -> bool:
+        trial = the_study.ask()
+        trial.report(value, step=step)
+        stop = trial.should_prune()
+        the_study.tell(trial, state=optuna.trial.TrialState.PRUNED if stop else optuna.trial.TrialState.FAIL)
+        return stop
+
+    finished({100: 50.0, 200: 1000.0, 300: 1000.0})
+    assert not stopped(300, 10.0)  # one finished trial: fewer than the startup trials
+    finished({100: 40.0, 200: 950.0, 300: 990.0})
+    assert not stopped(100, 10.0)  # before the warm-up steps
+    assert not stopped(300, 801.0) and stopped(300, 799.0)  # the best report 1000: pruned below 800
+    assert not stopped(250, -1e9)  # no finished trial reported at this step
+    median = optuna.create_study(
+        direction="maximize", pruner=optuna.pruners.MedianPruner(n_startup_trials=2, n_warmup_steps=200)
+    )
+    for reports in ({300: 1000.0}, {300: 990.0}):
+        median.add_trial(
+            optuna.trial.create_trial(params={"x": 0.5}, distributions={"x": unit}, value=0.0, intermediate_values=reports)
+        )
+    near = median.ask()
+    near.report(980.0, step=300)
+    assert near.should_prune()  # within 2% of the best, and stopped by the median pruner
+
+
+def test_a_search_of_its_own_budget_sets_its_pruner_evaluations_and_plan_apart(tmp_path):
+    import optuna
+
+    config = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())
+    config["envs"]["CartPole-v1"]["searches"] = {
+        200_000: {
+            "pruner": {"kind": "margin", "margin": 0.25},
+            "evaluation": {"every_steps": 20_000},
+            "plan": {"trials": {"cem": 3}},
+        }
+    }
+    path = tmp_path / "tune.yml"
+    path.write_text(yaml.safe_dump(config))
+    own = tune.load_settings(path, "CartPole-v1", "cem", budget_steps=200_000)
+    assert own["pruner"] == {"kind": "margin", "margin": 0.25} and own["evaluation"]["every_steps"] == 20_000
+    assert isinstance(tune.pruner(own), tune.MarginPruner) and tune.pruner(own).n_warmup_steps == 20_000 * 3
+    assert tune.load_plan(path, "CartPole-v1", "cem", 200_000)["trials"] == 3
+    usual = tune.load_settings(path, "CartPole-v1", "cem")
+    assert usual["pruner"] == {"kind": "median"} and isinstance(tune.pruner(usual), optuna.pruners.MedianPruner)
+    assert tune.load_plan(path, "CartPole-v1", "cem")["trials"] == config["plan"]["trials"]["cem"]
+    assert "more than 25% below the best" in tune.summary_markdown(
+        {"settings": own, "command": "c", "trials": [], "chosen": None}, tmp_path
+    )
+    for wrong, message in (
+        ({"pruner": {"kind": "percentile"}}, r"pruner.kind: 'percentile' is not a pruner; accepted: median, margin"),
+        ({"pruner": {"kind": "margin"}}, r"the margin pruner takes \['margin'\], got \[\]"),
+        ({"pruner": {"kind": "margin", "margin": -1}}, r"pruner.margin: a positive fraction of the best report, got -1"),
+        ({"n_timesteps": 5}, r"searches.200000: \['n_timesteps'\] are not a search's own; accepted: evaluation"),
+    ):
+        config["envs"]["CartPole-v1"]["searches"] = {200_000: wrong}
+        path.write_text(yaml.safe_dump(config))
+        with pytest.raises(SystemExit, match=message):
+            tune.load_settings(path, "CartPole-v1", "cem", budget_steps=200_000)

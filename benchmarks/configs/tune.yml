@@ -18,6 +18,10 @@
 # 1/5, while its trials had reached 359.3, 354.8, 356.7 in 1M) and for the four envs the CPU of this project cannot
 # afford at the zoo's (Hopper-v5 3M of its 7M, HalfCheetah-v5 5M of 12.5M, Walker2d-v5 5M of 75M, BipedalWalker-v3
 # 5M of 100M).
+# pruner: Optuna's median pruner unless an env's search names the margin pruner (tune.py's MarginPruner), which
+# stops only trials far behind the best finished one.
+# searches: an env's searches of their own budget (tune.py --budget-steps N), with what they set apart from the
+# env's search (evaluations, warm-up, startup trials, pruner, plan, engine, first trials).
 # plan: the trials of a search run without --trials and --confirm, and how many of its best are confirmed on the
 # other search seeds (an env's own plan may change a count). The classic envs' searches and LunarLander-v3's
 # ZerothOrder and PopulationES ones ran 20-62 trials and confirmed 3 (their summaries list them); the others run this
@@ -157,6 +161,21 @@ envs:
              {n_directions: 8, learning_rate: 0.03, sigma: 0.2023, stdev_learning_rate: 0.1, <<: *nobias-raw}]
       cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *mlp-normalised},
               {n_perturbations: 8, sigma: 0.2023, separable: false, <<: *nobias-raw}]
+    # Trials of the preset's 5M env steps (python -m benchmarks.tune --env BipedalWalker-v3 --algo pgpe
+    # --budget-steps 5000000): at 1M every trial still fell (the choices' finals -62 to -87), so the 1M ranking could
+    # not tell a walker from one that stands. PGPE and CEM (the two that walk at 5M on a benchmark seed), each from
+    # its shipped preset, then the sampler's; the margin pruner, not before 2M steps.
+    searches:
+      5000000:
+        evaluation: {every_steps: 250000}
+        warmup_evaluations: 8
+        startup_trials: 2
+        pruner: {kind: margin, margin: 0.5}
+        plan: {trials: {pgpe: 4, cem: 4}, confirm: {pgpe: 1, cem: 1}}
+        first_trials:
+          pgpe: [{n_directions: 8, learning_rate: 0.024682860356488763, sigma: 0.1387651682236214,
+                  stdev_learning_rate: 0.06214601846281923, <<: *nobias-raw}]
+          cem: [{n_perturbations: 16, elite_fraction: 0.25, sigma: 0.2023, extra_noise: 0.01, <<: *nobias-raw}]
   Swimmer-v5:
     n_timesteps: 1000000
     budget_steps: 1000000
@@ -214,3 +233,21 @@ envs:
       cem: [{n_perturbations: 64, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *nobias-normalised}]
       pgpe: [{n_directions: 50, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *nobias-normalised}]
       cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *nobias-normalised}]
+    # Trials of 4M env steps (python -m benchmarks.tune --env Walker2d-v5 --algo cmaes --budget-steps 4000000): the
+    # 1M-step trials ranked the settings other than the 5M benchmark seeds did (CEM's choice 942.7, 385.0, 400.6 at
+    # 1M, 1984.8 +/- 565.1 at 5M). CMAES, CEM and PopulationES (within 130 of each other at 5M), each from its
+    # shipped preset, then the sampler's; the margin pruner, not before 1.5M steps.
+    searches:
+      4000000:
+        evaluation: {every_steps: 250000}
+        warmup_evaluations: 6
+        startup_trials: 2
+        pruner: {kind: margin, margin: 0.5}
+        plan: {trials: {cmaes: 4, cem: 4, population_es: 4}, confirm: {cmaes: 1, cem: 1, population_es: 1}}
+        first_trials:
+          cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *nobias-normalised}]
+          cem: [{n_perturbations: 16, elite_fraction: 0.39632219169165567, sigma: 0.1647439348783759,
+                 extra_noise: 0.0012665020213609153, network: mlp32, normalize_obs: true, zero_output: false,
+                 n_eval_episodes: 1, common_random_numbers: true}]
+          population_es: [{n_perturbations: 64, sigma: 0.11398577172410275, top_k: 4, elitism: true, network: mlp64,
+                           normalize_obs: true, zero_output: true, n_eval_episodes: 3, common_random_numbers: true}]
