@@ -203,6 +203,24 @@ envs:
       cem: [{n_perturbations: 16, elite_fraction: 0.25, sigma: 0.05, extra_noise: 0.01, <<: *nobias-normalised}]
       pgpe: [{n_directions: 8, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *nobias-normalised}]
       cmaes: [{n_perturbations: 16, sigma: 0.05, separable: false, <<: *nobias-normalised}]
+    # Trials of the preset's 3M env steps (python -m benchmarks.tune --env Hopper-v5 --algo cem --budget-steps
+    # 3000000): the 1M ranking put ZerothOrder first (2995.6, 2510.9, 2909.3), its 5 benchmark seeds at 3M ended
+    # 2860.5 +/- 405.4 and CEM's 3100.7 +/- 291.6. CEM, ZerothOrder and PGPE, each from its shipped preset, then the
+    # sampler's; the margin pruner, not before 1M steps.
+    searches:
+      3000000:
+        evaluation: {every_steps: 200000}
+        warmup_evaluations: 5
+        startup_trials: 2
+        pruner: {kind: margin, margin: 0.3}
+        plan: {trials: {cem: 4, zeroth_order: 4, pgpe: 4}, confirm: {cem: 1, zeroth_order: 1, pgpe: 1}}
+        first_trials:
+          cem: [{n_perturbations: 16, elite_fraction: 0.39632219169165567, sigma: 0.1647439348783759,
+                 extra_noise: 0.0012665020213609153, network: mlp32, normalize_obs: true, zero_output: false,
+                 n_eval_episodes: 1, common_random_numbers: true}]
+          zeroth_order: [{n_directions: 8, top_fraction: 0.5, sigma: 0.020017861595057845,
+                          learning_rate: 0.672409379520439, <<: *nobias-normalised}]
+          pgpe: [{n_directions: 8, learning_rate: 0.01, sigma: 0.05, stdev_learning_rate: 0.1, <<: *nobias-normalised}]
   HalfCheetah-v5:
     n_timesteps: 5000000
     budget_steps: 1000000
