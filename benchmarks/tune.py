@@ -119,13 +119,13 @@ PRUNERS = {"median": (), "margin": ("margin",)}
 def pruner_settings(pruner: dict, env_id: str) -> dict:
     kind = pruner.get("kind")
     if kind not in PRUNERS:
-        raise SystemExit(f"tune.yml envs.{env_id}.pruner.kind: {kind!r} is not a pruner; accepted: {', '.join(PRUNERS)}")
+        raise SystemExit(f"tune.yml, {env_id}'s pruner.kind: {kind!r} is not a pruner; accepted: {', '.join(PRUNERS)}")
     given, accepted = set(pruner) - {"kind"}, set(PRUNERS[kind])
     if given != accepted:
-        raise SystemExit(f"tune.yml envs.{env_id}.pruner: the {kind} pruner takes {sorted(accepted)}, got {sorted(given)}")
+        raise SystemExit(f"tune.yml, {env_id}'s pruner: the {kind} pruner takes {sorted(accepted)}, got {sorted(given)}")
     margin = pruner.get("margin")
     if kind == "margin" and (isinstance(margin, bool) or not isinstance(margin, (int, float)) or margin <= 0):
-        raise SystemExit(f"tune.yml envs.{env_id}.pruner.margin: a positive fraction of the best report, got {margin!r}")
+        raise SystemExit(f"tune.yml, {env_id}'s pruner.margin: a positive fraction of the best report, got {margin!r}")
     return pruner
 
 
