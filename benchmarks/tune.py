@@ -75,7 +75,7 @@ def load_settings(path: Path, env_id: str, algo: str, budget_steps: int | None =
         raise SystemExit(f"--algo: {algo!r} has no search space; accepted: {', '.join(SEARCH_SPACES)}")
     if budget_steps is not None and budget_steps < 1:
         raise SystemExit(f"--budget-steps must be a positive number of env steps, got {budget_steps}")
-    env = env_config(config, env_id, budget_steps)
+    env = env_config(config, env_id, budget_steps, path)
     name = algo if budget_steps is None else f"{algo}-{budget_steps}steps"
     return {
         "env": env_id,
@@ -87,10 +87,10 @@ def load_settings(path: Path, env_id: str, algo: str, budget_steps: int | None =
         "hyperparams": env.get("hyperparams", {}),  # fixed for every trial (e.g. the survival-bonus offset)
         "engine": engine_settings(env.get("engine", {}), env_id),  # what trials train on; not part of the preset
         "first_trials": env.get("first_trials", {}).get(algo, []),  # known settings, tried before the sampler's
-        "evaluation": {**config["evaluation"], **env.get("evaluation", {})},
+        "evaluation": {**config["evaluation"], **env.get("evaluation", {})},  # key by key
         "warmup_evaluations": env.get("warmup_evaluations", config["warmup_evaluations"]),
         "startup_trials": env.get("startup_trials", config["startup_trials"]),
-        "pruner": pruner_settings({**config.get("pruner", {"kind": "median"}), **env.get("pruner", {})}, env_id),
+        "pruner": pruner_settings(env.get("pruner", config.get("pruner", {"kind": "median"})), f"{path} ({env_id})"),
     }
 
 
@@ -99,33 +99,45 @@ def load_settings(path: Path, env_id: str, algo: str, budget_steps: int | None =
 OWN_SEARCH_SETTINGS = ("evaluation", "warmup_evaluations", "startup_trials", "pruner", "plan", "engine", "first_trials")
 
 
-def env_config(config: dict, env_id: str, budget_steps: int | None) -> dict:
-    """The env's entry of tune.yml, with what its search at ``budget_steps`` sets apart where it has its own."""
+def env_config(config: dict, env_id: str, budget_steps: int | None, path: Path) -> dict:
+    """The env's entry of tune.yml, with what its search at ``budget_steps`` sets apart where it has its own
+    (``evaluation`` and ``plan`` key by key; the others in place of the env's)."""
     env = config["envs"][env_id]
-    own = env.get("searches", {}).get(budget_steps, {})
+    searches = env.get("searches", {})
+    if not all(isinstance(steps, int) and not isinstance(steps, bool) for steps in searches):
+        raise SystemExit(f"{path} envs.{env_id}.searches: keys are budgets in env steps (integers), got {list(searches)}")
+    if budget_steps is not None and searches and budget_steps not in searches:
+        print(f"{env_id} has searches of their own at {list(searches)} env steps, not {budget_steps}: the env's settings")
+    own = searches.get(budget_steps) or {}
     unknown = sorted(set(own) - set(OWN_SEARCH_SETTINGS))
     if unknown:
         raise SystemExit(
-            f"tune.yml envs.{env_id}.searches.{budget_steps}: {unknown} are not a search's own; accepted: "
+            f"{path} envs.{env_id}.searches.{budget_steps}: {unknown} are not a search's own; accepted: "
             f"{', '.join(OWN_SEARCH_SETTINGS)}"
         )
-    return {**env, **own}
+    merged = {**env, **own}
+    merged["evaluation"] = {**env.get("evaluation", {}), **own.get("evaluation", {})}
+    plans = env.get("plan", {}), own.get("plan", {})
+    merged["plan"] = {key: {**plans[0].get(key, {}), **plans[1].get(key, {})} for key in ("trials", "confirm")}
+    return merged
 
 
 #: the pruners a search may use, and the settings each takes besides ``kind``
 PRUNERS = {"median": (), "margin": ("margin",)}
 
 
-def pruner_settings(pruner: dict, env_id: str) -> dict:
-    kind = pruner.get("kind")
-    if kind not in PRUNERS:
-        raise SystemExit(f"tune.yml, {env_id}'s pruner.kind: {kind!r} is not a pruner; accepted: {', '.join(PRUNERS)}")
+def pruner_settings(pruner: Any, where: str) -> dict:
+    """The pruner that tune.yml names (the most specific of its own search's, the env's, the file's), checked."""
+    if not isinstance(pruner, dict) or pruner.get("kind") not in PRUNERS:
+        kind = pruner.get("kind") if isinstance(pruner, dict) else pruner
+        raise SystemExit(f"{where} pruner.kind: {kind!r} is not a pruner; accepted: {', '.join(PRUNERS)}")
+    kind = pruner["kind"]
     given, accepted = set(pruner) - {"kind"}, set(PRUNERS[kind])
     if given != accepted:
-        raise SystemExit(f"tune.yml, {env_id}'s pruner: the {kind} pruner takes {sorted(accepted)}, got {sorted(given)}")
+        raise SystemExit(f"{where} pruner: the {kind} pruner takes {sorted(accepted)}, got {sorted(given)}")
     margin = pruner.get("margin")
-    if kind == "margin" and (isinstance(margin, bool) or not isinstance(margin, (int, float)) or margin <= 0):
-        raise SystemExit(f"tune.yml, {env_id}'s pruner.margin: a positive fraction of the best report, got {margin!r}")
+    if kind == "margin" and (isinstance(margin, bool) or not isinstance(margin, (int, float)) or not 0 < margin < 1):
+        raise SystemExit(f"{where} pruner.margin: a fraction of the leader's progress, between 0 and 1, got {margin!r}")
     return pruner
 
 
@@ -133,7 +145,7 @@ def load_plan(path: Path, env_id: str, algo: str, budget_steps: int | None = Non
     """How many trials a search of the algorithm runs, and how many of its best it confirms: tune.yml's plan, where
     the env's own ``plan`` (or that of its search at ``budget_steps``) may change a count."""
     config = yaml.safe_load(path.read_text())
-    env_plan = env_config(config, env_id, budget_steps).get("plan", {}) if env_id in config.get("envs", {}) else {}
+    env_plan = env_config(config, env_id, budget_steps, path)["plan"] if env_id in config.get("envs", {}) else {}
     counts = {}
     for key in ("trials", "confirm"):
         named = {**config.get("plan", {}).get(key, {}), **env_plan.get(key, {})}
@@ -168,9 +180,9 @@ def train_trial(settings: dict, kwargs: dict, seed: int, trial: optuna.Trial | N
     config = {"env": settings["env"], "evaluation": settings["evaluation"], "runs": {"trial": spec}}
 
     def report(entry: dict) -> None:
-        if trial is None or entry["steps"] == 0 or entry["steps"] >= settings["budget_steps"]:
+        if trial is None or entry["steps"] >= settings["budget_steps"]:
             return
-        trial.report(entry["mean"], step=entry["steps"])
+        trial.report(entry["mean"], step=entry["steps"])  # step 0 too: the untrained return the margin pruner needs
         if trial.should_prune():
             raise optuna.TrialPruned(f"pruned at {entry['steps']} env steps: {entry['mean']:.1f}")
 
@@ -257,12 +269,12 @@ def pruner(settings: dict) -> optuna.pruners.BasePruner:
 
 
 class MarginPruner(optuna.pruners.BasePruner):
-    """Prunes a trial whose report is more than ``margin`` (a fraction of the best report's size) below the best
-    report of the finished trials at the same env step. Where many trials are near the ceiling, the median pruner
-    stops half of them by chance; this one stops only the trials far behind the best, so that long trials which
-    climb late are not judged by where they stood early.
+    """Stops a trial whose best report so far is behind the best finished trial's report at the same env step by
+    more than ``margin`` of that trial's progress (its report there less its report at step 0, the untrained
+    policy's return). Where many trials are near the ceiling, the median pruner stops half of them by chance; this
+    one stops only the trials far behind the leader, and a trial judged by its best report is not stopped for a dip.
 
-    :param margin: how far below the best report a trial may fall, as a fraction of the best's magnitude
+    :param margin: how far below the leader a trial may be, as a fraction of the leader's progress since step 0
     :param n_startup_trials: finished trials before any trial is pruned
     :param n_warmup_steps: the first step at which a trial may be pruned
     """
@@ -277,11 +289,13 @@ class MarginPruner(optuna.pruners.BasePruner):
         finished = study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
         if len(finished) < self.n_startup_trials:
             return False
-        reports = [other.intermediate_values[step] for other in finished if step in other.intermediate_values]
-        if not reports:
+        reported = [other.intermediate_values for other in finished if {0, step} <= set(other.intermediate_values)]
+        if not reported:
             return False
-        best = max(reports)
-        return trial.intermediate_values[step] < best - self.margin * abs(best)
+        leader = max(reported, key=lambda reports: reports[step])
+        progress = leader[step] - leader[0]
+        best_so_far = max(value for at, value in trial.intermediate_values.items() if at <= step)
+        return progress > 0 and best_so_far < leader[step] - self.margin * progress
 
 
 def space_change(the_study: optuna.Study, algo: str) -> str | None:
@@ -525,8 +539,11 @@ def summary_markdown(record: dict, presets: Path) -> str:
 
 def pruner_line(pruner: dict) -> str:
     if pruner["kind"] != "margin":
-        return ""  # the median pruner, as every search before the margin pruner
-    return f" Pruned only where a trial's report is more than {pruner['margin']:.0%} below the best finished trial's."
+        return ""  # the default
+    return (
+        f" Pruned only where a trial's best report is behind the best finished trial's by more than {pruner['margin']:.0%}"
+        " of that trial's progress since step 0."
+    )
 
 
 def engine_line(engine: dict) -> str:

@@ -202,8 +202,9 @@ def test_a_search_may_train_its_trials_on_another_engine(tmp_path):
 
 
 def test_a_trial_is_not_pruned_at_the_end_of_its_budget(tmp_path):
-    """The pruner sees a trial's periodic evaluations before its budget's end, not the one at the end: a pruner that
-    prunes every report after the first stops no trial of two evaluations, and one of three at its second."""
+    """The pruner sees a trial's periodic evaluations before its budget's end (the untrained one at step 0 too), not the
+    one at the end: a pruner that prunes every report after the first stops no trial of two evaluations, and one of
+    three at its second."""
     import optuna
 
     config = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "tune.yml").read_text())
@@ -214,7 +215,7 @@ def test_a_trial_is_not_pruned_at_the_end_of_its_budget(tmp_path):
     kwargs = {"n_directions": 2, "top_k": None, "policy": "LinearPolicy", "policy_kwargs": {}}
     study = optuna.create_study(direction="maximize", pruner=optuna.pruners.ThresholdPruner(lower=1e9, n_warmup_steps=1500))
     result = tune.train_trial(settings, kwargs, seed=100, trial=study.ask())
-    assert result["env_steps"] >= 2000 and list(study.trials[0].intermediate_values) == [1000]
+    assert result["env_steps"] >= 2000 and list(study.trials[0].intermediate_values) == [0, 1000]
     settings["budget_steps"] = 3000
     with pytest.raises(optuna.TrialPruned, match="pruned at 2000 env steps"):
         tune.train_trial(settings, kwargs, seed=100, trial=study.ask())
@@ -288,13 +289,13 @@ def test_a_resumed_search_draws_anew_and_a_study_of_an_older_space_is_rebuilt(tm
     assert not rebuilt.get_trials(states=(optuna.trial.TrialState.WAITING,))  # the first trial that raised is not redone
 
 
-def test_the_margin_pruner_stops_only_trials_far_behind_the_best_finished_one():
+def test_the_margin_pruner_stops_only_trials_far_behind_the_leaders_progress():
     """Optuna's median pruner stops half of a crowd of near-ceiling trials; the margin pruner stops a trial only where
-    its report is more than the margin below the best finished trial's at that step, after the startup trials and the
-    warm-up steps."""
+    its best report so far is behind the best finished trial's at that step by more than the margin of that trial's
+    progress since step 0, after the startup trials and the warm-up steps."""
     import optuna
 
-    pruner = tune.MarginPruner(0.2, n_startup_trials=2, n_warmup_steps=200)
+    pruner = tune.MarginPruner(0.5, n_startup_trials=2, n_warmup_steps=200)
     the_study = optuna.create_study(direction="maximize", pruner=pruner)
     unit = optuna.distributions.FloatDistribution(0.0, 1.0)
 
@@ -303,19 +304,24 @@ def test_the_margin_pruner_stops_only_trials_far_behind_the_best_finished_one():
             optuna.trial.create_trial(params={"x": 0.5}, distributions={"x": unit}, value=0.0, intermediate_values=reports)
         )
 
-    def stopped(step: int, value: float) -> bool:
+    def stopped(reports: dict[int, float]) -> bool:
         trial = the_study.ask()
-        trial.report(value, step=step)
+        for step, value in reports.items():
+            trial.report(value, step=step)
         stop = trial.should_prune()
         the_study.tell(trial, state=optuna.trial.TrialState.PRUNED if stop else optuna.trial.TrialState.FAIL)
         return stop
 
-    finished({100: 50.0, 200: 1000.0, 300: 1000.0})
-    assert not stopped(300, 10.0)  # one finished trial: fewer than the startup trials
-    finished({100: 40.0, 200: 950.0, 300: 990.0})
-    assert not stopped(100, 10.0)  # before the warm-up steps
-    assert not stopped(300, 801.0) and stopped(300, 799.0)  # the best report 1000: pruned below 800
-    assert not stopped(250, -1e9)  # no finished trial reported at this step
+    finished({0: -100.0, 100: -50.0, 200: 0.0, 300: 100.0})  # the leader: 200 of progress by step 300
+    assert not stopped({0: -100.0, 300: -90.0})  # one finished trial: fewer than the startup trials
+    finished({0: -100.0, 100: -60.0, 200: -20.0, 300: 50.0})
+    assert not stopped({0: -100.0, 100: -99.0})  # before the warm-up steps
+    assert not stopped({0: -100.0, 300: 1.0}) and stopped({0: -100.0, 300: -1.0})  # behind by more than 100: stopped
+    assert not stopped({0: -100.0, 200: 20.0, 300: -50.0})  # judged by its best report so far, not its dip
+    assert stopped({0: -100.0, 200: -51.0})  # at 200 the leader is at 0, 100 of progress: 50 behind is the margin
+    assert not stopped({0: -100.0, 250: -1e9})  # no finished trial reported at this step
+    finished({0: 10.0, 400: 5.0})
+    assert not stopped({0: 10.0, 400: -1e9})  # the leader at 400 made no progress: nothing to judge by
     median = optuna.create_study(
         direction="maximize", pruner=optuna.pruners.MedianPruner(n_startup_trials=2, n_warmup_steps=200)
     )
@@ -343,21 +349,42 @@ def test_a_search_of_its_own_budget_sets_its_pruner_evaluations_and_plan_apart(t
     path.write_text(yaml.safe_dump(config))
     own = tune.load_settings(path, "CartPole-v1", "cem", budget_steps=200_000)
     assert own["pruner"] == {"kind": "margin", "margin": 0.25} and own["evaluation"]["every_steps"] == 20_000
+    assert own["evaluation"]["episodes"] == config["evaluation"]["episodes"]
     assert isinstance(tune.pruner(own), tune.MarginPruner) and tune.pruner(own).n_warmup_steps == 20_000 * 3
     assert tune.load_plan(path, "CartPole-v1", "cem", 200_000)["trials"] == 3
     usual = tune.load_settings(path, "CartPole-v1", "cem")
     assert usual["pruner"] == {"kind": "median"} and isinstance(tune.pruner(usual), optuna.pruners.MedianPruner)
     assert tune.load_plan(path, "CartPole-v1", "cem")["trials"] == config["plan"]["trials"]["cem"]
-    assert "more than 25% below the best" in tune.summary_markdown(
+    assert "by more than 25% of that trial's progress" in tune.summary_markdown(
         {"settings": own, "command": "c", "trials": [], "chosen": None}, tmp_path
     )
     for wrong, message in (
         ({"pruner": {"kind": "percentile"}}, r"pruner.kind: 'percentile' is not a pruner; accepted: median, margin"),
+        ({"pruner": "margin"}, r"pruner.kind: 'margin' is not a pruner; accepted: median, margin"),
         ({"pruner": {"kind": "margin"}}, r"the margin pruner takes \['margin'\], got \[\]"),
-        ({"pruner": {"kind": "margin", "margin": -1}}, r"pruner.margin: a positive fraction of the best report, got -1"),
+        ({"pruner": {"kind": "margin", "margin": -1}}, r"pruner.margin: a fraction .* between 0 and 1, got -1"),
+        ({"pruner": {"kind": "margin", "margin": float("nan")}}, r"pruner.margin: a fraction .* got nan"),
         ({"n_timesteps": 5}, r"searches.200000: \['n_timesteps'\] are not a search's own; accepted: evaluation"),
     ):
         config["envs"]["CartPole-v1"]["searches"] = {200_000: wrong}
         path.write_text(yaml.safe_dump(config))
         with pytest.raises(SystemExit, match=message):
             tune.load_settings(path, "CartPole-v1", "cem", budget_steps=200_000)
+    config["envs"]["CartPole-v1"]["searches"] = {"5e6": {}}  # YAML reads 5e6 as a string
+    path.write_text(yaml.safe_dump(config))
+    with pytest.raises(SystemExit, match=r"searches: keys are budgets in env steps \(integers\), got \['5e6'\]"):
+        tune.load_settings(path, "CartPole-v1", "cem")
+
+
+def test_every_search_of_its_own_budget_in_tune_yml_loads_with_its_pruner_plan_and_first_trials():
+    config = yaml.safe_load(tune.DEFAULT_CONFIG.read_text())
+    own = [
+        (env_id, steps, search) for env_id, env in config["envs"].items() for steps, search in env.get("searches", {}).items()
+    ]
+    assert {env_id for env_id, _, _ in own} >= {"Walker2d-v5", "BipedalWalker-v3"}
+    for env_id, steps, search in own:
+        for algo in search["plan"]["trials"]:
+            settings = tune.load_settings(tune.DEFAULT_CONFIG, env_id, algo, budget_steps=steps)
+            assert settings["pruner"] == search["pruner"] and settings["first_trials"] == search["first_trials"][algo]
+            assert tune.load_plan(tune.DEFAULT_CONFIG, env_id, algo, steps)["trials"] == search["plan"]["trials"][algo]
+            assert settings["evaluation"]["episodes"] == config["evaluation"]["episodes"]  # merged key by key

@@ -1,7 +1,7 @@
 # The preset search (benchmarks/tune.py): Optuna trials on search seeds 100-102 (MountainCarContinuous-v0: 100-107;
 # the suite benchmark uses 0-9), each trained under the benchmark protocol for the env's budget_steps, shorter than
-# the suite's budgets (CPU is the constraint here), and pruned by Optuna's median pruner on its periodic evaluations
-# after warmup_evaluations. An env's hyperparams are fixed for every trial: the survival-bonus offsets of the zoo's ARS
+# the suite's budgets, and pruned on its periodic evaluations after warmup_evaluations (by Optuna's median pruner
+# unless the search names another: pruner below). An env's hyperparams are fixed for every trial: the survival-bonus offsets of the zoo's ARS
 # settings (alive_bonus_offset).
 # first_trials: per algorithm, settings tried before the sampler's own (Optuna's enqueue_trial; again where such a
 # trial's run was killed), in the search space's parameters: the zoo's ARS settings where ZerothOrder's space holds
@@ -15,11 +15,12 @@
 # n_timesteps: the budget of the preset the search finds, written into the preset and run by the suite benchmark: the
 # zoo's ARS budget for the classic envs and LunarLander-v3; below it for Swimmer-v5 (1M of the zoo's 2M, its trials'
 # budget: at 2M ZerothOrder's preset took 0.32 of the zoo's ARS's CPU seconds on the same machine, above the goal's
-# 1/5, while its trials had reached 359.3, 354.8, 356.7 in 1M) and for the four envs the CPU of this project cannot
-# afford at the zoo's (Hopper-v5 3M of its 7M, HalfCheetah-v5 5M of 12.5M, Walker2d-v5 5M of 75M, BipedalWalker-v3
-# 5M of 100M).
+# 1/5, while its trials had reached 359.3, 354.8, 356.7 in 1M) and for the four envs whose zoo budgets take hours a
+# trial (Hopper-v5 3M of its 7M, HalfCheetah-v5 5M of 12.5M, Walker2d-v5 5M of 75M, BipedalWalker-v3 5M of 100M).
 # pruner: Optuna's median pruner unless an env's search names the margin pruner (tune.py's MarginPruner), which
-# stops only trials far behind the best finished one.
+# stops only a trial whose best report is behind the best finished trial's by more than the margin of that trial's
+# progress since step 0. Its margins and warm-ups: on the periodic evaluations of the shipped presets' benchmark
+# seeds, replayed as trials, none that ends above a finished one is stopped.
 # searches: an env's searches of their own budget (tune.py --budget-steps N), with what they set apart from the
 # env's search (evaluations, warm-up, startup trials, pruner, plan, engine, first trials).
 # plan: the trials of a search run without --trials and --confirm, and how many of its best are confirmed on the
@@ -162,20 +163,21 @@ envs:
       cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *mlp-normalised},
               {n_perturbations: 8, sigma: 0.2023, separable: false, <<: *nobias-raw}]
     # Trials of the preset's 5M env steps (python -m benchmarks.tune --env BipedalWalker-v3 --algo pgpe
-    # --budget-steps 5000000): at 1M every trial still fell (the choices' finals -62 to -87), so the 1M ranking could
-    # not tell a walker from one that stands. PGPE and CEM (the two that walk at 5M on a benchmark seed), each from
-    # its shipped preset, then the sampler's; the margin pruner, not before 2M steps.
+    # --budget-steps 5000000): at 1M most trials fell or stood still, and PGPE's choice (-62.3, -78.5, -87.4 on the
+    # search seeds) walks at 5M (270.9 +/- 21.1 on the benchmark seeds). PGPE and ZerothOrder (the next best at 5M:
+    # 164.0 +/- 83.1), each from its shipped preset, then the sampler's; the margin pruner, not before 3M steps.
     searches:
       5000000:
         evaluation: {every_steps: 250000}
-        warmup_evaluations: 8
+        warmup_evaluations: 12
         startup_trials: 2
-        pruner: {kind: margin, margin: 0.5}
-        plan: {trials: {pgpe: 4, cem: 4}, confirm: {pgpe: 1, cem: 1}}
+        pruner: {kind: margin, margin: 0.7}
+        plan: {trials: {pgpe: 4, zeroth_order: 4}, confirm: {pgpe: 1, zeroth_order: 1}}
         first_trials:
           pgpe: [{n_directions: 8, learning_rate: 0.024682860356488763, sigma: 0.1387651682236214,
                   stdev_learning_rate: 0.06214601846281923, <<: *nobias-raw}]
-          cem: [{n_perturbations: 16, elite_fraction: 0.25, sigma: 0.2023, extra_noise: 0.01, <<: *nobias-raw}]
+          zeroth_order: [{n_directions: 4, top_fraction: 0.5, sigma: 0.20234599854357932,
+                          learning_rate: 0.34297082056643485, <<: *nobias-raw}]
   Swimmer-v5:
     n_timesteps: 1000000
     budget_steps: 1000000
@@ -212,7 +214,7 @@ envs:
         evaluation: {every_steps: 200000}
         warmup_evaluations: 5
         startup_trials: 2
-        pruner: {kind: margin, margin: 0.3}
+        pruner: {kind: margin, margin: 0.5}
         plan: {trials: {cem: 4, zeroth_order: 4, pgpe: 4}, confirm: {cem: 1, zeroth_order: 1, pgpe: 1}}
         first_trials:
           cem: [{n_perturbations: 16, elite_fraction: 0.39632219169165567, sigma: 0.1647439348783759,
@@ -254,13 +256,13 @@ envs:
     # Trials of 4M env steps (python -m benchmarks.tune --env Walker2d-v5 --algo cmaes --budget-steps 4000000): the
     # 1M-step trials ranked the settings other than the 5M benchmark seeds did (CEM's choice 942.7, 385.0, 400.6 at
     # 1M, 1984.8 +/- 565.1 at 5M). CMAES, CEM and PopulationES (within 130 of each other at 5M), each from its
-    # shipped preset, then the sampler's; the margin pruner, not before 1.5M steps.
+    # shipped preset, then the sampler's; the margin pruner, not before 2M steps.
     searches:
       4000000:
         evaluation: {every_steps: 250000}
-        warmup_evaluations: 6
+        warmup_evaluations: 8
         startup_trials: 2
-        pruner: {kind: margin, margin: 0.5}
+        pruner: {kind: margin, margin: 0.8}
         plan: {trials: {cmaes: 4, cem: 4, population_es: 4}, confirm: {cmaes: 1, cem: 1, population_es: 1}}
         first_trials:
           cmaes: [{n_perturbations: 48, sigma: 0.05, separable: false, <<: *nobias-normalised}]
