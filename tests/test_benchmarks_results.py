@@ -115,3 +115,56 @@ def test_every_search_has_run_so_the_long_runs_queue_none(tmp_path):
     environment = {"STATE": str(tmp_path / "state"), "PATH": "/usr/bin:/bin"}
     planned = subprocess.run(command, capture_output=True, text=True, check=True, env=environment).stdout.splitlines()
     assert not [line for line in planned if "benchmarks.tune" in line]
+
+
+def stopped_by(pruner, finished: list[dict[int, float]], running: dict[int, float]) -> bool:
+    """Whether ``pruner`` stops a trial that reports ``running`` (env step -> mean return) beside the ``finished``."""
+    import optuna
+
+    study = optuna.create_study(direction="maximize", pruner=pruner)
+    unit = optuna.distributions.FloatDistribution(0.0, 1.0)
+    for reports in finished:
+        study.add_trial(
+            optuna.trial.create_trial(params={"x": 0.5}, distributions={"x": unit}, value=0.0, intermediate_values=reports)
+        )
+    trial = study.ask()
+    for step in sorted(running):
+        trial.report(running[step], step=step)
+        if trial.should_prune():
+            return True
+    return False
+
+
+def test_the_margin_pruners_stop_no_shipped_presets_run_that_would_end_above_the_finished_ones():
+    """tune.yml's claim for its searches of their own budget: each one's pruner, replayed on the periodic evaluations
+    of its algorithms' shipped presets on the benchmark seeds (suite runs as shipped, with 3 seeds or more and curves
+    that reach the search's budget), two seeds as the finished trials and a third as the running one, stops no run
+    whose evaluation at the budget is above both finished ones' (the run the search would choose)."""
+    import itertools
+
+    from benchmarks import tune
+    from benchmarks.report.results_table import as_shipped
+
+    config = yaml.safe_load((CONFIGS / "tune.yml").read_text())
+    suite = load(RESULTS / "suite")
+    replayed = 0
+    for env_id, env in config["envs"].items():
+        for steps, search in env.get("searches", {}).items():
+            for algo in search["plan"]["trials"]:
+                settings = tune.load_settings(CONFIGS / "tune.yml", env_id, algo, budget_steps=steps)
+                every = settings["evaluation"]["every_steps"]
+                for records in suite.values():
+                    first = records[0]
+                    if (first["env"], first["algo"]) != (env_id, algo) or len(records) < 3 or not as_shipped(records):
+                        continue
+                    curves = [{e["steps"]: e["mean"] for e in r["curve"] if e["steps"] % every == 0} for r in records]
+                    if min(max(curve) for curve in curves) < steps:
+                        continue
+                    ends = [curve[steps] for curve in curves]
+                    before = [{at: value for at, value in curve.items() if at < steps} for curve in curves]
+                    for pair in itertools.combinations(range(len(curves)), 2):
+                        for judged in set(range(len(curves))) - set(pair):
+                            stopped = stopped_by(tune.pruner(settings), [before[i] for i in pair], before[judged])
+                            assert not stopped or ends[judged] <= max(ends[i] for i in pair), (env_id, algo, first["name"])
+                            replayed += 1
+    assert replayed >= 150

@@ -20,7 +20,8 @@
 # pruner: Optuna's median pruner unless an env's search names the margin pruner (tune.py's MarginPruner), which
 # stops only a trial whose best report is behind the best finished trial's by more than the margin of that trial's
 # progress since step 0. Its margins and warm-ups: on the periodic evaluations of the shipped presets' benchmark
-# seeds, replayed as trials, none that ends above a finished one is stopped.
+# seeds, replayed as trials (two seeds finished, a third running), no run that ends above both finished ones is
+# stopped (tests/test_benchmarks_results.py).
 # searches: an env's searches of their own budget (tune.py --budget-steps N), with what they set apart from the
 # env's search (evaluations, warm-up, startup trials, pruner, plan, engine, first trials).
 # plan: the trials of a search run without --trials and --confirm, and how many of its best are confirmed on the
