@@ -561,7 +561,7 @@ def shipped_line(record: dict, presets: Path) -> str:
         return f"This is the `{env}` preset that {where} ships."
     if shipped is None:
         return f"{where} ships no `{env}` preset."
-    return f"{where} ships another `{env}` preset, not this choice (see docs/modules/presets.md)."
+    return f"{where} ships another `{env}` preset, not this choice (see docs/presets.md)."
 
 
 def write_preset(record: dict, presets: Path) -> None:

@@ -35,7 +35,7 @@ def test_the_metadata_names_every_algorithm_and_the_license(metadata):
         assert words in description, words
     assert len(REGISTRY) == 6, "a new algorithm: name it in setup.cfg's description and PYPI.md"
     assert metadata["metadata"]["license_files"].strip() == "LICENSE"
-    assert metadata["metadata"]["license"] == "MIT"  # an SPDX expression (license classifiers are deprecated)
+    assert metadata["metadata"]["license_expression"] == "MIT"  # SPDX (setuptools deprecates license classifiers)
     assert "License ::" not in metadata["metadata"]["classifiers"]
     license_text = (ROOT / "LICENSE").read_text()
     assert license_text.startswith("MIT License") and "the sb3_gradfree authors" in license_text

@@ -131,7 +131,7 @@ def pending_suite_lines(config: dict) -> list[str]:
         return []
     return [
         "**Not in the suite yet, without presets** (their searches wait in `benchmarks/long_runs.sh`'s queue: "
-        f"docs/modules/presets.md): {'; '.join(pending)}.",
+        f"docs/presets.md): {'; '.join(pending)}.",
         "",
     ]
 
