@@ -39,7 +39,8 @@ def test_the_docs_list_every_algorithm_and_the_keys_an_iteration_logs():
 
 
 def test_tensorboard_tags(algo, tmp_path):
-    """The event file holds every key docs/tensorboard.md lists for the algorithm."""
+    """The event file holds every key docs/tensorboard.md lists for the algorithm, and logs no train/ or engine/ key
+    that the page leaves out."""
     elitism = {"elitism": True} if algo.__name__ == "PopulationES" else {}  # its train/kept_theta
     model = make_model(algo, seed=0, tensorboard_log=str(tmp_path), n_center_episodes=1, **elitism)
     callback = SigmaAnnealingCallback() if algo.supports_sigma_annealing else None
@@ -50,7 +51,10 @@ def test_tensorboard_tags(algo, tmp_path):
     tags = set(accumulator.Tags()["scalars"])
     common, own = documented_tags()
     annealed = {"train/sigma_rolling_reward"} if callback else set()
-    assert common | own[algo.__name__] | annealed <= tags
+    documented = common | own[algo.__name__] | annealed
+    assert documented <= tags
+    logged = {tag for tag in tags if tag.split("/")[0] in ("train", "engine")}
+    assert logged <= documented, f"logged but not in docs/tensorboard.md: {sorted(logged - documented)}"
     sigma_events = accumulator.Scalars("train/sigma")
     assert len(sigma_events) == model.iteration
     assert sigma_events[-1].step == model.num_timesteps
