@@ -158,6 +158,12 @@ runs:
   BipedalWalker-v3.pgpe.15M-lr-decay: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000,
                                        seeds: *recommended, hyperparams: {evaluator: envpool, learning_rate: lin_0.0247},
                                        evaluation: {every_steps: 250000}}
+  # Walker2d-v5's CMAES at 20M with the choice of its search with trials of 4M env steps (tune.yml's searches; trial 2,
+  # finals 3136.6, 2919.4, 3030.5 on the search seeds): MLP [32] from a zero output layer, sigma0 0.29
+  Walker2d-v5.cmaes.20M-mlp32: {env: Walker2d-v5, algo: cmaes, preset: auto, budget_steps: 20000000, seeds: *recommended,
+                                hyperparams: {policy: MlpPolicy, sigma: 0.29,
+                                              policy_kwargs: {net_arch: [32], normalize_obs: true, zero_output: true}},
+                                evaluation: {every_steps: 250000}}
   # Swimmer-v5's CMAES preset at the zoo's budget: at 1M its two seeds were the steadiest (352.2 +/- 0.3)
   Swimmer-v5.cmaes.zoo-budget: {env: Swimmer-v5, algo: cmaes, preset: auto, budget_steps: 2000000, seeds: *recommended,
                                 evaluation: {every_steps: 50000}}
