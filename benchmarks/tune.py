@@ -557,7 +557,8 @@ def shipped_line(record: dict, presets: Path) -> str:
     path = presets / f"{algo}.yml"
     shipped = (yaml.safe_load(path.read_text()) or {}).get(env) if path.exists() else None
     where = f"`{path.relative_to(ROOT.parent) if path.is_relative_to(ROOT.parent) else path}`"
-    if shipped == record["chosen"]["preset"]:
+    current = ALGORITHMS[algo].with_current_names  # a preset may spell a renamed parameter by its old name
+    if shipped is not None and current(shipped) == current(record["chosen"]["preset"]):
         return f"This is the `{env}` preset that {where} ships."
     if shipped is None:
         return f"{where} ships no `{env}` preset."

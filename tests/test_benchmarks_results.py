@@ -168,3 +168,16 @@ def test_the_margin_pruners_stop_no_shipped_presets_run_that_would_end_above_the
                             assert not stopped or ends[judged] <= max(ends[i] for i in pair), (env_id, algo, first["name"])
                             replayed += 1
     assert replayed >= 150
+
+
+@pytest.mark.parametrize("summary", sorted((RESULTS / "tune").glob("*/*.json")), ids=lambda path: path.stem)
+def test_every_search_table_is_what_the_search_makes_of_its_summary_now(summary):
+    """Each search's table (its .md beside the JSON summary), with the line saying whether the presets ship its choice."""
+    import json
+
+    from benchmarks import tune
+
+    expected = tune.summary_markdown(json.loads(summary.read_text()), tune.PRESETS)
+    assert summary.with_suffix(".md").read_text() == expected, (
+        f"run: python -m benchmarks.tune --env ... --summary ({summary})"
+    )
