@@ -172,3 +172,21 @@ class KillWorkers(KillAtRandomPoints):
         os.kill(pid, signal.SIGKILL)
         self.killed_pids.add(pid)
         self.killed.append(time.monotonic())
+
+
+def stopped_by(pruner, finished: list[dict[int, float]], running: dict[int, float]) -> bool:
+    """Whether ``pruner`` stops a trial that reports ``running`` (env step -> mean return) beside the ``finished``."""
+    import optuna
+
+    study = optuna.create_study(direction="maximize", pruner=pruner)
+    unit = optuna.distributions.FloatDistribution(0.0, 1.0)
+    for reports in finished:
+        study.add_trial(
+            optuna.trial.create_trial(params={"x": 0.5}, distributions={"x": unit}, value=0.0, intermediate_values=reports)
+        )
+    trial = study.ask()
+    for step in sorted(running):
+        trial.report(running[step], step=step)
+        if trial.should_prune():
+            return True
+    return False

@@ -19,6 +19,7 @@ from benchmarks.report.statistics import load
 from benchmarks.report.suite import SUITE_END, SUITE_START, suite_block
 from sb3_gradfree.hyperparams import env_presets, load_preset
 from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES
+from tests.conftest import stopped_by
 from tests.netns import REPO_ROOT
 
 pytestmark = pytest.mark.results
@@ -115,24 +116,6 @@ def test_every_search_has_run_so_the_long_runs_queue_none(tmp_path):
     environment = {"STATE": str(tmp_path / "state"), "PATH": "/usr/bin:/bin"}
     planned = subprocess.run(command, capture_output=True, text=True, check=True, env=environment).stdout.splitlines()
     assert not [line for line in planned if "benchmarks.tune" in line]
-
-
-def stopped_by(pruner, finished: list[dict[int, float]], running: dict[int, float]) -> bool:
-    """Whether ``pruner`` stops a trial that reports ``running`` (env step -> mean return) beside the ``finished``."""
-    import optuna
-
-    study = optuna.create_study(direction="maximize", pruner=pruner)
-    unit = optuna.distributions.FloatDistribution(0.0, 1.0)
-    for reports in finished:
-        study.add_trial(
-            optuna.trial.create_trial(params={"x": 0.5}, distributions={"x": unit}, value=0.0, intermediate_values=reports)
-        )
-    trial = study.ask()
-    for step in sorted(running):
-        trial.report(running[step], step=step)
-        if trial.should_prune():
-            return True
-    return False
 
 
 def test_the_margin_pruners_stop_no_shipped_presets_run_that_would_end_above_the_finished_ones():

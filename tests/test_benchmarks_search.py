@@ -14,6 +14,7 @@ import yaml
 
 from benchmarks import tune
 from sb3_gradfree.hyperparams import load_preset
+from tests.conftest import stopped_by
 from tests.netns import REPO_ROOT
 
 
@@ -296,42 +297,18 @@ def test_the_margin_pruner_stops_only_trials_far_behind_the_leaders_progress():
     import optuna
 
     pruner = tune.MarginPruner(0.5, n_startup_trials=2, n_warmup_steps=200)
-    the_study = optuna.create_study(direction="maximize", pruner=pruner)
-    unit = optuna.distributions.FloatDistribution(0.0, 1.0)
-
-    def finished(reports: dict[int, float]) -> None:
-        the_study.add_trial(
-            optuna.trial.create_trial(params={"x": 0.5}, distributions={"x": unit}, value=0.0, intermediate_values=reports)
-        )
-
-    def stopped(reports: dict[int, float]) -> bool:
-        trial = the_study.ask()
-        for step, value in reports.items():
-            trial.report(value, step=step)
-        stop = trial.should_prune()
-        the_study.tell(trial, state=optuna.trial.TrialState.PRUNED if stop else optuna.trial.TrialState.FAIL)
-        return stop
-
-    finished({0: -100.0, 100: -50.0, 200: 0.0, 300: 100.0})  # the leader: 200 of progress by step 300
-    assert not stopped({0: -100.0, 300: -90.0})  # one finished trial: fewer than the startup trials
-    finished({0: -100.0, 100: -60.0, 200: -20.0, 300: 50.0})
-    assert not stopped({0: -100.0, 100: -99.0})  # before the warm-up steps
-    assert not stopped({0: -100.0, 300: 1.0}) and stopped({0: -100.0, 300: -1.0})  # behind by more than 100: stopped
-    assert not stopped({0: -100.0, 200: 20.0, 300: -50.0})  # judged by its best report so far, not its dip
-    assert stopped({0: -100.0, 200: -51.0})  # at 200 the leader is at 0, 100 of progress: 50 behind is the margin
-    assert not stopped({0: -100.0, 250: -1e9})  # no finished trial reported at this step
-    finished({0: 10.0, 400: 5.0})
-    assert not stopped({0: 10.0, 400: -1e9})  # the leader at 400 made no progress: nothing to judge by
-    median = optuna.create_study(
-        direction="maximize", pruner=optuna.pruners.MedianPruner(n_startup_trials=2, n_warmup_steps=200)
-    )
-    for reports in ({300: 1000.0}, {300: 990.0}):
-        median.add_trial(
-            optuna.trial.create_trial(params={"x": 0.5}, distributions={"x": unit}, value=0.0, intermediate_values=reports)
-        )
-    near = median.ask()
-    near.report(980.0, step=300)
-    assert near.should_prune()  # within 2% of the best, and stopped by the median pruner
+    leader = {0: -100.0, 100: -50.0, 200: 0.0, 300: 100.0}  # 200 of progress by step 300
+    second = {0: -100.0, 100: -60.0, 200: -20.0, 300: 50.0}
+    assert not stopped_by(pruner, [leader], {0: -100.0, 300: -90.0})  # one finished trial: fewer than the startup ones
+    assert not stopped_by(pruner, [leader, second], {0: -100.0, 100: -99.0})  # before the warm-up steps
+    assert not stopped_by(pruner, [leader, second], {0: -100.0, 300: 1.0})
+    assert stopped_by(pruner, [leader, second], {0: -100.0, 300: -1.0})  # behind by more than 100: stopped
+    assert not stopped_by(pruner, [leader, second], {0: -100.0, 200: 20.0, 300: -50.0})  # its best report, not its dip
+    assert stopped_by(pruner, [leader, second], {0: -100.0, 200: -51.0})  # at 200: 100 of progress, 50 is the margin
+    assert not stopped_by(pruner, [leader, second], {0: -100.0, 250: -1e9})  # no finished trial reported at this step
+    assert not stopped_by(pruner, [leader, second, {0: 10.0, 400: 5.0}], {0: 10.0, 400: -1e9})  # a leader without progress
+    median = optuna.pruners.MedianPruner(n_startup_trials=2, n_warmup_steps=200)
+    assert stopped_by(median, [{300: 1000.0}, {300: 990.0}], {300: 980.0})  # within 2% of the best: the median stops it
 
 
 def test_a_search_of_its_own_budget_sets_its_pruner_evaluations_and_plan_apart(tmp_path):
