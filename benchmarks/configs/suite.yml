@@ -167,6 +167,16 @@ runs:
   # Swimmer-v5's CMAES preset at the zoo's budget: at 1M its two seeds were the steadiest (352.2 +/- 0.3)
   Swimmer-v5.cmaes.zoo-budget: {env: Swimmer-v5, algo: cmaes, preset: auto, budget_steps: 2000000, seeds: *recommended,
                                 evaluation: {every_steps: 50000}}
+  # Hopper-v5's PGPE preset at the zoo's 7M: at 3M its two seeds were the steadiest (2981.1 +/- 9.3, still rising)
+  Hopper-v5.pgpe.zoo-budget: {env: Hopper-v5, algo: pgpe, preset: auto, budget_steps: 7000000, seeds: *recommended,
+                              evaluation: {every_steps: 100000}}
+  # BipedalWalker-v3's at 15M with the decaying learning rate and twice the directions (16, 32 candidates an iteration):
+  # a gradient estimate of half the variance, so that fewer updates step into a gait that falls
+  BipedalWalker-v3.pgpe.15M-lr-decay-16-directions: {env: BipedalWalker-v3, algo: pgpe, preset: auto,
+                                                     budget_steps: 15000000, seeds: *recommended,
+                                                     hyperparams: {evaluator: envpool, learning_rate: lin_0.0247,
+                                                                   n_directions: 16},
+                                                     evaluation: {every_steps: 250000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare
