@@ -552,16 +552,25 @@ def engine_line(engine: dict) -> str:
     return f" Trials train with {json.dumps(engine)} (evaluations on gymnasium's env); the preset leaves the engine out."
 
 
+#: the most hyperparameters a shipped preset may change in a search's choice and still be called that choice, changed
+MAX_SHIPPED_CHANGES = 2
+
+
 def shipped_line(record: dict, presets: Path) -> str:
     env, algo = record["settings"]["env"], record["settings"]["algo"]
     path = presets / f"{algo}.yml"
     shipped = (yaml.safe_load(path.read_text()) or {}).get(env) if path.exists() else None
     where = f"`{path.relative_to(ROOT.parent) if path.is_relative_to(ROOT.parent) else path}`"
-    current = ALGORITHMS[algo].with_current_names  # a preset may spell a renamed parameter by its old name
-    if shipped is not None and current(shipped) == current(record["chosen"]["preset"]):
-        return f"This is the `{env}` preset that {where} ships."
     if shipped is None:
         return f"{where} ships no `{env}` preset."
+    current = ALGORITHMS[algo].with_current_names  # a preset may spell a renamed parameter by its old name
+    shipped, chosen = current(shipped), current(record["chosen"]["preset"])
+    changed = {key: shipped.get(key) for key in sorted(set(shipped) | set(chosen)) if shipped.get(key) != chosen.get(key)}
+    if not changed:
+        return f"This is the `{env}` preset that {where} ships."
+    if len(changed) <= MAX_SHIPPED_CHANGES:
+        with_ = ", ".join(f"`{key}` {value}" for key, value in changed.items())
+        return f"{where} ships this choice with {with_} (see docs/presets.md)."
     return f"{where} ships another `{env}` preset, not this choice (see docs/presets.md)."
 
 

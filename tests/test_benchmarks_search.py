@@ -222,6 +222,19 @@ def test_a_trial_is_not_pruned_at_the_end_of_its_budget(tmp_path):
         tune.train_trial(settings, kwargs, seed=100, trial=study.ask())
 
 
+def test_a_search_table_says_whether_the_presets_ship_its_choice_and_what_they_changed(tmp_path):
+    shipped = load_preset("zeroth_order", "Swimmer-v5")
+    (tmp_path / "zeroth_order.yml").write_text(yaml.safe_dump({"Swimmer-v5": shipped}))
+    record = {"settings": {"env": "Swimmer-v5", "algo": "zeroth_order"}, "chosen": {"preset": dict(shipped)}}
+    assert tune.shipped_line(record, tmp_path).startswith("This is the `Swimmer-v5` preset that")
+    record["chosen"]["preset"] |= {"learning_rate": 0.442, "n_timesteps": 1_000_000}
+    assert "ships this choice with `learning_rate` lin_0.442, `n_timesteps` 2000000 (" in tune.shipped_line(record, tmp_path)
+    record["chosen"]["preset"]["sigma"] = 0.1  # a third change: another preset
+    assert "ships another `Swimmer-v5` preset, not this choice" in tune.shipped_line(record, tmp_path)
+    record["settings"]["env"] = "Hopper-v5"
+    assert "ships no `Hopper-v5` preset" in tune.shipped_line(record, tmp_path)
+
+
 def test_a_search_chooses_among_the_trials_played_on_every_search_seed():
     """Where an env's search seeds grow after a confirmation, a trial rerun on all of them beats one with a higher mean
     over fewer (3 lucky seeds must not outrank 8 that include its failures), and only such a trial is shipped."""
