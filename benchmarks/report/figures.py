@@ -18,6 +18,7 @@ from benchmarks.report.machines import (
     machine_of,
     on_machine,
 )
+from benchmarks.report.results_table import as_shipped
 from benchmarks.report.statistics import (
     SOLVED,
     bootstrap_bands,
@@ -142,8 +143,9 @@ def plot_main(runs: dict[str, list[dict]], names: tuple[str, ...], path: Path) -
 
 
 def plot_suite_curves(grouped: dict[str, dict[str, list[dict]]], zoo: dict, path: Path) -> None:
-    """One panel per env: each run of ours with at least 5 seeds (its longest budget per algorithm), mean and 95 %
-    bootstrap band over seeds against env steps, with RL Zoo's published ARS final (solid) and the threshold (dashed)."""
+    """One panel per env: each algorithm's run of its preset as shipped with at least 5 seeds (its longest budget),
+    mean and 95 % bootstrap band over seeds against env steps, with RL Zoo's published ARS final (solid) and the
+    threshold (dashed). A run that changes its preset measures a variant: the suite tables show it, not the panel."""
     from benchmarks.report.statistics import threshold
 
     envs = list(grouped)
@@ -154,7 +156,7 @@ def plot_suite_curves(grouped: dict[str, dict[str, list[dict]]], zoo: dict, path
         longest: dict[str, list[dict]] = {}
         for records in grouped[env_id].values():
             algo = records[0]["algo"]
-            if algo == "ars" or len(records) < 5:
+            if algo == "ars" or len(records) < 5 or not as_shipped(records):
                 continue
             if algo not in longest or records[0]["settings"]["budget_steps"] > longest[algo][0]["settings"]["budget_steps"]:
                 longest[algo] = records
