@@ -290,5 +290,7 @@ def test_a_variant_of_a_preset_never_stands_for_it_in_readme_or_the_recommendati
     assert [as_shipped(records) for records in runs.values()] == [True, False, True, False, False]
     assert longest_run(runs, "zeroth_order") is longer  # the longest run of the preset as shipped, not a variant
     assert recommended_by_records(runs) == "zeroth_order"  # CEM's only run is a variant
+    # only at the preset's budget (2M): a run of the preset as shipped for fewer steps is no candidate
+    assert recommended_by_records({"zo": shipped, "cem.variant": tuned}) is None
     assert variant(better) == ", with learning_rate lin_0.4" and variant(older) == ", with sigma 0.01"
     assert variant(longer) == ""

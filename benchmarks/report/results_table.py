@@ -41,12 +41,11 @@ def steps_text(steps: float) -> str:
     return f"{steps / 1e3:.3g}k"
 
 
-def own_budget(records: list[dict]) -> bool:
-    """Whether a suite run trains past its preset's budget (a run at a reference budget): the preset's ``n_timesteps``
-    as shipped now, else as the run recorded it."""
+def at_preset_budget(records: list[dict]) -> bool:
+    """Whether a suite run trains for its preset's budget, neither longer (a run at a reference budget) nor shorter (a
+    preset whose budget has grown since): the preset's ``n_timesteps`` as shipped now, else as the run recorded it."""
     preset = shipped_preset(records) or records[0].get("preset_hyperparams", {})
-    preset_steps = preset.get("n_timesteps")
-    return preset_steps is not None and records[0]["settings"]["budget_steps"] > preset_steps
+    return records[0]["settings"]["budget_steps"] == preset.get("n_timesteps")
 
 
 #: hyperparameters a suite run may set and still be its preset as shipped: where training steps its envs
@@ -105,7 +104,7 @@ def recommended_by_records(runs: dict[str, list[dict]]) -> str | None:
         records[0]["algo"]: float(np.mean([record["final_mean"] for record in records]))
         for records in runs.values()
         if records[0]["algo"] in CLASS_NAMES
-        and not own_budget(records)
+        and at_preset_budget(records)
         and as_shipped(records)
         and len(records) >= CANDIDATE_SEEDS
     }
