@@ -172,8 +172,9 @@ runs:
   # Swimmer-v5's CMAES preset at the zoo's budget: at 1M its two seeds were the steadiest (352.2 +/- 0.3)
   Swimmer-v5.cmaes.zoo-budget: {env: Swimmer-v5, algo: cmaes, preset: auto, budget_steps: 2000000, seeds: *recommended,
                                 evaluation: {every_steps: 50000}}
-  # Hopper-v5's PGPE preset at the zoo's 7M: at 3M its two seeds were the steadiest (2981.1 +/- 9.3, still rising)
-  Hopper-v5.pgpe.zoo-budget: {env: Hopper-v5, algo: pgpe, preset: auto, budget_steps: 7000000, seeds: *recommended,
+  # Hopper-v5's PGPE preset at the zoo's 7M: at 3M its two seeds were the steadiest (2981.1 +/- 9.3, still rising). At
+  # 7M they end at 3120.0 and 2800.3, below CEM's 3225.1 and 3279.4 on the same seeds: two seeds, not five
+  Hopper-v5.pgpe.zoo-budget: {env: Hopper-v5, algo: pgpe, preset: auto, budget_steps: 7000000, seeds: [0, 1],
                               evaluation: {every_steps: 100000}}
   # BipedalWalker-v3's at 15M with the decaying learning rate and twice the directions (16, 32 candidates an iteration):
   # a gradient estimate of half the variance, so that fewer updates step into a gait that falls
