@@ -569,7 +569,7 @@ def shipped_line(record: dict, presets: Path) -> str:
     if not changed:
         return f"This is the `{env}` preset that {where} ships."
     if len(changed) <= MAX_SHIPPED_CHANGES:
-        with_ = ", ".join(f"`{key}` {value}" for key, value in changed.items())
+        with_ = ", ".join(f"no `{key}`" if value is None else f"`{key}` {value}" for key, value in changed.items())
         return f"{where} ships this choice with {with_} (see docs/presets.md)."
     return f"{where} ships another `{env}` preset, not this choice (see docs/presets.md)."
 

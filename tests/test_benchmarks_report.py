@@ -277,9 +277,11 @@ def suite_records(algo: str, budget: int, finals: list[float], hyperparams: dict
     ]
 
 
-def test_a_variant_of_a_preset_never_stands_for_it_in_readme_or_the_recommendation():
+def test_a_variant_of_a_preset_never_stands_for_it_in_readme_the_recommendation_or_the_curves():
+    from benchmarks.report.figures import curve_runs
     from benchmarks.report.results_table import as_shipped, longest_run, recommended_by_records
     from benchmarks.report.suite import variant
+    from sb3_gradfree.hyperparams import load_preset
 
     shipped = suite_records("zeroth_order", 1_000_000, [350.0] * 5, {"evaluator": "envpool"})
     longer = suite_records("zeroth_order", 2_000_000, [352.0] * 5)
@@ -290,7 +292,14 @@ def test_a_variant_of_a_preset_never_stands_for_it_in_readme_or_the_recommendati
     assert [as_shipped(records) for records in runs.values()] == [True, False, True, False, False]
     assert longest_run(runs, "zeroth_order") is longer  # the longest run of the preset as shipped, not a variant
     assert recommended_by_records(runs) == "zeroth_order"  # CEM's only run is a variant
-    # only at the preset's budget (2M): a run of the preset as shipped for fewer steps is no candidate
-    assert recommended_by_records({"zo": shipped, "cem.variant": tuned}) is None
+    # only runs at their preset's budget are candidates, not longer ones nor shorter ones (a budget that grew since)
+    cem_steps = load_preset("cem", "Swimmer-v5")["n_timesteps"]
+    cem_longer = suite_records("cem", 2 * cem_steps, [400.0] * 5)
+    assert as_shipped(cem_longer) and recommended_by_records({**runs, "cem.long": cem_longer}) == "zeroth_order"
+    cem_shorter = suite_records("cem", cem_steps // 2, [400.0] * 5)
+    assert as_shipped(cem_shorter) and recommended_by_records({**runs, "cem.short": cem_shorter}) == "zeroth_order"
+    cem_at_budget = suite_records("cem", cem_steps, [400.0] * 5)
+    assert recommended_by_records({**runs, "cem": cem_at_budget}) == "cem"
     assert variant(better) == ", with learning_rate lin_0.4" and variant(older) == ", with sigma 0.01"
+    assert curve_runs({**runs, "cem.long": cem_longer}) == {"zeroth_order": longer, "cem": cem_longer}  # the figure's
     assert variant(longer) == ""

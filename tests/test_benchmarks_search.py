@@ -227,9 +227,12 @@ def test_a_search_table_says_whether_the_presets_ship_its_choice_and_what_they_c
     (tmp_path / "zeroth_order.yml").write_text(yaml.safe_dump({"Swimmer-v5": shipped}))
     record = {"settings": {"env": "Swimmer-v5", "algo": "zeroth_order"}, "chosen": {"preset": dict(shipped)}}
     assert tune.shipped_line(record, tmp_path).startswith("This is the `Swimmer-v5` preset that")
-    record["chosen"]["preset"] |= {"learning_rate": 0.442, "n_timesteps": 1_000_000}
-    assert "ships this choice with `learning_rate` lin_0.442, `n_timesteps` 2000000 (" in tune.shipped_line(record, tmp_path)
-    record["chosen"]["preset"]["sigma"] = 0.1  # a third change: another preset
+    record["chosen"]["preset"] |= {"learning_rate": "lin_0.1", "n_timesteps": 3}
+    with_ = f"with `learning_rate` {shipped['learning_rate']}, `n_timesteps` {shipped['n_timesteps']} ("
+    assert f"ships this choice {with_}" in tune.shipped_line(record, tmp_path)
+    record["chosen"]["preset"] = {**shipped, "noise_correlation_new": 0.5}  # a key the shipped preset does not set
+    assert "ships this choice with no `noise_correlation_new` (" in tune.shipped_line(record, tmp_path)
+    record["chosen"]["preset"] |= {"learning_rate": "lin_0.1", "n_timesteps": 3}  # a third change: another preset
     assert "ships another `Swimmer-v5` preset, not this choice" in tune.shipped_line(record, tmp_path)
     record["settings"]["env"] = "Hopper-v5"
     assert "ships no `Hopper-v5` preset" in tune.shipped_line(record, tmp_path)

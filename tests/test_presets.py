@@ -139,18 +139,15 @@ def test_a_zoo_style_linear_schedule_in_a_preset_decays_to_zero():
 HAND_SET = {ENV_ID, "seminar-report"}
 #: presets that a committed study changed after their search: (algorithm, env) -> (the study's config in
 #: benchmarks/configs, its run that the preset now is: the search's preset with the run's hyperparams)
-STUDIED = {
-    ("zeroth_order", "Pendulum-v1"): ("pendulum_schedules.yml", "preset-sigma-lin"),
-    ("zeroth_order", "Swimmer-v5"): ("swimmer_schedules.yml", "preset-lr-lin-2M"),
-}
+STUDIED = {("zeroth_order", "Pendulum-v1"): ("pendulum_schedules.yml", "preset-sigma-lin")}
 
 
 @pytest.mark.results
 @pytest.mark.parametrize("algo", sorted(ALGORITHMS))
 def test_every_env_preset_is_a_trial_of_a_committed_search(algo):
     """Each searched env preset equals a completed trial of a search summary in benchmarks/results/tune (the search's
-    choice or one the benchmark seeds preferred), or that trial as a committed study changed it (STUDIED: its
-    hyperparameters and budget), so a preset cannot drift from the search and study that justify it."""
+    choice or one the benchmark seeds preferred), or that trial as a committed study changed it (STUDIED), so a preset
+    cannot drift from the search and study that justify it."""
     import json
 
     from benchmarks.tune import preset_entry
@@ -170,8 +167,7 @@ def test_every_env_preset_is_a_trial_of_a_committed_search(algo):
             config, run = STUDIED[algo, name]
             spec = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / config).read_text())["runs"][run]
             assert spec["algo"] == algo and spec["preset"] == "auto" and spec["hyperparams"]
-            budget = {"n_timesteps": spec["budget_steps"]} if "budget_steps" in spec else {}  # the study's, where it names one
-            trials = [{**trial, **spec["hyperparams"], **budget} for trial in trials]
+            trials = [{**trial, **spec["hyperparams"]} for trial in trials]
         # a preset keeps the parameter names its search ran with: compare under the current names
         current = ALGORITHMS[algo].with_current_names
         preset = current(load_preset(algo, name))

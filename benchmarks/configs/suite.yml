@@ -87,10 +87,7 @@ runs:
   LunarLander-v3.cem: {env: LunarLander-v3, algo: cem, preset: auto, evaluation: {every_steps: 50000}}
   LunarLander-v3.cmaes: {env: LunarLander-v3, algo: cmaes, preset: auto, evaluation: {every_steps: 50000}}
   LunarLander-v3.pgpe: {env: LunarLander-v3, algo: pgpe, preset: auto, evaluation: {every_steps: 50000}}
-  # ZerothOrder's Swimmer-v5 preset as its search made it (1M env steps, a constant learning rate); it ships at 2M with
-  # the rate decaying (Swimmer-v5.zeroth_order.zoo-budget-lr-decay)
-  Swimmer-v5.zeroth_order: {env: Swimmer-v5, algo: zeroth_order, preset: auto, budget_steps: 1000000, seeds: *recommended,
-                            hyperparams: {learning_rate: 0.442}, evaluation: {every_steps: 50000}}
+  Swimmer-v5.zeroth_order: {env: Swimmer-v5, algo: zeroth_order, preset: auto, seeds: *recommended, evaluation: {every_steps: 50000}}
   Swimmer-v5.population_es: {env: Swimmer-v5, algo: population_es, preset: auto, evaluation: {every_steps: 50000}}
   Swimmer-v5.cem: {env: Swimmer-v5, algo: cem, preset: auto, evaluation: {every_steps: 50000}}
   Swimmer-v5.pgpe: {env: Swimmer-v5, algo: pgpe, preset: auto, evaluation: {every_steps: 50000}}
@@ -132,10 +129,9 @@ runs:
   BipedalWalker-v3.cmaes: {env: BipedalWalker-v3, algo: cmaes, preset: auto, hyperparams: {evaluator: envpool},
                           evaluation: {every_steps: 100000}}
   # the recommended presets at the zoo's ARS budgets (Swimmer-v5 2M, Hopper-v5 7M, HalfCheetah-v5 12.5M): the same
-  # presets, trained for longer (Swimmer-v5's with the constant learning rate of its search)
+  # presets, trained for longer
   Swimmer-v5.zeroth_order.zoo-budget: {env: Swimmer-v5, algo: zeroth_order, preset: auto, budget_steps: 2000000,
-                                       seeds: *recommended, hyperparams: {learning_rate: 0.442},
-                                       evaluation: {every_steps: 50000}}
+                                       seeds: *recommended, evaluation: {every_steps: 50000}}
   Hopper-v5.cem.zoo-budget: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: *recommended,
                              evaluation: {every_steps: 100000}}
   HalfCheetah-v5.zeroth_order.zoo-budget: {env: HalfCheetah-v5, algo: zeroth_order, preset: auto, budget_steps: 12500000,
@@ -148,8 +144,7 @@ runs:
   BipedalWalker-v3.pgpe.15M: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000, seeds: *recommended,
                               hyperparams: {evaluator: envpool}, evaluation: {every_steps: 250000}}
   # Swimmer-v5's at the same budget with the centre's learning rate decaying linearly to 0 over the run (rl-zoo's
-  # lin_X), so that the last iterate settles: the preset as it ships, after its mean led on the search seeds too
-  # (configs/swimmer_schedules.yml: 356.5 +/- 3.9 against 355.8 +/- 4.0)
+  # lin_X), so that the last iterate settles; on the search seeds it did not (configs/swimmer_schedules.yml)
   Swimmer-v5.zeroth_order.zoo-budget-lr-decay: {env: Swimmer-v5, algo: zeroth_order, preset: auto, budget_steps: 2000000,
                                                 seeds: *recommended, hyperparams: {learning_rate: lin_0.442},
                                                 evaluation: {every_steps: 50000}}

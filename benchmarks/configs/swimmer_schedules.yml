@@ -6,8 +6,7 @@
 #     --out benchmarks/results/swimmer_schedules --checkpoints /work/bench-state/swimmer-schedules-checkpoints --jobs 2
 #   python -m benchmarks.summary benchmarks/results/swimmer_schedules     # -> SUMMARY.md
 # Result (SUMMARY.md): 356.5 +/- 3.9 with the decay against 355.8 +/- 4.0 (per seed -0.6, -5.2, +2.5, -4.5, +10.9):
-# not steadier and within the seeds' spread, but ahead in the mean, as on the benchmark seeds; by the rule the
-# recommendations follow (the best mean), the preset now ships the decay at 2M. The runs name the rate they trained.
+# not steadier and within the seeds' spread, so the preset keeps its constant step size.
 env: Swimmer-v5
 seeds: [100, 101, 102, 103, 104]
 checkpoint_every_seconds: 600
@@ -19,5 +18,5 @@ evaluation:
   periodic_seed_offset: 20000000
 
 runs:
-  preset-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000, hyperparams: {learning_rate: 0.442}}
+  preset-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000}
   preset-lr-lin-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000, hyperparams: {learning_rate: lin_0.442}}

@@ -142,6 +142,18 @@ def plot_main(runs: dict[str, list[dict]], names: tuple[str, ...], path: Path) -
     plt.close(figure)
 
 
+def curve_runs(runs: dict[str, list[dict]]) -> dict[str, list[dict]]:
+    """An env panel's runs: per algorithm of ours, its longest run of the preset as shipped with at least 5 seeds."""
+    longest: dict[str, list[dict]] = {}
+    for records in runs.values():
+        algo = records[0]["algo"]
+        if algo == "ars" or len(records) < 5 or not as_shipped(records):
+            continue
+        if algo not in longest or records[0]["settings"]["budget_steps"] > longest[algo][0]["settings"]["budget_steps"]:
+            longest[algo] = records
+    return longest
+
+
 def plot_suite_curves(grouped: dict[str, dict[str, list[dict]]], zoo: dict, path: Path) -> None:
     """One panel per env: each algorithm's run of its preset as shipped with at least 5 seeds (its longest budget),
     mean and 95 % bootstrap band over seeds against env steps, with RL Zoo's published ARS final (solid) and the
@@ -153,14 +165,7 @@ def plot_suite_curves(grouped: dict[str, dict[str, list[dict]]], zoo: dict, path
     rows = -(-len(envs) // columns)
     figure, axes = plt.subplots(rows, columns, figsize=(5 * columns, 3.4 * rows), squeeze=False)
     for axis, env_id in zip(axes.flat, envs):
-        longest: dict[str, list[dict]] = {}
-        for records in grouped[env_id].values():
-            algo = records[0]["algo"]
-            if algo == "ars" or len(records) < 5 or not as_shipped(records):
-                continue
-            if algo not in longest or records[0]["settings"]["budget_steps"] > longest[algo][0]["settings"]["budget_steps"]:
-                longest[algo] = records
-        for algo, records in sorted(longest.items()):
+        for algo, records in sorted(curve_runs(grouped[env_id]).items()):
             end = min(record["curve"][-1]["steps"] for record in records)
             grid = np.linspace(0, end, 200)
             mean, low, high = curve_band(records, "steps", grid)

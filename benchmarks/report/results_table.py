@@ -43,10 +43,14 @@ def steps_text(steps: float) -> str:
 
 def at_preset_budget(records: list[dict]) -> bool:
     """Whether a suite run trains for its preset's budget, neither longer (a run at a reference budget) nor shorter (a
-    preset whose budget has grown since): the preset's ``n_timesteps`` as shipped now, else as the run recorded it
-    (a record that names no preset ran its preset's budget of the time)."""
-    preset = shipped_preset(records) or records[0].get("preset_hyperparams", {})
-    return preset.get("n_timesteps") in (None, records[0]["settings"]["budget_steps"])
+    preset whose budget has grown since): the preset's ``n_timesteps`` (``DEFAULT_TIMESTEPS`` where it names none) as
+    shipped now, else as the run recorded it. A record from before records stored their preset ran its budget then."""
+    from sb3_gradfree.hyperparams import DEFAULT_TIMESTEPS
+
+    if "preset_hyperparams" not in records[0]:
+        return True
+    preset = shipped_preset(records) or records[0]["preset_hyperparams"]
+    return records[0]["settings"]["budget_steps"] == preset.get("n_timesteps", DEFAULT_TIMESTEPS)
 
 
 #: hyperparameters a suite run may set and still be its preset as shipped: where training steps its envs

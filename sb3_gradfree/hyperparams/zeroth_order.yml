@@ -143,14 +143,12 @@ MountainCarContinuous-v0:
 
 # Swimmer-v5: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 10 Optuna trials of 1,000,000 env
 # steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 9,
-# finals 359.3, 354.8, 356.7; benchmarks/results/tune/Swimmer-v5/zeroth_order.md), trained for the zoo's ARS budget
-# (2M) with the learning rate decaying linearly from the search's 0.442 to 0 over the run: on search seeds 100-104 it
-# ended 356.5 +/- 3.9 against the constant rate's 355.8 +/- 4.0 (configs/swimmer_schedules.yml,
-# benchmarks/results/swimmer_schedules/SUMMARY.md).
+# finals 359.3, 354.8, 356.7; benchmarks/results/tune/Swimmer-v5/zeroth_order.md). n_timesteps: the env's preset
+# budget in configs/tune.yml.
 Swimmer-v5:
-  n_timesteps: 2000000
+  n_timesteps: 1000000
   policy: LinearPolicy
-  learning_rate: lin_0.442
+  learning_rate: 0.442
   sigma: 0.349
   n_eval_episodes: 1
   n_directions: 4
