@@ -34,7 +34,13 @@ SOLVED = 200.0
 
 
 #: the ARS paper's thresholds for the MuJoCo tasks (Mania et al., 2018, https://arxiv.org/abs/1803.07055, Table 1)
-ARS_THRESHOLDS = {"Swimmer-v5": 325.0, "Hopper-v5": 3120.0, "HalfCheetah-v5": 3430.0, "Walker2d-v5": 4390.0}
+ARS_THRESHOLDS = {
+    "Swimmer-v5": 325.0,
+    "Hopper-v5": 3120.0,
+    "HalfCheetah-v5": 3430.0,
+    "Walker2d-v5": 4390.0,
+    "Ant-v5": 3580.0,
+}
 
 
 WATTS_PER_CORE = 10.0  # assumption: a busy server core draws about 10 W (no measurement)
