@@ -172,7 +172,8 @@ runs:
   Hopper-v5.pgpe.zoo-budget: {env: Hopper-v5, algo: pgpe, preset: auto, budget_steps: 7000000, seeds: [0, 1],
                               evaluation: {every_steps: 100000}}
   # BipedalWalker-v3's at 15M with the decaying learning rate and twice the directions (16, 32 candidates an iteration):
-  # a gradient estimate of half the variance, so that fewer updates step into a gait that falls
+  # a gradient estimate of half the variance, so that fewer updates step into a gait that falls. It ends at 287.2 +/-
+  # 13.1, 1/5 at 300: no steadier than the 8 directions (287.6 +/- 16.2 constant, 282.8 +/- 31.6 decaying)
   BipedalWalker-v3.pgpe.15M-lr-decay-16-directions: {env: BipedalWalker-v3, algo: pgpe, preset: auto,
                                                      budget_steps: 15000000, seeds: *recommended,
                                                      hyperparams: {evaluator: envpool, learning_rate: lin_0.0247,
