@@ -202,6 +202,7 @@ def objective(settings: dict):
         kwargs = SEARCH_SPACES[settings["algo"]](trial)
         seed = settings["seeds"][trial.number % len(settings["seeds"])]
         trial.set_user_attr("seed", seed)
+        trial.set_user_attr("pruning", pruning(settings))
         result = train_trial(settings, kwargs, seed, trial)
         for key in ("final_std", "env_steps", "train_cpu_s", "curve"):
             trial.set_user_attr(key, result[key])
@@ -258,10 +259,20 @@ def open_study(settings: dict, database: Path) -> optuna.Study:
     )
 
 
+def pruning(settings: dict) -> dict:
+    """What decides a trial's pruning: the pruner and its warm-ups (stored with each trial, as a search resumed with
+    other settings prunes its later trials by those)."""
+    return {**settings["pruner"], "startup_trials": settings["startup_trials"], "warmup_steps": warmup_steps(settings)}
+
+
+def warmup_steps(settings: dict) -> int:
+    return settings["warmup_evaluations"] * settings["evaluation"]["every_steps"]
+
+
 def pruner(settings: dict) -> optuna.pruners.BasePruner:
     waits = {
         "n_startup_trials": settings["startup_trials"],
-        "n_warmup_steps": settings["warmup_evaluations"] * settings["evaluation"]["every_steps"],
+        "n_warmup_steps": warmup_steps(settings),
     }
     if settings["pruner"]["kind"] == "margin":
         return MarginPruner(settings["pruner"]["margin"], **waits)
@@ -328,7 +339,7 @@ def reports(trial: dict) -> dict[int, float]:
 
 
 #: the per-trial fields of a summary that go back into a rebuilt trial's user attributes
-TRIAL_ATTRS = ("seed", "final_std", "env_steps", "train_cpu_s", "curve")
+TRIAL_ATTRS = ("seed", "final_std", "env_steps", "train_cpu_s", "curve", "pruning")
 
 
 def rebuild(the_study: optuna.Study, algo: str, record: dict) -> None:
@@ -470,6 +481,7 @@ def summary(the_study: optuna.Study, settings: dict) -> dict:
                 "pruned_at": max(trial.intermediate_values, default=None) if trial.state.name == "PRUNED" else None,
                 "confirmation": confirmation(the_study, trial),
                 "curve": attrs.get("curve"),
+                "pruning": attrs.get("pruning"),
                 "intermediate_values": {str(step): value for step, value in trial.intermediate_values.items()},
             }
         )
@@ -528,6 +540,7 @@ def summary_markdown(record: dict, presets: Path) -> str:
             f"| {trial['number']} | {trial['state']} | {trial['seed']} | {value} | {cpu} | {confirmation} | "
             f"{json.dumps(trial['params'], default=str)} |"
         )
+    lines += other_pruning_lines(record)
     if record["chosen"] is not None:
         chosen = record["chosen"]
         finals = ", ".join(f"{value:.1f}" for value in chosen["finals"])
@@ -535,6 +548,17 @@ def summary_markdown(record: dict, presets: Path) -> str:
         lines += [yaml.safe_dump({record["settings"]["env"]: chosen["preset"]}, sort_keys=False).strip(), "```", ""]
         lines.append(shipped_line(record, presets))
     return "\n".join(lines) + "\n"
+
+
+def other_pruning_lines(record: dict) -> list[str]:
+    """The trials that ran under other pruning settings than the summary's (a search resumed with changed settings);
+    none for trials of summaries that did not store them."""
+    now = pruning(record["settings"]) if "pruner" in record["settings"] else None
+    other = [trial for trial in record["trials"] if trial.get("pruning") not in (None, now)]
+    return [
+        "",
+        *(f"Trial {trial['number']} ran under other pruning settings: {json.dumps(trial['pruning'])}." for trial in other),
+    ] if other else []  # fmt: skip
 
 
 def pruner_line(pruner: dict) -> str:

@@ -77,6 +77,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     assert len(summary["trials"]) == 4 and {trial["state"] for trial in summary["trials"]} <= {"COMPLETE", "PRUNED"}
     assert [trial["seed"] for trial in summary["trials"]] == [100, 101, 102, 100]
     assert summary["trials"][0]["params"] == first  # the given settings first, then the sampler's
+    assert all(trial["pruning"] == tune.pruning(summary["settings"]) for trial in summary["trials"])
     chosen = summary["chosen"]
     assert len(chosen["finals"]) == 3 and "policy" in chosen["kwargs"]  # its own seed and the two others
     assert chosen["preset"]["n_timesteps"] == 3000 and chosen["preset"]["policy"] == chosen["kwargs"]["policy"]
@@ -236,6 +237,17 @@ def test_a_search_table_says_whether_the_presets_ship_its_choice_and_what_they_c
     assert "ships another `Swimmer-v5` preset, not this choice" in tune.shipped_line(record, tmp_path)
     record["settings"]["env"] = "Hopper-v5"
     assert "ships no `Hopper-v5` preset" in tune.shipped_line(record, tmp_path)
+
+
+def test_a_search_table_names_the_trials_that_ran_under_other_pruning_settings():
+    settings = {"pruner": {"kind": "margin", "margin": 0.7}, "startup_trials": 2, "warmup_evaluations": 12}
+    settings["evaluation"] = {"every_steps": 250_000}
+    before = {**tune.pruning(settings), "margin": 0.5, "warmup_steps": 1_000_000}
+    trials = [{"number": 0, "pruning": before}, {"number": 1, "pruning": tune.pruning(settings)}, {"number": 2}]
+    assert tune.pruning(settings) == {"kind": "margin", "margin": 0.7, "startup_trials": 2, "warmup_steps": 3_000_000}
+    lines = tune.other_pruning_lines({"settings": settings, "trials": trials})  # trial 2: a summary of before
+    assert lines == ["", f"Trial 0 ran under other pruning settings: {json.dumps(before)}."]
+    assert tune.other_pruning_lines({"settings": settings, "trials": trials[1:]}) == []
 
 
 def test_a_search_chooses_among_the_trials_played_on_every_search_seed():
