@@ -183,8 +183,8 @@ def suite_lines(
         "",
         f"![learning curves per env]({SUITE_CURVES})",
         "",
-        "Learning curves per env: each algorithm's run with at least 5 seeds (its longest budget), mean and 95 % "
-        "bootstrap band over seeds of the periodic evaluations (10 episodes) against env steps; the solid line is "
-        "RL Zoo's published ARS final, the dashed one the threshold.",
+        "Learning curves per env: each algorithm's run of its preset as shipped with at least 5 seeds (its longest "
+        "budget; variants are in the table only), mean and 95 % bootstrap band over seeds of the periodic evaluations "
+        "(10 episodes) against env steps; the solid line is RL Zoo's published ARS final, the dashed one the threshold.",
         "",
     ]
