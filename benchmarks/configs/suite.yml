@@ -159,7 +159,9 @@ runs:
                                        seeds: *recommended, hyperparams: {evaluator: envpool, learning_rate: lin_0.0247},
                                        evaluation: {every_steps: 250000}}
   # Walker2d-v5's CMAES at 20M with the choice of its search with trials of 4M env steps (tune.yml's searches; trial 2,
-  # finals 3136.6, 2919.4, 3030.5 on the search seeds): MLP [32] from a zero output layer, sigma0 0.29
+  # finals 3136.6, 2919.4, 3030.5 on the search seeds): MLP [32] from a zero output layer, sigma0 0.29. It ends at
+  # 2428.9 +/- 343.5 (the linear preset's 2445.8 +/- 1539.0): steadier, no higher; each seed's periodic evaluations
+  # (10 episodes) peak at 3206-3607 and fall back
   Walker2d-v5.cmaes.20M-mlp32: {env: Walker2d-v5, algo: cmaes, preset: auto, budget_steps: 20000000, seeds: *recommended,
                                 hyperparams: {policy: MlpPolicy, sigma: 0.29,
                                               policy_kwargs: {net_arch: [32], normalize_obs: true, zero_output: true}},
