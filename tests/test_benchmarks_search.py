@@ -68,10 +68,10 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     config["envs"] = {"CartPole-v1": {"n_timesteps": 3000, "budget_steps": 3000, "first_trials": {"zeroth_order": [first]}}}
     config["plan"] = {"trials": {"zeroth_order": 5}, "confirm": {"zeroth_order": 0}}  # what a search naming no counts runs
     (tmp_path / "tune.yml").write_text(yaml.safe_dump(config))
-    tune = "-m", "benchmarks.tune"
+    tune_cli = "-m", "benchmarks.tune"
     common = ["--config", str(tmp_path / "tune.yml"), "--env", "CartPole-v1", "--algo", "zeroth_order"]
     common += ["--storage", str(tmp_path / "studies"), "--out", str(tmp_path / "out")]
-    done = run(*tune, *common, "--trials", "4", "--confirm", "1")
+    done = run(*tune_cli, *common, "--trials", "4", "--confirm", "1")
     assert done.returncode == 0, done.stdout + done.stderr
     summary = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())
     assert len(summary["trials"]) == 4 and {trial["state"] for trial in summary["trials"]} <= {"COMPLETE", "PRUNED"}
@@ -85,7 +85,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     assert "Chosen: trial" in markdown.read_text()
     assert "ships another `CartPole-v1` preset, not this choice" in markdown.read_text()  # (the shipped one: 50k steps)
     shutil.copytree(REPO_ROOT / "sb3_gradfree" / "hyperparams", tmp_path / "presets")
-    again = run(*tune, *common, "--trials", "4", "--write-preset", "--presets", str(tmp_path / "presets"))
+    again = run(*tune_cli, *common, "--trials", "4", "--write-preset", "--presets", str(tmp_path / "presets"))
     assert again.returncode == 0, again.stdout + again.stderr
     assert len(json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())["trials"]) == 4
     presets = yaml.safe_load((tmp_path / "presets" / "zeroth_order.yml").read_text())
@@ -97,7 +97,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     assert comment in written.read_text().replace("\n# ", " ")
     assert f"This is the `CartPole-v1` preset that `{written}` ships." in markdown.read_text()
     shutil.rmtree(tmp_path / "studies")  # a new machine: the study is rebuilt from the summary and goes on
-    rebuilt = run(*tune, *common)  # the plan's 5 trials
+    rebuilt = run(*tune_cli, *common)  # the plan's 5 trials
     assert rebuilt.returncode == 0 and "study rebuilt from its summary: 4 trials" in rebuilt.stdout, rebuilt.stderr
     after = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())
     kept = ("number", "state", "params", "seed", "value", "pruned_at", "confirmation", "intermediate_values")
@@ -111,7 +111,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
             del trial["params"]["zero_output"]
     (tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").write_text(json.dumps(after))
     shutil.rmtree(tmp_path / "studies")
-    old = run(*tune, *common, "--trials", "5", "--summary")
+    old = run(*tune_cli, *common, "--trials", "5", "--summary")
     assert old.returncode == 0 and "study rebuilt from its summary: 5 trials" in old.stdout, old.stderr
     again = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order.json").read_text())
     assert any("zero_output" not in trial["params"] for trial in after["trials"])
@@ -119,7 +119,7 @@ def test_preset_search_prunes_confirms_and_resumes(tmp_path):
     assert [trial["params"] for trial in again["trials"]] == older and older[0]["zero_output"] is True
     pruned = [trial for trial in again["trials"] if trial["state"] == "PRUNED"]
     assert pruned and all(trial["intermediate_values"] == {str(trial["pruned_at"]): trial["value"]} for trial in pruned)
-    other = run(*tune, *common, "--trials", "1", "--budget-steps", "2000")  # another trial budget: a search of its own
+    other = run(*tune_cli, *common, "--trials", "1", "--budget-steps", "2000")  # another trial budget: a search of its own
     assert other.returncode == 0, other.stdout + other.stderr
     longer = json.loads((tmp_path / "out" / "CartPole-v1" / "zeroth_order-2000steps.json").read_text())
     assert (
