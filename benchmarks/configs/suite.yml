@@ -181,6 +181,14 @@ runs:
                                                      hyperparams: {evaluator: envpool, learning_rate: lin_0.0247,
                                                                    n_directions: 16},
                                                      evaluation: {every_steps: 250000}}
+  # Ant-v5 (the ARS paper's threshold 3580) before its presets: ZerothOrder with RL Zoo's ARS settings for Ant-v4 (as
+  # configs/ant_probe.yml, which reached 3473.6 after 10M on search seed 100, still rising) for 15M of the zoo's 75M
+  Ant-v5.zeroth_order.zoo-ars: {env: Ant-v5, algo: zeroth_order, budget_steps: 15000000, seeds: *recommended,
+                                hyperparams: {policy: LinearPolicy, n_directions: 60, top_k: 20, learning_rate: 1.2,
+                                              sigma: 0.025, normalize_step: true, fitness_shaping: none,
+                                              n_eval_episodes: 1, reward_offset: -1.0,
+                                              policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}},
+                                evaluation: {every_steps: 250000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare
