@@ -86,9 +86,16 @@ def test_the_report_names_the_suite_envs_without_runs_of_ours():
         "A.pes": {"env": "A", "algo": "population_es", "preset": "auto"},
         "B.zo": {"env": "B", "algo": "zeroth_order", "preset": "auto"},
         "C.ars": {"env": "C", "algo": "ars", "budget_steps": 10},  # the zoo's ARS is no run of ours
+        # runs that name no preset: one where the algorithm ships a preset for the env (it may train it), one where not
+        "Swimmer-v5.cem": {"env": "Swimmer-v5", "algo": "cem", "budget_steps": 10, "hyperparams": {}},
+        "Reacher-v5.cem": {"env": "Reacher-v5", "algo": "cem", "budget_steps": 10, "hyperparams": {}},
     }
-    line = pending_suite_lines({"envs": ["A", "B", "C"], "runs": runs})[0]
-    assert line.endswith(": B (population_es); C (every algorithm).") and "A (" not in line
+    line = pending_suite_lines({"envs": ["A", "B", "C", "Swimmer-v5", "Reacher-v5"], "runs": runs})[0]
+    assert line.endswith(
+        ": A (cem); B (population_es, cem); C (every algorithm); Swimmer-v5 (zeroth_order, population_es);"
+        " Reacher-v5 (every algorithm)."
+    )
+    del runs["Swimmer-v5.cem"]
     assert pending_suite_lines({"envs": ["A"], "runs": runs}) == []
 
 
@@ -303,3 +310,26 @@ def test_a_variant_of_a_preset_never_stands_for_it_in_readme_the_recommendation_
     assert variant(better) == ", with learning_rate lin_0.4" and variant(older) == ", with sigma 0.01"
     assert curve_runs({**runs, "cem.long": cem_longer}) == {"zeroth_order": longer, "cem": cem_longer}  # the figure's
     assert variant(longer) == ""
+
+
+def test_a_run_that_names_no_preset_is_its_envs_preset_where_its_hyperparameters_are_the_presets():
+    from benchmarks.report.results_table import as_shipped, at_preset_budget, recommended_by_records
+    from benchmarks.report.suite import variant
+    from sb3_gradfree.hyperparams import load_preset
+
+    preset = load_preset("zeroth_order", "Swimmer-v5")
+    budget, spelled = preset.pop("n_timesteps"), dict(preset)
+
+    def explicit(hyperparams: dict, steps: int = budget, env: str = "Swimmer-v5") -> list[dict]:
+        settings = {"budget_steps": steps, "hyperparams": hyperparams}  # no "preset": the constructor with these
+        return [{"algo": "zeroth_order", "env": env, "settings": settings, "final_mean": 350.0}] * 5
+
+    same = explicit({**spelled, "evaluator": "envpool"})
+    assert as_shipped(same) and at_preset_budget(same) and recommended_by_records({"zo": same}) == "zeroth_order"
+    assert not at_preset_budget(explicit(spelled, 2 * budget))  # the preset at a longer budget: not a candidate
+    other = explicit({**spelled, "sigma": 0.5})
+    assert not as_shipped(other) and variant(other) == ", with sigma 0.5"
+    missing = {key: value for key, value in spelled.items() if key != "policy_kwargs"}
+    assert not as_shipped(explicit(missing))  # the constructor's default policy where the preset sets its own
+    nowhere = explicit(spelled, env="Reacher-v5")  # an env the algorithm ships no preset for
+    assert not at_preset_budget(nowhere) and recommended_by_records({"zo": nowhere}) is None

@@ -44,13 +44,17 @@ def steps_text(steps: float) -> str:
 def at_preset_budget(records: list[dict]) -> bool:
     """Whether a suite run trains for its preset's budget, neither longer (a run at a reference budget) nor shorter (a
     preset whose budget has grown since): the preset's ``n_timesteps`` (``DEFAULT_TIMESTEPS`` where it names none) as
-    shipped now, else as the run recorded it. A record from before records stored their preset ran its budget then."""
+    shipped now, else as the run recorded it. A record from before records stored their preset ran its budget then; a
+    run that names no preset is at its env's preset budget where its algorithm ships one (see :func:`shipped_preset`)."""
     from sb3_gradfree.hyperparams import DEFAULT_TIMESTEPS
 
-    if "preset_hyperparams" not in records[0]:
+    record = records[0]
+    if "preset_hyperparams" not in record and "preset" in record["settings"]:
         return True
-    preset = shipped_preset(records) or records[0]["preset_hyperparams"]
-    return records[0]["settings"]["budget_steps"] == preset.get("n_timesteps", DEFAULT_TIMESTEPS)
+    preset = shipped_preset(records) or record.get("preset_hyperparams")
+    if preset is None:  # a run of ours that names no preset, on an env the algorithm ships none for
+        return False
+    return record["settings"]["budget_steps"] == preset.get("n_timesteps", DEFAULT_TIMESTEPS)
 
 
 #: hyperparameters a suite run may set and still be its preset as shipped: where training steps its envs
@@ -69,9 +73,13 @@ def preset_text(algo: str, name: str) -> str | None:
 
 
 def shipped_preset(records: list[dict]) -> dict | None:
-    """The preset a suite run of ours trained, as the package ships it now (None: no preset, or not ours)."""
+    """The preset a suite run of ours trained, as the package ships it now (None: no preset, or not ours). A run that
+    names no preset trained the constructor's defaults with its own hyperparameters, as ``from_preset`` trains the
+    defaults with the preset's: its reference is the preset of its env, and it is that preset where the two agree."""
     record = records[0]
-    if record["algo"] not in CLASS_NAMES or "preset_hyperparams" not in record:
+    if record["algo"] not in CLASS_NAMES:
+        return None
+    if "preset_hyperparams" not in record and "preset" in record["settings"]:  # made before records stored it
         return None
     name = record["settings"].get("preset", "auto")
     text = preset_text(record["algo"], record["env"] if name == "auto" else name)
@@ -85,7 +93,7 @@ def changes(records: list[dict]) -> dict:
     shipped = shipped_preset(records)
     if shipped is None:
         return overrides
-    made = json.loads(json.dumps({**records[0]["preset_hyperparams"], **overrides}))  # as JSON compares: lists, not tuples
+    made = json.loads(json.dumps({**records[0].get("preset_hyperparams", {}), **overrides}))  # as JSON: lists, not tuples
     keys = sorted((set(made) | set(shipped)) - {"n_timesteps"})
     return {key: made.get(key) for key in keys if made.get(key) != shipped.get(key)}
 

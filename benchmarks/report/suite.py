@@ -16,7 +16,7 @@ from benchmarks.report.machines import (
     on_machine,
     seconds_records,
 )
-from benchmarks.report.results_table import changes
+from benchmarks.report.results_table import CLASS_NAMES, changes
 from benchmarks.report.statistics import (
     summary_row,
     threshold,
@@ -118,8 +118,15 @@ def suite_goal(records: list[dict], zoo: dict | None, cpu_share: str) -> str:
 
 
 def pending_suite_lines(config: dict) -> list[str]:
-    """The suite's envs (suite.yml's ``envs``) without runs of some algorithm of ours: their presets are not shipped."""
-    ours = [spec for spec in config["runs"].values() if spec.get("preset")]
+    """The suite's envs (suite.yml's ``envs``) without runs of some algorithm of ours: their presets are not shipped. A
+    run of ours that names no preset counts where its algorithm ships a preset for its env (the run may train it)."""
+    from sb3_gradfree.hyperparams import preset_names
+
+    ours = [
+        spec
+        for spec in config["runs"].values()
+        if spec.get("preset") or (spec["algo"] in CLASS_NAMES and spec["env"] in preset_names(spec["algo"]))
+    ]
     algorithms = list(dict.fromkeys(spec["algo"] for spec in ours))
     pending = []
     for env_id in config.get("envs", []):
@@ -130,8 +137,7 @@ def pending_suite_lines(config: dict) -> list[str]:
     if not pending:
         return []
     return [
-        "**Not in the suite yet, without presets** (their searches wait in `benchmarks/long_runs.sh`'s queue: "
-        f"docs/presets.md): {'; '.join(pending)}.",
+        f"**Not in the suite yet, without presets** (docs/presets.md says which searches are to run): {'; '.join(pending)}.",
         "",
     ]
 

@@ -245,3 +245,20 @@ BipedalWalker-v3:
   weight_decay: 0.0
   reward_offset: -0.1
   policy_kwargs: {bias: false, normalize_obs: false, zero_output: true}
+
+# Ant-v5: RL Zoo's ARS settings for Ant-v4 (hyperparams/ars.yml: linear policy on normalised observations from zero,
+# 60 directions, the best 20, delta_std 0.025, step 0.015, which is learning_rate 2 * 0.015 / 0.025 = 1.2 here; the
+# alive bonus removed in training), for 15M of the zoo's 75M env steps. No search chose them: before its 5 benchmark
+# seeds, search seed 100 reached 3473.6 after 10M, still rising (benchmarks/configs/ant_probe.yml).
+Ant-v5:
+  n_timesteps: 15000000
+  policy: LinearPolicy
+  n_directions: 60
+  top_k: 20
+  learning_rate: 1.2
+  sigma: 0.025
+  normalize_step: true
+  fitness_shaping: none
+  n_eval_episodes: 1
+  reward_offset: -1.0
+  policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}
