@@ -333,3 +333,9 @@ def test_a_run_that_names_no_preset_is_its_envs_preset_where_its_hyperparameters
     assert not as_shipped(explicit(missing))  # the constructor's default policy where the preset sets its own
     nowhere = explicit(spelled, env="Reacher-v5")  # an env the algorithm ships no preset for
     assert not at_preset_budget(nowhere) and recommended_by_records({"zo": nowhere}) is None
+    # the preset twice (once by name, once spelled out): the run with more seeds stands for ZerothOrder, whichever
+    # comes last
+    cem = suite_records("cem", load_preset("cem", "Swimmer-v5")["n_timesteps"], [355.0] * 5)
+    more = suite_records("zeroth_order", budget, [340.0] * 6)
+    assert recommended_by_records({"zo": more, "zo.spelled": same, "cem": cem}) == "cem"
+    assert recommended_by_records({"zo.spelled": same, "zo": more, "cem": cem}) == "cem"

@@ -112,16 +112,16 @@ def by_env(suite: dict[str, list[dict]]) -> dict[str, dict[str, list[dict]]]:
 
 def recommended_by_records(runs: dict[str, list[dict]]) -> str | None:
     """The algorithm of ours with the best mean final over the benchmark seeds, among the runs at their presets'
-    budgets with at least :data:`CANDIDATE_SEEDS` seeds (None: no candidate)."""
-    candidates = {
-        records[0]["algo"]: float(np.mean([record["final_mean"] for record in records]))
-        for records in runs.values()
-        if records[0]["algo"] in CLASS_NAMES
-        and at_preset_budget(records)
-        and as_shipped(records)
-        and len(records) >= CANDIDATE_SEEDS
-    }
-    return max(candidates, key=candidates.__getitem__) if candidates else None
+    budgets with at least :data:`CANDIDATE_SEEDS` seeds (None: no candidate). An algorithm with several such runs
+    (its preset trained on another engine backend) stands by the one with the most seeds, the first of equals."""
+    candidates: dict[str, list[dict]] = {}
+    for records in runs.values():
+        algo = records[0]["algo"]
+        if algo in CLASS_NAMES and at_preset_budget(records) and as_shipped(records) and len(records) >= CANDIDATE_SEEDS:
+            if len(records) > len(candidates.get(algo, [])):
+                candidates[algo] = records
+    means = {algo: float(np.mean([record["final_mean"] for record in records])) for algo, records in candidates.items()}
+    return max(means, key=means.__getitem__) if means else None
 
 
 def longest_run(runs: dict[str, list[dict]], algo: str) -> list[dict]:
