@@ -117,9 +117,9 @@ def recommended_by_records(runs: dict[str, list[dict]]) -> str | None:
     candidates: dict[str, list[dict]] = {}
     for records in runs.values():
         algo = records[0]["algo"]
-        if algo in CLASS_NAMES and at_preset_budget(records) and as_shipped(records) and len(records) >= CANDIDATE_SEEDS:
-            if len(records) > len(candidates.get(algo, [])):
-                candidates[algo] = records
+        candidate = algo in CLASS_NAMES and at_preset_budget(records) and as_shipped(records)
+        if candidate and len(records) >= max(CANDIDATE_SEEDS, len(candidates.get(algo, [])) + 1):
+            candidates[algo] = records
     means = {algo: float(np.mean([record["final_mean"] for record in records])) for algo, records in candidates.items()}
     return max(means, key=means.__getitem__) if means else None
 
