@@ -92,6 +92,7 @@ runs:
   sac-zoo:                  # the zoo's 500k steps; lin_7.3e-4 decays to 0 over them, as the zoo's does
     algo: sac
     budget_steps: 500000
+    seeds: [0, 1, 2]          # hours a seed (below), and its replay buffer is too large for a checkpoint kept with the records
     hyperparams:
       batch_size: 256
       learning_rate: lin_7.3e-4
