@@ -140,14 +140,18 @@ HAND_SET = {ENV_ID, "seminar-report"}
 #: presets that a committed study changed after their search: (algorithm, env) -> (the study's config in
 #: benchmarks/configs, its run that the preset now is: the search's preset with the run's hyperparams)
 STUDIED = {("zeroth_order", "Pendulum-v1"): ("pendulum_schedules.yml", "preset-sigma-lin")}
+#: presets that no search chose, each the hyperparams and budget of a committed run that names no preset (the zoo's
+#: settings): (algorithm, env) -> (the run's config in benchmarks/configs, the run)
+FROM_RUNS = {("zeroth_order", "Ant-v5"): ("suite.yml", "Ant-v5.zeroth_order.zoo-ars")}
 
 
 @pytest.mark.results
 @pytest.mark.parametrize("algo", sorted(ALGORITHMS))
 def test_every_env_preset_is_a_trial_of_a_committed_search(algo):
     """Each searched env preset equals a completed trial of a search summary in benchmarks/results/tune (the search's
-    choice or one the benchmark seeds preferred), or that trial as a committed study changed it (STUDIED), so a preset
-    cannot drift from the search and study that justify it."""
+    choice or one the benchmark seeds preferred), or that trial as a committed study changed it (STUDIED), or the
+    settings of a committed run where no search chose it (FROM_RUNS), so a preset cannot drift from the search, study or
+    run that justify it."""
     import json
 
     from benchmarks.tune import preset_entry
@@ -155,6 +159,12 @@ def test_every_env_preset_is_a_trial_of_a_committed_search(algo):
 
     for name in preset_names(algo):
         if name in HAND_SET:
+            continue
+        if (algo, name) in FROM_RUNS:
+            config, run = FROM_RUNS[algo, name]
+            spec = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / config).read_text())["runs"][run]
+            assert spec["algo"] == algo and spec["env"] == name and "preset" not in spec
+            assert load_preset(algo, name) == {"n_timesteps": spec["budget_steps"], **spec["hyperparams"]}
             continue
         summaries = sorted((REPO_ROOT / "benchmarks" / "results" / "tune" / name).glob(f"{algo}*.json"))
         trials = [

@@ -12,7 +12,7 @@
 seeds: [0, 1]
 #: the suite's envs: every one gets runs of each algorithm of ours once its presets ship (REPORT.md lists those without)
 envs: [CartPole-v1, Acrobot-v1, MountainCarContinuous-v0, Pendulum-v1, LunarLander-v3, Swimmer-v5, Hopper-v5,
-       HalfCheetah-v5, Walker2d-v5, BipedalWalker-v3, Ant-v5]
+       HalfCheetah-v5, Walker2d-v5, BipedalWalker-v3]   # Ant-v5 once its recommended run has 5 seeds
 checkpoint_every_seconds: 600
 evaluation:
   every_steps: 10000
@@ -34,7 +34,6 @@ recommended:
   HalfCheetah-v5: zeroth_order
   Walker2d-v5: cmaes   # first by its search's confirmation and by the benchmark seeds' mean (CEM's 12 below)
   BipedalWalker-v3: pgpe
-  Ant-v5: zeroth_order   # the only preset for it
 
 x-recommended: &recommended [0, 1, 2, 3, 4]
 x-ten: &ten [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]   # LunarLander-v3's goal: solved on >= 9 of 10 seeds by each seed algorithm
