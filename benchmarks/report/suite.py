@@ -137,7 +137,7 @@ def pending_suite_lines(config: dict) -> list[str]:
     if not pending:
         return []
     return [
-        f"**Not in the suite yet, without presets** (docs/presets.md says which searches are to run): {'; '.join(pending)}.",
+        f"**Not in the suite yet, without presets** (docs/presets.md): {'; '.join(pending)}.",
         "",
     ]
 
