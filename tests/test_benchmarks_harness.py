@@ -325,3 +325,23 @@ def test_run_keys_are_the_ones_records_and_checkpoints_were_made_with():
     assert run_key(config, "Hopper-v5.ars-zoo", 1, seeds=[0, 1]) == "26e25b37bc137963237c"
     spec["threads_by_seed"] = {1: 2}
     assert run_key(config, "Hopper-v5.ars-zoo", 1) == "9d1f8a9ecc66bd711a43"
+
+
+def test_the_defaults_study_builds_each_row_as_its_name_says():
+    from benchmarks.studies import defaults
+    from sb3_gradfree.common.policies import LinearPolicy
+
+    plain = defaults.build("ZerothOrder", "InvertedPendulum-v5", 0)
+    linear = defaults.build("ZerothOrder+linear-normalised", "InvertedPendulum-v5", 0)
+    assert plain.policy.normalize_obs and type(plain.policy) is not LinearPolicy  # the 128-unit hidden layer
+    assert linear.policy.normalize_obs and isinstance(linear.policy, LinearPolicy)
+    assert linear.n_directions == plain.n_directions  # only what the candidate names changes
+    assert not defaults.build("PGPE", "InvertedPendulum-v5", 0).policy.normalize_obs
+    assert defaults.build("PGPE+linear-normalised", "InvertedPendulum-v5", 0).policy.normalize_obs
+    assert defaults.label("CEM+linear-normalised") == "CEM, linear-normalised"
+    name = defaults.record_path("Reacher-v5", "CEM+linear-normalised", 1).name
+    assert name == "Reacher-v5.CEM.changed-linear-normalised.seed1.json"
+    assert defaults.command_for("Reacher-v5", "CEM+linear-normalised").endswith("--algos CEM+linear-normalised")
+    assert defaults.command_for("Hopper-v5", "CEM+linear-normalised").endswith("--envs Hopper-v5")
+    with pytest.raises(SystemExit, match="unknown candidate 'bigger' in 'CEM\\+bigger': one of linear-normalised"):
+        defaults.build("CEM+bigger", "InvertedPendulum-v5", 0)

@@ -10,6 +10,7 @@ the missing (env, algorithm, seed) triples two at a time, and the table. Each ru
     python -m benchmarks.studies.defaults --jobs 2
     python -m benchmarks.studies.defaults --envs InvertedPendulum-v5 --seeds 0   # another env, one seed
     python -m benchmarks.studies.defaults --algos ZerothOrder@Hopper-v5   # with another env's preset
+    python -m benchmarks.studies.defaults --algos CEM+linear-normalised   # a candidate for other defaults
 
 With every record there, the first command only rewrites the table.
 """
@@ -37,6 +38,14 @@ COMMAND = "python -m benchmarks.studies.defaults --jobs 2"
 BORROWED = "@"
 #: the reference row: no training, the midpoint of the action bounds at every step (what a zero output layer plays)
 MIDPOINT = "midpoint action"
+#: ``Algo+candidate``: the algorithm with its defaults changed by a candidate for defaults that carry over, by name
+CHANGED = "+"
+CANDIDATES: dict[str, dict[str, Any]] = {
+    # a linear policy with a bias on running-normalised observations (ARS's V1 policy with V2's normalisation): the
+    # defaults of CEM, CMAES and SNES; ZerothOrder's and PopulationES's defaults have a 128-unit hidden layer, PGPE's
+    # raw observations
+    "linear-normalised": {"policy": "LinearPolicy", "policy_kwargs": {"normalize_obs": True}},
+}
 
 
 class MidpointAction:
@@ -56,14 +65,33 @@ class MidpointAction:
 
 
 def record_path(env_id: str, algo: str, seed: int) -> Path:
-    return OUT / "records" / f"{env_id}.{algo.replace(' ', '-').replace(BORROWED, '.with-')}.seed{seed}.json"
+    name = algo.replace(" ", "-").replace(BORROWED, ".with-").replace(CHANGED, ".changed-")
+    return OUT / "records" / f"{env_id}.{name}.seed{seed}.json"
 
 
 def command_for(env_id: str, algo: str) -> str:
     """The study's command that makes this run: the default one, or with the env or the borrowed preset it names."""
-    if BORROWED in algo:
-        return f"python -m benchmarks.studies.defaults --algos {algo}"
+    if BORROWED in algo or CHANGED in algo:
+        return f"python -m benchmarks.studies.defaults --algos {algo}" + ("" if env_id in ENVS else f" --envs {env_id}")
     return COMMAND if env_id in ENVS else f"{COMMAND} --envs {env_id}"
+
+
+def build(algo: str, env_id: str, seed: int) -> Any:
+    """The model a user builds: ``Algo("MlpPolicy", env_id)``, another env's preset (``Algo@preset``) or the defaults
+    changed by a candidate (``Algo+candidate``: ``CANDIDATES``)."""
+    import copy
+
+    import sb3_gradfree
+
+    if CHANGED in algo:
+        name, _, candidate = algo.partition(CHANGED)
+        if candidate not in CANDIDATES:
+            raise SystemExit(f"unknown candidate {candidate!r} in {algo!r}: one of {', '.join(CANDIDATES)}")
+        kwargs = copy.deepcopy(CANDIDATES[candidate])
+        return getattr(sb3_gradfree, name)(kwargs.pop("policy", "MlpPolicy"), env_id, seed=seed, **kwargs)
+    name, _, preset = algo.partition(BORROWED)
+    cls = getattr(sb3_gradfree, name)
+    return cls.from_preset(preset, env_id, seed=seed) if preset else cls("MlpPolicy", env_id, seed=seed)
 
 
 def run_one(env_id: str, algo: str, seed: int) -> dict:
@@ -71,7 +99,6 @@ def run_one(env_id: str, algo: str, seed: int) -> dict:
     import torch
     from stable_baselines3.common.callbacks import BaseCallback
 
-    import sb3_gradfree
     from benchmarks.harness.models import held_out_returns
     from benchmarks.harness.provenance import provenance
 
@@ -88,9 +115,7 @@ def run_one(env_id: str, algo: str, seed: int) -> dict:
     if algo == MIDPOINT:
         model: Any = MidpointAction(env_id)
     else:
-        name, _, preset = algo.partition(BORROWED)
-        cls = getattr(sb3_gradfree, name)
-        model = cls.from_preset(preset, env_id, seed=seed) if preset else cls("MlpPolicy", env_id, seed=seed)
+        model = build(algo, env_id, seed)
         model.learn(10**9, callback=CpuTimeLimit())
         model.env.close()
     train_cpu, train_wall = time.process_time() - cpu_start, time.perf_counter() - wall_start
@@ -186,6 +211,9 @@ def env_tables(records: list[dict]) -> list[str]:
 
 
 def label(algo: str) -> str:
+    if CHANGED in algo:
+        name, _, candidate = algo.partition(CHANGED)
+        return f"{name}, {candidate}"
     name, _, preset = algo.partition(BORROWED)
     return f"{name}, {preset}'s preset" if preset else algo
 
@@ -196,7 +224,8 @@ def protocol_line() -> str:
         f" one core (torch on one thread), then {EPISODES} held-out episodes (env seeds {EVAL_SEED_OFFSET} + i)."
         " Solved: the seeds whose held-out mean reaches gymnasium's threshold. The midpoint-action row: no training,"
         " the midpoint of the action bounds at every step; a row naming another env's preset:"
-        " `Algo.from_preset(that_env, env_id, seed=seed)`."
+        " `Algo.from_preset(that_env, env_id, seed=seed)`; a row naming a candidate: the defaults it changes"
+        ' (linear-normalised: `Algo("LinearPolicy", env_id, policy_kwargs={"normalize_obs": True})`).'
     )
 
 
