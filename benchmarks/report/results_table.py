@@ -41,6 +41,11 @@ def steps_text(steps: float) -> str:
     return f"{steps / 1e3:.3g}k"
 
 
+def predates_stored_presets(record: dict) -> bool:
+    """Whether a record of a run with a preset was made before records stored the preset they trained."""
+    return "preset_hyperparams" not in record and "preset" in record["settings"]
+
+
 def at_preset_budget(records: list[dict]) -> bool:
     """Whether a suite run trains for its preset's budget, neither longer (a run at a reference budget) nor shorter (a
     preset whose budget has grown since): the preset's ``n_timesteps`` (``DEFAULT_TIMESTEPS`` where it names none) as
@@ -49,7 +54,7 @@ def at_preset_budget(records: list[dict]) -> bool:
     from sb3_gradfree.hyperparams import DEFAULT_TIMESTEPS
 
     record = records[0]
-    if "preset_hyperparams" not in record and "preset" in record["settings"]:
+    if predates_stored_presets(record):
         return True
     preset = shipped_preset(records) or record.get("preset_hyperparams")
     if preset is None:  # a run of ours that names no preset, on an env the algorithm ships none for
@@ -79,7 +84,7 @@ def shipped_preset(records: list[dict]) -> dict | None:
     record = records[0]
     if record["algo"] not in CLASS_NAMES:
         return None
-    if "preset_hyperparams" not in record and "preset" in record["settings"]:  # made before records stored it
+    if predates_stored_presets(record):
         return None
     name = record["settings"].get("preset", "auto")
     text = preset_text(record["algo"], record["env"] if name == "auto" else name)
