@@ -189,6 +189,16 @@ runs:
                                               n_eval_episodes: 1, reward_offset: -1.0,
                                               policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}},
                                 evaluation: {every_steps: 250000}}
+  # Walker2d-v5 with ZerothOrder on RL Zoo's ARS settings for Walker2d (hyperparams/ars.yml, the ARS paper's V2-t: linear
+  # on normalised observations from zero, 40 directions, the best 30, delta_std 0.025, step 0.03 = learning_rate 2.4
+  # here; the alive bonus removed in training) for 20M of the zoo's 75M env steps
+  Walker2d-v5.zeroth_order.zoo-ars: {env: Walker2d-v5, algo: zeroth_order, budget_steps: 20000000, seeds: *recommended,
+                                     hyperparams: {policy: LinearPolicy, n_directions: 40, top_k: 30,
+                                                   learning_rate: 2.4, sigma: 0.025, normalize_step: true,
+                                                   fitness_shaping: none, n_eval_episodes: 1, reward_offset: -1.0,
+                                                   policy_kwargs: {bias: false, normalize_obs: true,
+                                                                   zero_output: true}},
+                                     evaluation: {every_steps: 250000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare
