@@ -166,6 +166,11 @@ runs:
                                 hyperparams: {policy: MlpPolicy, sigma: 0.29,
                                               policy_kwargs: {net_arch: [32], normalize_obs: true, zero_output: true}},
                                 evaluation: {every_steps: 250000}}
+  # Walker2d-v5's CMAES preset at 20M with twice the population (96 candidates an iteration; IPOP-CMA-ES's remedy for
+  # a multimodal landscape): at 48, seeds 0, 2 and 4 settle by 2-5M on gaits of 1,000-2,000 and never leave them,
+  # while seeds 1 and 3 climb to 4972.0 and 3418.6
+  Walker2d-v5.cmaes.20M-96: {env: Walker2d-v5, algo: cmaes, preset: auto, budget_steps: 20000000, seeds: *recommended,
+                             hyperparams: {n_perturbations: 96}, evaluation: {every_steps: 250000}}
   # Swimmer-v5's CMAES preset at the zoo's budget: at 1M its two seeds were the steadiest (352.2 +/- 0.3)
   Swimmer-v5.cmaes.zoo-budget: {env: Swimmer-v5, algo: cmaes, preset: auto, budget_steps: 2000000, seeds: *recommended,
                                 evaluation: {every_steps: 50000}}
@@ -191,8 +196,9 @@ runs:
                                 evaluation: {every_steps: 250000}}
   # Walker2d-v5 with ZerothOrder on RL Zoo's ARS settings for Walker2d (hyperparams/ars.yml, the ARS paper's V2-t: linear
   # on normalised observations from zero, 40 directions, the best 30, delta_std 0.025, step 0.03 = learning_rate 2.4
-  # here; the alive bonus removed in training) for 20M of the zoo's 75M env steps
-  Walker2d-v5.zeroth_order.zoo-ars: {env: Walker2d-v5, algo: zeroth_order, budget_steps: 20000000, seeds: *recommended,
+  # here; the alive bonus removed in training) for 20M of the zoo's 75M env steps. One seed: at 10M it stood at
+  # 480-520 (CMAES's preset: 1,281-3,611 at 8M on its five seeds), so no more were run
+  Walker2d-v5.zeroth_order.zoo-ars: {env: Walker2d-v5, algo: zeroth_order, budget_steps: 20000000, seeds: [0],
                                      hyperparams: {policy: LinearPolicy, n_directions: 40, top_k: 30,
                                                    learning_rate: 2.4, sigma: 0.025, normalize_step: true,
                                                    fitness_shaping: none, n_eval_episodes: 1, reward_offset: -1.0,
