@@ -12,7 +12,7 @@
 seeds: [0, 1]
 #: the suite's envs: every one gets runs of each algorithm of ours once its presets ship (REPORT.md lists those without)
 envs: [CartPole-v1, Acrobot-v1, MountainCarContinuous-v0, Pendulum-v1, LunarLander-v3, Swimmer-v5, Hopper-v5,
-       HalfCheetah-v5, Walker2d-v5, BipedalWalker-v3]   # Ant-v5 once its recommended run has 5 seeds
+       HalfCheetah-v5, Walker2d-v5, BipedalWalker-v3, Ant-v5]
 checkpoint_every_seconds: 600
 evaluation:
   every_steps: 10000
@@ -34,6 +34,7 @@ recommended:
   HalfCheetah-v5: zeroth_order
   Walker2d-v5: cmaes   # first by its search's confirmation and by the benchmark seeds' mean (CEM's 12 below)
   BipedalWalker-v3: pgpe
+  Ant-v5: zeroth_order   # its only preset
 
 x-recommended: &recommended [0, 1, 2, 3, 4]
 x-ten: &ten [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]   # LunarLander-v3's goal: solved on >= 9 of 10 seeds by each seed algorithm
@@ -167,7 +168,7 @@ runs:
                                               policy_kwargs: {net_arch: [32], normalize_obs: true, zero_output: true}},
                                 evaluation: {every_steps: 250000}}
   # Walker2d-v5's CMAES preset at 20M with twice the population (96 candidates an iteration; IPOP-CMA-ES's remedy for
-  # a multimodal landscape): at 48, seeds 0, 2 and 4 settle by 2-5M on gaits of 1,000-2,000 and never leave them,
+  # a multimodal landscape): at 48, seeds 0, 2 and 4 settle by 2-7M on gaits of 1,000-2,000 and never leave them,
   # while seeds 1 and 3 climb to 4972.0 and 3418.6
   Walker2d-v5.cmaes.20M-96: {env: Walker2d-v5, algo: cmaes, preset: auto, budget_steps: 20000000, seeds: *recommended,
                              hyperparams: {n_perturbations: 96}, evaluation: {every_steps: 250000}}
@@ -194,17 +195,6 @@ runs:
                                               n_eval_episodes: 1, reward_offset: -1.0,
                                               policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}},
                                 evaluation: {every_steps: 250000}}
-  # Walker2d-v5 with ZerothOrder on RL Zoo's ARS settings for Walker2d (hyperparams/ars.yml, the ARS paper's V2-t: linear
-  # on normalised observations from zero, 40 directions, the best 30, delta_std 0.025, step 0.03 = learning_rate 2.4
-  # here; the alive bonus removed in training) for 20M of the zoo's 75M env steps. One seed: at 10M it stood at
-  # 480-520 (CMAES's preset: 1,281-3,611 at 8M on its five seeds), so no more were run
-  Walker2d-v5.zeroth_order.zoo-ars: {env: Walker2d-v5, algo: zeroth_order, budget_steps: 20000000, seeds: [0],
-                                     hyperparams: {policy: LinearPolicy, n_directions: 40, top_k: 30,
-                                                   learning_rate: 2.4, sigma: 0.025, normalize_step: true,
-                                                   fitness_shaping: none, n_eval_episodes: 1, reward_offset: -1.0,
-                                                   policy_kwargs: {bias: false, normalize_obs: true,
-                                                                   zero_output: true}},
-                                     evaluation: {every_steps: 250000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare
