@@ -11,6 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -345,3 +346,27 @@ def test_the_defaults_study_builds_each_row_as_its_name_says():
     assert defaults.command_for("Hopper-v5", "CEM+linear-normalised").endswith("--envs Hopper-v5")
     with pytest.raises(SystemExit, match="unknown candidate 'bigger' in 'CEM\\+bigger': one of linear-normalised"):
         defaults.build("CEM+bigger", "InvertedPendulum-v5", 0)
+
+
+def test_the_reacher_reference_controller_knows_the_arm_and_reaches():
+    """The hand-written controller's kinematics are Reacher-v5's (the fingertip where its links put it), and it plays
+    better than the midpoint action."""
+    from benchmarks.harness.models import held_out_returns
+    from benchmarks.studies.reacher_reference import LINKS, KinematicPD
+
+    env = make_env("Reacher-v5")
+    obs, _ = env.reset(seed=0)
+    env.action_space.seed(0)
+    for _ in range(20):
+        (c1, c2), (s1, s2) = obs[0:2], obs[2:4]
+        q1, q12 = np.arctan2(s1, c1), np.arctan2(s1 * c2 + c1 * s2, c1 * c2 - s1 * s2)
+        fingertip = obs[4:6] + obs[8:10]  # the target plus fingertip - target
+        assert np.allclose(
+            fingertip,
+            [LINKS[0] * np.cos(q1) + LINKS[1] * np.cos(q12), LINKS[0] * np.sin(q1) + LINKS[1] * np.sin(q12)],
+            atol=1e-5,
+        )
+        obs, *_ = env.step(env.action_space.sample())
+    controlled = statistics.mean(held_out_returns(KinematicPD(20.0, 0.1), "Reacher-v5", 5, 0))
+    still = statistics.mean(held_out_returns(KinematicPD(0.0, 0.0), "Reacher-v5", 5, 0))  # the zero action
+    assert controlled > still + 3
