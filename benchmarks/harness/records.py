@@ -38,6 +38,13 @@ def write_record(path: Path, record: dict) -> None:
     write_atomically(path, gzip.compress(payload, mtime=0) if path.name.endswith(".gz") else payload)
 
 
+def write_study(folder: Path, name: str, record: dict, text: str) -> None:
+    """A study's outputs: its record as ``folder/name.json`` and its table as ``folder/name.md``, printed too."""
+    write_atomically(folder / f"{name}.json", (json.dumps(record, indent=1) + "\n").encode())
+    write_atomically(folder / f"{name}.md", text.encode())
+    print(text)
+
+
 def write_atomically(path: Path, data: bytes) -> None:
     """A kill mid-write leaves the previous file (or none), never half of one."""
     path.parent.mkdir(parents=True, exist_ok=True)

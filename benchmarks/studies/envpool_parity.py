@@ -19,7 +19,6 @@ The policies: ``a = clip(tanh(W obs + b))``, W and b drawn N(0, 0.3^2) from seed
 from __future__ import annotations
 
 import argparse
-import json
 import time
 from pathlib import Path
 from typing import cast
@@ -29,7 +28,7 @@ import gymnasium as gym
 import numpy as np
 
 from benchmarks.harness.provenance import provenance
-from benchmarks.harness.records import write_atomically
+from benchmarks.harness.records import write_study
 from benchmarks.report.machines import machine_text
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -213,10 +212,7 @@ def main() -> None:
         "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         **provenance(),
     }
-    args.out.mkdir(parents=True, exist_ok=True)
-    write_atomically(args.out / "parity.json", (json.dumps(record, indent=1) + "\n").encode())
-    write_atomically(args.out / "parity.md", markdown(record).encode())
-    print(markdown(record))
+    write_study(args.out, "parity", record, markdown(record))
 
 
 if __name__ == "__main__":

@@ -33,7 +33,7 @@ from typing import cast
 import yaml
 
 from benchmarks.harness.provenance import provenance
-from benchmarks.harness.records import write_atomically
+from benchmarks.harness.records import write_study
 from benchmarks.report.machines import machine_text
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -259,10 +259,7 @@ def main() -> None:
 
 
 def write(record: dict, out: Path) -> None:
-    out.mkdir(parents=True, exist_ok=True)
-    write_atomically(out / "mujoco_cost.json", (json.dumps(record, indent=1) + "\n").encode())
-    write_atomically(out / "mujoco_cost.md", markdown(record).encode())
-    print(markdown(record))
+    write_study(out, "mujoco_cost", record, markdown(record))
 
 
 if __name__ == "__main__":

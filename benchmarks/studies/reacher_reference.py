@@ -13,7 +13,6 @@ It trains nothing and times nothing.
 from __future__ import annotations
 
 import itertools
-import json
 import statistics
 import time
 from pathlib import Path
@@ -23,7 +22,7 @@ import numpy as np
 
 from benchmarks.harness.models import held_out_returns
 from benchmarks.harness.provenance import provenance
-from benchmarks.harness.records import write_atomically
+from benchmarks.harness.records import write_study
 from benchmarks.report.machines import machine_text
 
 ENV_ID = "Reacher-v5"
@@ -117,10 +116,7 @@ def main() -> None:
         "min": min(returns),
         "max": max(returns),
     }
-    OUT.mkdir(parents=True, exist_ok=True)
-    write_atomically(OUT / "reacher.json", (json.dumps(record, indent=1) + "\n").encode())
-    write_atomically(OUT / "reacher.md", markdown(record).encode())
-    print(markdown(record))
+    write_study(OUT, "reacher", record, markdown(record))
 
 
 if __name__ == "__main__":

@@ -10,14 +10,13 @@ the command, versions and machine. It times nothing.
 
 from __future__ import annotations
 
-import json
 import statistics
 import time
 from pathlib import Path
 
 from benchmarks.harness.models import held_out_returns
 from benchmarks.harness.provenance import provenance
-from benchmarks.harness.records import write_atomically
+from benchmarks.harness.records import write_study
 from benchmarks.report.machines import machine_text
 from sb3_gradfree import CEM
 from sb3_gradfree.hyperparams import load_preset
@@ -50,10 +49,7 @@ def main() -> None:
         "settings": {"env": ENV_ID, "algo": "cem", "preset": ENV_ID, "seeds": SEEDS, "episodes": EPISODES},
         "finals": finals,
     }
-    OUT.mkdir(parents=True, exist_ok=True)
-    write_atomically(OUT / "mcc.json", (json.dumps(record, indent=1) + "\n").encode())
-    write_atomically(OUT / "mcc.md", markdown(record).encode())
-    print(markdown(record))
+    write_study(OUT, "mcc", record, markdown(record))
 
 
 def markdown(record: dict) -> str:
