@@ -168,8 +168,8 @@ runs:
                                               policy_kwargs: {net_arch: [32], normalize_obs: true, zero_output: true}},
                                 evaluation: {every_steps: 250000}}
   # Walker2d-v5's CMAES preset at 20M with twice the population (96 candidates an iteration; IPOP-CMA-ES's remedy for
-  # a multimodal landscape): at 48, seeds 0, 2 and 4 settle by 2-7M on gaits of 1,000-2,000 and never leave them,
-  # while seeds 1 and 3 climb to 4972.0 and 3418.6
+  # a multimodal landscape): at 48, seeds 0, 2 and 4 settle by 1-6M on gaits of about 600-2,300 and never climb past
+  # 2,400 (held-out 1747.2, 817.4, 1273.4), while seeds 1 and 3 climb to 4972.0 and 3418.6
   Walker2d-v5.cmaes.20M-96: {env: Walker2d-v5, algo: cmaes, preset: auto, budget_steps: 20000000, seeds: *recommended,
                              hyperparams: {n_perturbations: 96}, evaluation: {every_steps: 250000}}
   # Swimmer-v5's CMAES preset at the zoo's budget: at 1M its two seeds were the steadiest (352.2 +/- 0.3)
@@ -187,8 +187,9 @@ runs:
                                                      hyperparams: {evaluator: envpool, learning_rate: lin_0.0247,
                                                                    n_directions: 16},
                                                      evaluation: {every_steps: 250000}}
-  # Ant-v5 (the ARS paper's threshold 3580) before its presets: ZerothOrder with RL Zoo's ARS settings for Ant-v4 (as
-  # configs/ant_probe.yml, which reached 3473.6 after 10M on search seed 100, still rising) for 15M of the zoo's 75M
+  # Ant-v5 (the ARS paper's threshold 3580): ZerothOrder's Ant-v5 preset, RL Zoo's ARS settings for Ant-v4 (as
+  # configs/ant_probe.yml, which reached 3473.6 after 10M on search seed 100, still rising), for its 15M of the zoo's
+  # 75M; the recommended run. It names the settings, as the preset is made from it (tests/test_presets.py)
   Ant-v5.zeroth_order.zoo-ars: {env: Ant-v5, algo: zeroth_order, budget_steps: 15000000, seeds: *recommended,
                                 hyperparams: {policy: LinearPolicy, n_directions: 60, top_k: 20, learning_rate: 1.2,
                                               sigma: 0.025, normalize_step: true, fitness_shaping: none,

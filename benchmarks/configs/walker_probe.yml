@@ -5,6 +5,9 @@
 #   python -m benchmarks.compare --config benchmarks/configs/walker_probe.yml --out benchmarks/results/walker_probe \
 #     --checkpoints DIR --jobs 1
 #   python -m benchmarks.summary benchmarks/results/walker_probe     # -> SUMMARY.md
+# Its record was made by this run while it stood in suite.yml (commit 9dd17ef; the same settings and run key). That
+# checkout had one tracked file changed, the defaults study's generated table in docs/presets.md, so the record says
+# git_dirty; no code differed from the commit.
 seeds: [0]
 checkpoint_every_seconds: 600
 evaluation:

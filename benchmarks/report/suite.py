@@ -137,7 +137,7 @@ def pending_suite_lines(config: dict) -> list[str]:
     if not pending:
         return []
     return [
-        f"**Not in the suite yet, without presets** (docs/presets.md): {'; '.join(pending)}.",
+        f"**Suite envs without runs of some algorithms** (no preset of theirs yet; docs/presets.md): {'; '.join(pending)}.",
         "",
     ]
 
@@ -159,7 +159,7 @@ def suite_lines(
         "the env, at least 2 for the others: the seeds column); ARS with the zoo's settings runs under the same "
         "protocol. Final: the mean over seeds of each seed's 100 held-out episodes (± the std over seeds). "
         "Threshold: gymnasium's `reward_threshold`, the ARS paper's for MuJoCo (Swimmer 325, Hopper 3120, "
-        "HalfCheetah 3430, Walker2d 4390), none for Pendulum; solved: final >= threshold; env steps and training "
+        "HalfCheetah 3430, Walker2d 4390, Ant 3580), none for Pendulum; solved: final >= threshold; env steps and training "
         "CPU seconds to the first periodic evaluation >= threshold, medians over the seeds that got there (seconds: of "
         "the machine that ran most of the run's seeds, for ARS among the machines of the recommended run, named where "
         "others ran elsewhere). CPU share: "
