@@ -196,6 +196,16 @@ runs:
                                               n_eval_episodes: 1, reward_offset: -1.0,
                                               policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}},
                                 evaluation: {every_steps: 250000}}
+  # Hopper-v5's CEM preset at the zoo's 7M with each candidate scored on 2 episodes instead of 1: its 7M runs end at
+  # 3012.2-3340.1 with held-out stds of 283-391 (some episodes fall; at 3M three seeds fell in none), and a candidate
+  # that stays up from one start state only is selected less often
+  Hopper-v5.cem.zoo-budget-2-episodes: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000,
+                                        seeds: *recommended, hyperparams: {n_eval_episodes: 2},
+                                        evaluation: {every_steps: 100000}}
+  # the same with twice the population (32 candidates an iteration, the best 13 the elites): the distribution's mean and
+  # spread from twice the samples, so that fewer updates step into a gait that falls
+  Hopper-v5.cem.zoo-budget-32: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: *recommended,
+                                hyperparams: {n_perturbations: 32}, evaluation: {every_steps: 100000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare
