@@ -205,7 +205,14 @@ runs:
   # the same with twice the population (32 candidates an iteration, the best 13 the elites): the distribution's mean and
   # spread from twice the samples, so that fewer updates step into a gait that falls
   Hopper-v5.cem.zoo-budget-32: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: *recommended,
-                                hyperparams: {n_perturbations: 32}, evaluation: {every_steps: 100000}}
+                                hyperparams: {n_perturbations: 32, top_k: 13}, evaluation: {every_steps: 100000}}
+  # Swimmer-v5's ZerothOrder preset at the zoo's 2M with twice the directions (8, the best 2 of them in the step): its
+  # final iterates end within 349.0-360.8 on seeds 0-4 and swing by up to 13 between periodic checks, a step that
+  # follows one direction of four
+  Swimmer-v5.zeroth_order.zoo-budget-8-directions: {env: Swimmer-v5, algo: zeroth_order, preset: auto,
+                                                    budget_steps: 2000000, seeds: *recommended,
+                                                    hyperparams: {n_directions: 8, top_k: 2},
+                                                    evaluation: {every_steps: 50000}}
   # the zoo's ARS on the MuJoCo envs
   # seeds 0-1, 2 and 3 ran on three machines; seed 3 on the one of ZerothOrder's 1M-step records, so that their CPU
   # seconds compare
