@@ -187,6 +187,13 @@ runs:
                                                      hyperparams: {evaluator: envpool, learning_rate: lin_0.0247,
                                                                    n_directions: 16},
                                                      evaluation: {every_steps: 250000}}
+  # BipedalWalker-v3's at 15M with the decaying learning rate and common random numbers (every candidate of an
+  # iteration on the same terrain): a direction's two returns then differ by its parameters, not by its terrain
+  BipedalWalker-v3.pgpe.15M-lr-decay-crn: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000,
+                                           seeds: *recommended,
+                                           hyperparams: {evaluator: envpool, learning_rate: lin_0.0247,
+                                                         common_random_numbers: true},
+                                           evaluation: {every_steps: 250000}}
   # Ant-v5 (the ARS paper's threshold 3580): ZerothOrder's Ant-v5 preset, RL Zoo's ARS settings for Ant-v4 (as
   # configs/ant_probe.yml, which reached 3473.6 after 10M on search seed 100, still rising), for its 15M of the zoo's
   # 75M; the recommended run. It names the settings, as the preset is made from it (tests/test_presets.py)
