@@ -198,11 +198,14 @@ runs:
   # configs/ant_probe.yml, which reached 3473.6 after 10M on search seed 100, still rising), for its 15M of the zoo's
   # 75M; the recommended run. It names the settings, as the preset is made from it (tests/test_presets.py)
   Ant-v5.zeroth_order.zoo-ars: {env: Ant-v5, algo: zeroth_order, budget_steps: 15000000, seeds: *recommended,
-                                hyperparams: {policy: LinearPolicy, n_directions: 60, top_k: 20, learning_rate: 1.2,
+                                hyperparams: &ant-zoo-ars {policy: LinearPolicy, n_directions: 60, top_k: 20, learning_rate: 1.2,
                                               sigma: 0.025, normalize_step: true, fitness_shaping: none,
                                               n_eval_episodes: 1, reward_offset: -1.0,
                                               policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}},
                                 evaluation: {every_steps: 250000}}
+  # the same at 20M (of the zoo's 75M): at 15M seeds 0 and 4 (3569.5 and 3366.5) still rise
+  Ant-v5.zeroth_order.zoo-ars-20M: {env: Ant-v5, algo: zeroth_order, budget_steps: 20000000, seeds: *recommended,
+                                    hyperparams: *ant-zoo-ars, evaluation: {every_steps: 250000}}
   # Hopper-v5's CEM preset at the zoo's 7M with each candidate scored on 2 episodes instead of 1: its 7M runs end at
   # 3012.2-3340.1 with held-out stds of 283-391 (some episodes fall; at 3M three seeds fell in none), and a candidate
   # that stays up from one start state only is selected less often
