@@ -14,7 +14,14 @@ from benchmarks.harness.settings import load_config
 from benchmarks.harness.summary import summary_text
 from benchmarks.report.ranking import search_markdown
 from benchmarks.report.readme import README_END, README_START, headline_lines
-from benchmarks.report.results_table import RESULTS_END, RESULTS_START, by_env, recommended_by_records, results_lines
+from benchmarks.report.results_table import (
+    RESULTS_END,
+    RESULTS_START,
+    SHIPPED_OVERRIDES,
+    by_env,
+    recommended_by_records,
+    results_lines,
+)
 from benchmarks.report.statistics import load
 from benchmarks.report.suite import SUITE_END, SUITE_START, suite_block
 from sb3_gradfree.hyperparams import env_presets, load_preset
@@ -96,7 +103,9 @@ def test_every_grid_search_table_is_the_ranking_of_its_records_now(folder, monke
 
 def test_the_suite_trains_each_run_for_its_preset_with_enough_seeds():
     """A run of ours trains for its preset's n_timesteps unless it names its own budget (the `*.zoo-budget` runs: the
-    zoo's ARS budget); 5 seeds for the algorithm README recommends for the env, at least 2 for every other run."""
+    zoo's ARS budget); 5 seeds for the algorithm README recommends for the env, at least 2 for every other run and for
+    a variant of the recommended preset (a run that changes some of its hyperparameters: not a candidate of the
+    recommendation, which weighs the presets as shipped)."""
     config = load_config(CONFIGS / "suite.yml", quick=False)
     budgets = yaml.safe_load((CONFIGS / "suite.yml").read_text())["runs"]
     for name, spec in config["runs"].items():
@@ -105,7 +114,9 @@ def test_the_suite_trains_each_run_for_its_preset_with_enough_seeds():
     recommended = config["recommended"]
     for name, spec in config["runs"].items():
         seeds = len(spec.get("seeds", config["seeds"]))
-        assert seeds >= (5 if recommended.get(spec["env"]) == spec["algo"] else 2), name
+        variant = "preset" in spec and bool(set(spec.get("hyperparams", {})) - SHIPPED_OVERRIDES)
+        candidate = recommended.get(spec["env"]) == spec["algo"] and not variant
+        assert seeds >= (5 if candidate else 2), name
     assert set(recommended) == set(config["envs"])  # a recommendation, so a preset, for every env of the suite
 
 

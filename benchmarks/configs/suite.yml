@@ -169,8 +169,10 @@ runs:
                                 evaluation: {every_steps: 250000}}
   # Walker2d-v5's CMAES preset at 20M with twice the population (96 candidates an iteration; IPOP-CMA-ES's remedy for
   # a multimodal landscape): at 48, seeds 0, 2 and 4 settle by 1-6M on gaits of about 600-2,300 and never climb past
-  # 2,400 (held-out 1747.2, 817.4, 1273.4), while seeds 1 and 3 climb to 4972.0 and 3418.6
-  Walker2d-v5.cmaes.20M-96: {env: Walker2d-v5, algo: cmaes, preset: auto, budget_steps: 20000000, seeds: *recommended,
+  # 2,400 (held-out 1747.2, 817.4, 1273.4), while seeds 1 and 3 climb to 4972.0 and 3418.6. At 96 seeds 0-2 end at
+  # 1191.8, 3585.1 and 834.2 (the preset's 1747.2, 4972.0, 817.4): stuck seeds stay stuck and the walking one walks
+  # slower, so it ran on three seeds
+  Walker2d-v5.cmaes.20M-96: {env: Walker2d-v5, algo: cmaes, preset: auto, budget_steps: 20000000, seeds: [0, 1, 2],
                              hyperparams: {n_perturbations: 96}, evaluation: {every_steps: 250000}}
   # Swimmer-v5's CMAES preset at the zoo's budget: at 1M its two seeds were the steadiest (352.2 +/- 0.3)
   Swimmer-v5.cmaes.zoo-budget: {env: Swimmer-v5, algo: cmaes, preset: auto, budget_steps: 2000000, seeds: *recommended,
@@ -208,14 +210,12 @@ runs:
                                     hyperparams: *ant-zoo-ars, evaluation: {every_steps: 250000}}
   # Hopper-v5's CEM preset at the zoo's 7M with each candidate scored on 2 episodes instead of 1: its 7M runs end at
   # 3012.2-3340.1 with held-out stds of 283-391 (some episodes fall; at 3M three seeds fell in none), and a candidate
-  # that stays up from one start state only is selected less often
+  # that stays up from one start state only is selected less often. It ends at 3149.3 and 3172.2 on seeds 0-1 (held-out
+  # stds 39.0 and 18.9, no episode below 3000; the preset's 3225.1 and 3279.4): it falls no more and hops slower, at
+  # 2441-2470 after 3M where the preset is past 3000, so it ran on two seeds
   Hopper-v5.cem.zoo-budget-2-episodes: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000,
-                                        seeds: *recommended, hyperparams: {n_eval_episodes: 2},
+                                        seeds: [0, 1], hyperparams: {n_eval_episodes: 2},
                                         evaluation: {every_steps: 100000}}
-  # the same with twice the population (32 candidates an iteration, the best 13 the elites): the distribution's mean and
-  # spread from twice the samples, so that fewer updates step into a gait that falls
-  Hopper-v5.cem.zoo-budget-32: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: *recommended,
-                                hyperparams: {n_perturbations: 32, top_k: 13}, evaluation: {every_steps: 100000}}
   # Swimmer-v5's ZerothOrder preset at the zoo's 2M with twice the directions (8, the best 2 of them in the step): its
   # final iterates end within 349.0-360.8 on seeds 0-4 and swing by up to 13 between periodic checks, a step that
   # follows one direction of four
