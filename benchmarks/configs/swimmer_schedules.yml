@@ -7,6 +7,8 @@
 #   python -m benchmarks.summary benchmarks/results/swimmer_schedules     # -> SUMMARY.md
 # Result (SUMMARY.md): 356.5 +/- 3.9 with the decay against 355.8 +/- 4.0 (per seed -0.6, -5.2, +2.5, -4.5, +10.9):
 # not steadier and within the seeds' spread, so the preset keeps its constant step size.
+# preset-8-directions-2M: the preset with twice the directions (8, the best 2 in the step; suite.yml's
+# Swimmer-v5.zeroth_order.zoo-budget-8-directions on the benchmark seeds), for the same question.
 env: Swimmer-v5
 seeds: [100, 101, 102, 103, 104]
 checkpoint_every_seconds: 600
@@ -20,3 +22,4 @@ evaluation:
 runs:
   preset-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000}
   preset-lr-lin-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000, hyperparams: {learning_rate: lin_0.442}}
+  preset-8-directions-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000, hyperparams: {n_directions: 8, top_k: 2}}
