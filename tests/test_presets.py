@@ -138,8 +138,12 @@ def test_a_zoo_style_linear_schedule_in_a_preset_decays_to_zero():
 #: presets set by hand, not by a search: the defaults' env (tuned before the search existed) and the seminar report's
 HAND_SET = {ENV_ID, "seminar-report"}
 #: presets that a committed study changed after their search: (algorithm, env) -> (the study's config in
-#: benchmarks/configs, its run that the preset now is: the search's preset with the run's hyperparams)
-STUDIED = {("zeroth_order", "Pendulum-v1"): ("pendulum_schedules.yml", "preset-sigma-lin")}
+#: benchmarks/configs, its run that the preset now is: the search's preset with the run's hyperparams, and its budget
+#: where the run names one)
+STUDIED = {
+    ("zeroth_order", "Pendulum-v1"): ("pendulum_schedules.yml", "preset-sigma-lin"),
+    ("zeroth_order", "Swimmer-v5"): ("swimmer_schedules.yml", "preset-8-directions-2M"),
+}
 #: presets that no search chose, each the hyperparams and budget of a committed run that names no preset (the zoo's
 #: settings): (algorithm, env) -> (the run's config in benchmarks/configs, the run)
 FROM_RUNS = {("zeroth_order", "Ant-v5"): ("suite.yml", "Ant-v5.zeroth_order.zoo-ars")}
@@ -177,7 +181,8 @@ def test_every_env_preset_is_a_trial_of_a_committed_search(algo):
             config, run = STUDIED[algo, name]
             spec = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / config).read_text())["runs"][run]
             assert spec["algo"] == algo and spec["preset"] == "auto" and spec["hyperparams"]
-            trials = [{**trial, **spec["hyperparams"]} for trial in trials]
+            budget = {"n_timesteps": spec["budget_steps"]} if "budget_steps" in spec else {}
+            trials = [{**trial, **spec["hyperparams"], **budget} for trial in trials]
         # a preset keeps the parameter names its search ran with: compare under the current names
         current = ALGORITHMS[algo].with_current_names
         preset = current(load_preset(algo, name))

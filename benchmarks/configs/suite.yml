@@ -88,7 +88,10 @@ runs:
   LunarLander-v3.cem: {env: LunarLander-v3, algo: cem, preset: auto, evaluation: {every_steps: 50000}}
   LunarLander-v3.cmaes: {env: LunarLander-v3, algo: cmaes, preset: auto, evaluation: {every_steps: 50000}}
   LunarLander-v3.pgpe: {env: LunarLander-v3, algo: pgpe, preset: auto, evaluation: {every_steps: 50000}}
-  Swimmer-v5.zeroth_order: {env: Swimmer-v5, algo: zeroth_order, preset: auto, seeds: *recommended, evaluation: {every_steps: 50000}}
+  # ZerothOrder's Swimmer-v5 preset as its search chose it (4 directions, the best 1), at the search's 1M: the preset
+  # before its directions doubled for the zoo's 2M (Swimmer-v5.zeroth_order.zoo-budget-8-directions is the preset now)
+  Swimmer-v5.zeroth_order: {env: Swimmer-v5, algo: zeroth_order, preset: auto, budget_steps: 1000000, seeds: *recommended,
+                            hyperparams: {n_directions: 4, top_k: 1}, evaluation: {every_steps: 50000}}
   Swimmer-v5.population_es: {env: Swimmer-v5, algo: population_es, preset: auto, evaluation: {every_steps: 50000}}
   Swimmer-v5.cem: {env: Swimmer-v5, algo: cem, preset: auto, evaluation: {every_steps: 50000}}
   Swimmer-v5.pgpe: {env: Swimmer-v5, algo: pgpe, preset: auto, evaluation: {every_steps: 50000}}
@@ -130,9 +133,10 @@ runs:
   BipedalWalker-v3.cmaes: {env: BipedalWalker-v3, algo: cmaes, preset: auto, hyperparams: {evaluator: envpool},
                           evaluation: {every_steps: 100000}}
   # the recommended presets at the zoo's ARS budgets (Swimmer-v5 2M, Hopper-v5 7M, HalfCheetah-v5 12.5M): the same
-  # presets, trained for longer
+  # presets, trained for longer; Swimmer-v5's ZerothOrder with its search's 4 directions, the best 1 (the preset then)
   Swimmer-v5.zeroth_order.zoo-budget: {env: Swimmer-v5, algo: zeroth_order, preset: auto, budget_steps: 2000000,
-                                       seeds: *recommended, evaluation: {every_steps: 50000}}
+                                       seeds: *recommended, hyperparams: {n_directions: 4, top_k: 1},
+                                       evaluation: {every_steps: 50000}}
   Hopper-v5.cem.zoo-budget: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: *recommended,
                              evaluation: {every_steps: 100000}}
   HalfCheetah-v5.zeroth_order.zoo-budget: {env: HalfCheetah-v5, algo: zeroth_order, preset: auto, budget_steps: 12500000,
@@ -144,10 +148,11 @@ runs:
                           evaluation: {every_steps: 250000}}
   BipedalWalker-v3.pgpe.15M: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000, seeds: *recommended,
                               hyperparams: {evaluator: envpool}, evaluation: {every_steps: 250000}}
-  # Swimmer-v5's at the same budget with the centre's learning rate decaying linearly to 0 over the run (rl-zoo's
-  # lin_X), so that the last iterate settles; on the search seeds it did not (configs/swimmer_schedules.yml)
+  # Swimmer-v5's at the same budget (4 directions) with the centre's learning rate decaying linearly to 0 over the run
+  # (rl-zoo's lin_X), so that the last iterate settles; on the search seeds it did not (configs/swimmer_schedules.yml)
   Swimmer-v5.zeroth_order.zoo-budget-lr-decay: {env: Swimmer-v5, algo: zeroth_order, preset: auto, budget_steps: 2000000,
-                                                seeds: *recommended, hyperparams: {learning_rate: lin_0.442},
+                                                seeds: *recommended,
+                                                hyperparams: {n_directions: 4, top_k: 1, learning_rate: lin_0.442},
                                                 evaluation: {every_steps: 50000}}
   # BipedalWalker-v3's at 15M with each candidate scored on 2 episodes instead of 1: the 15M runs fall in 7-18% of the
   # held-out episodes (one seed in none), and a candidate that is lucky on one terrain is selected less often
@@ -216,9 +221,10 @@ runs:
   Hopper-v5.cem.zoo-budget-2-episodes: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000,
                                         seeds: [0, 1], hyperparams: {n_eval_episodes: 2},
                                         evaluation: {every_steps: 100000}}
-  # Swimmer-v5's ZerothOrder preset at the zoo's 2M with twice the directions (8, the best 2 of them in the step): its
-  # final iterates end within 349.0-360.8 on seeds 0-4 and swing by up to 13 between periodic checks, a step that
-  # follows one direction of four
+  # Swimmer-v5's ZerothOrder at the zoo's 2M with twice its search's directions (8, the best 2 of them in the step):
+  # with 4 its final iterates end within 349.0-360.8 on seeds 0-4 and swing by up to 13 between periodic checks, a step
+  # that follows one direction of four. It ends at 358.9 +/- 1.5 (all five above the zoo's 355.3), and on the search
+  # seeds (configs/swimmer_schedules.yml) level with 4 directions and steadier: the preset since, this its run
   Swimmer-v5.zeroth_order.zoo-budget-8-directions: {env: Swimmer-v5, algo: zeroth_order, preset: auto,
                                                     budget_steps: 2000000, seeds: *recommended,
                                                     hyperparams: {n_directions: 8, top_k: 2},

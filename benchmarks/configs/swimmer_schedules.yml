@@ -8,7 +8,10 @@
 # Result (SUMMARY.md): 356.5 +/- 3.9 with the decay against 355.8 +/- 4.0 (per seed -0.6, -5.2, +2.5, -4.5, +10.9):
 # not steadier and within the seeds' spread, so the preset keeps its constant step size.
 # preset-8-directions-2M: the preset with twice the directions (8, the best 2 in the step; suite.yml's
-# Swimmer-v5.zeroth_order.zoo-budget-8-directions on the benchmark seeds), for the same question.
+# Swimmer-v5.zeroth_order.zoo-budget-8-directions on the benchmark seeds), for the same question: 356.1 +/- 2.5 against
+# 355.8 +/- 4.0 (per seed -6.2, -1.4, +1.2, -3.3, +11.2), level and steadier (its worst seed 353.7, the 4 directions'
+# 348.3); on the benchmark seeds 358.9 +/- 1.5 against 354.5 +/- 4.6. It is ZerothOrder's Swimmer-v5 preset since; the
+# runs above spell the search's 4 directions, the best 1, the preset they ran.
 env: Swimmer-v5
 seeds: [100, 101, 102, 103, 104]
 checkpoint_every_seconds: 600
@@ -20,6 +23,7 @@ evaluation:
   periodic_seed_offset: 20000000
 
 runs:
-  preset-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000}
-  preset-lr-lin-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000, hyperparams: {learning_rate: lin_0.442}}
+  preset-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000, hyperparams: {n_directions: 4, top_k: 1}}
+  preset-lr-lin-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000,
+                     hyperparams: {n_directions: 4, top_k: 1, learning_rate: lin_0.442}}
   preset-8-directions-2M: {algo: zeroth_order, preset: auto, budget_steps: 2000000, hyperparams: {n_directions: 8, top_k: 2}}

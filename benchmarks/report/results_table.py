@@ -93,12 +93,17 @@ def shipped_preset(records: list[dict]) -> dict | None:
 
 def changes(records: list[dict]) -> dict:
     """What a suite run trained differently from its preset as shipped now: its own hyperparameters (``evaluator``
-    aside), and the values it was made with where the shipped preset has changed since (the budget aside)."""
+    aside), and the values it was made with where the shipped preset has changed since (the budget aside), under the
+    parameters' current names."""
+    from sb3_gradfree.algorithms import registered
+
     overrides = {k: v for k, v in records[0]["settings"].get("hyperparams", {}).items() if k not in SHIPPED_OVERRIDES}
     shipped = shipped_preset(records)
     if shipped is None:
         return overrides
-    made = json.loads(json.dumps({**records[0].get("preset_hyperparams", {}), **overrides}))  # as JSON: lists, not tuples
+    current = registered()[records[0]["algo"]].with_current_names  # presets may spell a renamed parameter either way
+    made = json.loads(json.dumps({**current(records[0].get("preset_hyperparams", {})), **overrides}))  # lists, not tuples
+    shipped = json.loads(json.dumps(current(shipped)))
     keys = sorted((set(made) | set(shipped)) - {"n_timesteps"})
     return {key: made.get(key) for key in keys if made.get(key) != shipped.get(key)}
 

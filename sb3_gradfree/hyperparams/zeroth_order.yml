@@ -143,16 +143,19 @@ MountainCarContinuous-v0:
 
 # Swimmer-v5: the preset search's choice (benchmarks/tune.py, configs/tune.yml: 10 Optuna trials of 1,000,000 env
 # steps, each on one of search seeds [100, 101, 102], the best rerun on every search seed [100, 101, 102]; trial 9,
-# finals 359.3, 354.8, 356.7; benchmarks/results/tune/Swimmer-v5/zeroth_order.md). n_timesteps: the env's preset
-# budget in configs/tune.yml.
+# finals 359.3, 354.8, 356.7; benchmarks/results/tune/Swimmer-v5/zeroth_order.md), with twice its directions (8, the
+# best 2 in the step) for RL Zoo's ARS budget of 2M env steps: on search seeds 100-104 it ended 356.1 +/- 2.5 against
+# the search's 4 directions' 355.8 +/- 4.0 (configs/swimmer_schedules.yml, benchmarks/results/swimmer_schedules/
+# SUMMARY.md), on the benchmark seeds 358.9 +/- 1.5 against 354.5 +/- 4.6; its worst seed of the ten 353.7, theirs
+# 348.3. n_timesteps: the study's budget.
 Swimmer-v5:
-  n_timesteps: 1000000
+  n_timesteps: 2000000
   policy: LinearPolicy
   learning_rate: 0.442
   sigma: 0.349
   n_eval_episodes: 1
-  n_directions: 4
-  top_directions: 1
+  n_directions: 8
+  top_k: 2
   normalize_step: true
   fitness_shaping: none
   n_center_episodes: 0
