@@ -312,6 +312,21 @@ def test_a_variant_of_a_preset_never_stands_for_it_in_readme_the_recommendation_
     assert variant(longer) == ""
 
 
+def test_a_preset_that_spells_a_renamed_parameter_by_its_old_name_is_the_same_preset():
+    """A record's preset may spell a parameter by the name it had then (ZerothOrder's top_directions, now top_k):
+    under the current names the same values are the preset as shipped, and other values a variant."""
+    from benchmarks.report.results_table import as_shipped
+    from benchmarks.report.suite import variant
+
+    records = suite_records("zeroth_order", 2_000_000, [355.0] * 5)
+    current = records[0]["preset_hyperparams"]
+    old = {key: value for key, value in current.items() if key != "top_k"}
+    same = [{**record, "preset_hyperparams": {**old, "top_directions": current["top_k"]}} for record in records]
+    other = [{**record, "preset_hyperparams": {**old, "top_directions": 1}} for record in records]
+    assert as_shipped(records) and as_shipped(same)
+    assert not as_shipped(other) and variant(other) == ", with top_k 1"
+
+
 def test_a_run_that_names_no_preset_is_its_envs_preset_where_its_hyperparameters_are_the_presets():
     from benchmarks.report.results_table import as_shipped, at_preset_budget, recommended_by_records
     from benchmarks.report.suite import variant
