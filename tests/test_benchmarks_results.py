@@ -101,6 +101,22 @@ def test_every_grid_search_table_is_the_ranking_of_its_records_now(folder, monke
     assert (folder / "SEARCH.md").read_text() == search_markdown(folder), f"run: python -m benchmarks.tune --rank {folder}"
 
 
+def changes_its_preset(spec: dict) -> bool:
+    """Whether a suite run of ours sets a hyperparameter to another value than its shipped preset's (both under the
+    parameters' current names; where its envs are stepped aside)."""
+    from sb3_gradfree.algorithms import registered
+
+    overrides = {key: value for key, value in spec.get("hyperparams", {}).items() if key not in SHIPPED_OVERRIDES}
+    if "preset" not in spec or not overrides:
+        return False
+    current = registered()[spec["algo"]].with_current_names
+    shipped = current(load_preset(spec["algo"], spec["env"] if spec["preset"] == "auto" else spec["preset"]))
+    overrides = current(overrides)
+    if "policy_kwargs" in overrides:  # they update the preset's
+        overrides["policy_kwargs"] = {**shipped.get("policy_kwargs", {}), **overrides["policy_kwargs"]}
+    return any(shipped.get(key) != value for key, value in overrides.items())
+
+
 def test_the_suite_trains_each_run_for_its_preset_with_enough_seeds():
     """A run of ours trains for its preset's n_timesteps unless it names its own budget (the `*.zoo-budget` runs: the
     zoo's ARS budget); 5 seeds for the algorithm README recommends for the env, at least 2 for every other run and for
@@ -114,8 +130,7 @@ def test_the_suite_trains_each_run_for_its_preset_with_enough_seeds():
     recommended = config["recommended"]
     for name, spec in config["runs"].items():
         seeds = len(spec.get("seeds", config["seeds"]))
-        variant = "preset" in spec and bool(set(spec.get("hyperparams", {})) - SHIPPED_OVERRIDES)
-        candidate = recommended.get(spec["env"]) == spec["algo"] and not variant
+        candidate = recommended.get(spec["env"]) == spec["algo"] and not changes_its_preset(spec)
         assert seeds >= (5 if candidate else 2), name
     assert set(recommended) == set(config["envs"])  # a recommendation, so a preset, for every env of the suite
 

@@ -217,13 +217,13 @@ runs:
   # 3012.2-3340.1 with held-out stds of 283-391 (some episodes fall; at 3M three seeds fell in none), and a candidate
   # that stays up from one start state only is selected less often. It ends at 3149.3 and 3172.2 on seeds 0-1 (held-out
   # stds 39.0 and 18.9, no episode below 3000; the preset's 3225.1 and 3279.4): it falls no more and hops slower, at
-  # 2441-2470 after 3M where the preset is past 3000, so it ran on two seeds
+  # first reaching 3000 at 4.1M and 4.4M (the preset at 1.3M and 0.8M), so it ran on two seeds
   Hopper-v5.cem.zoo-budget-2-episodes: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000,
                                         seeds: [0, 1], hyperparams: {n_eval_episodes: 2},
                                         evaluation: {every_steps: 100000}}
   # Swimmer-v5's ZerothOrder at the zoo's 2M with twice its search's directions (8, the best 2 of them in the step):
-  # with 4 its final iterates end within 349.0-360.8 on seeds 0-4 and swing by up to 13 between periodic checks, a step
-  # that follows one direction of four. It ends at 358.9 +/- 1.5 (all five above the zoo's 355.3), and on the search
+  # with 4 its final iterates end within 349.0-360.8 on seeds 0-4 and swing by 8.5-18.5 between periodic checks after
+  # 1M, a step that follows one direction of four (8 directions: 5.3-12.6). It ends at 358.9 +/- 1.5 (all five above the zoo's 355.3), and on the search
   # seeds (configs/swimmer_schedules.yml) level with 4 directions and steadier: the preset since, this its run
   Swimmer-v5.zeroth_order.zoo-budget-8-directions: {env: Swimmer-v5, algo: zeroth_order, preset: auto,
                                                     budget_steps: 2000000, seeds: *recommended,

@@ -1,5 +1,5 @@
-# Swimmer-v5's ZerothOrder preset at the zoo's ARS budget (2M env steps) ends at 354.5 +/- 4.6 over the benchmark seeds
-# with its constant step size, 357.3 +/- 2.3 on the same seeds with the step size decaying linearly to 0 over the run
+# Swimmer-v5's ZerothOrder preset then (4 directions, the best 1) at the zoo's ARS budget (2M env steps) ends at
+# 354.5 +/- 4.6 over the benchmark seeds with its constant step size, 357.3 +/- 2.3 on the same seeds with the step size decaying linearly to 0 over the run
 # (suite.yml's Swimmer-v5.zeroth_order.zoo-budget-lr-decay; RL Zoo's published ARS: 355.3). Does the decay hold on
 # the search seeds 100-104 (the suite's benchmark seeds are 0-9), under the suite's protocol?
 #   python -m benchmarks.compare --config benchmarks/configs/swimmer_schedules.yml \
@@ -9,7 +9,7 @@
 # not steadier and within the seeds' spread, so the preset keeps its constant step size.
 # preset-8-directions-2M: the preset with twice the directions (8, the best 2 in the step; suite.yml's
 # Swimmer-v5.zeroth_order.zoo-budget-8-directions on the benchmark seeds), for the same question: 356.1 +/- 2.5 against
-# 355.8 +/- 4.0 (per seed -6.2, -1.4, +1.2, -3.3, +11.2), level and steadier (its worst seed 353.7, the 4 directions'
+# 355.8 +/- 4.0 (per seed -6.3, -1.5, +1.2, -3.4, +11.1), level and steadier (its worst seed 353.7, the 4 directions'
 # 348.3); on the benchmark seeds 358.9 +/- 1.5 against 354.5 +/- 4.6. It is ZerothOrder's Swimmer-v5 preset since; the
 # runs above spell the search's 4 directions, the best 1, the preset they ran.
 env: Swimmer-v5

@@ -102,7 +102,7 @@ def changes(records: list[dict]) -> dict:
     if shipped is None:
         return overrides
     current = registered()[records[0]["algo"]].with_current_names  # presets may spell a renamed parameter either way
-    made = json.loads(json.dumps({**current(records[0].get("preset_hyperparams", {})), **overrides}))  # lists, not tuples
+    made = json.loads(json.dumps({**current(records[0].get("preset_hyperparams", {})), **current(overrides)}))  # lists
     shipped = json.loads(json.dumps(current(shipped)))
     keys = sorted((set(made) | set(shipped)) - {"n_timesteps"})
     return {key: made.get(key) for key in keys if made.get(key) != shipped.get(key)}
