@@ -195,7 +195,9 @@ runs:
                                                                    n_directions: 16},
                                                      evaluation: {every_steps: 250000}}
   # BipedalWalker-v3's at 15M with the decaying learning rate and common random numbers (every candidate of an
-  # iteration on the same terrain): a direction's two returns then differ by its parameters, not by its terrain
+  # iteration on the same terrain): a direction's two returns then differ by its parameters, not by its terrain. It
+  # ends at 298.7, 300.7, 291.6, 296.3 and 239.0 (285.2 +/- 23.3, 1/5 at 300): falls in at most 2 of 100 held-out
+  # episodes per seed, and slower walks (medians 240.9-304.2), no nearer 3 seeds of 5 at 300
   BipedalWalker-v3.pgpe.15M-lr-decay-crn: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000,
                                            seeds: *recommended,
                                            hyperparams: {evaluator: envpool, learning_rate: lin_0.0247,
