@@ -17,7 +17,7 @@ from benchmarks.report.readme import README_END, README_START, headline_lines
 from benchmarks.report.results_table import (
     RESULTS_END,
     RESULTS_START,
-    SHIPPED_OVERRIDES,
+    as_shipped,
     by_env,
     recommended_by_records,
     results_lines,
@@ -102,19 +102,13 @@ def test_every_grid_search_table_is_the_ranking_of_its_records_now(folder, monke
 
 
 def changes_its_preset(spec: dict) -> bool:
-    """Whether a suite run of ours sets a hyperparameter to another value than its shipped preset's (both under the
-    parameters' current names; where its envs are stepped aside)."""
-    from sb3_gradfree.algorithms import registered
-
-    overrides = {key: value for key, value in spec.get("hyperparams", {}).items() if key not in SHIPPED_OVERRIDES}
-    if "preset" not in spec or not overrides:
+    """Whether a suite run of ours trains another preset than the shipped one: the report's test of its records
+    (``as_shipped``), on the record the run would make now."""
+    if "preset" not in spec:
         return False
-    current = registered()[spec["algo"]].with_current_names
-    shipped = current(load_preset(spec["algo"], spec["env"] if spec["preset"] == "auto" else spec["preset"]))
-    overrides = current(overrides)
-    if "policy_kwargs" in overrides:  # they update the preset's
-        overrides["policy_kwargs"] = {**shipped.get("policy_kwargs", {}), **overrides["policy_kwargs"]}
-    return any(shipped.get(key) != value for key, value in overrides.items())
+    preset = load_preset(spec["algo"], spec["env"] if spec["preset"] == "auto" else spec["preset"])
+    settings = {"preset": spec["preset"], "hyperparams": spec.get("hyperparams", {})}
+    return not as_shipped([{"algo": spec["algo"], "env": spec["env"], "settings": settings, "preset_hyperparams": preset}])
 
 
 def test_the_suite_trains_each_run_for_its_preset_with_enough_seeds():
