@@ -223,6 +223,32 @@ runs:
   Hopper-v5.cem.zoo-budget-2-episodes: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000,
                                         seeds: [0, 1], hyperparams: {n_eval_episodes: 2},
                                         evaluation: {every_steps: 100000}}
+  # Hopper-v5's CEM preset at the zoo's 7M with its variance floor (extra_noise) decaying linearly to 0 over the run:
+  # the refitted variance settles where the floor holds it (a search spread of about 0.078 on every seed from 0.3M to
+  # 7M), so the last iterations search as widely as the first; with the floor decaying, the spread narrows and the
+  # last iterate settles. On seeds 0 and 4, the preset's two lowest (3225.1 and 3012.2 at 7M)
+  Hopper-v5.cem.zoo-budget-noise-decay: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000,
+                                        seeds: [0, 4], hyperparams: {extra_noise: lin_0.00127},
+                                        evaluation: {every_steps: 100000}}
+  # the same preset with twice the candidates an iteration (32, the best 13): half the iterations, each a mean of twice
+  # the elites, so that a step follows the returns more and the sampling noise less
+  Hopper-v5.cem.zoo-budget-32: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: [0, 4],
+                                hyperparams: {n_perturbations: 32, top_k: 13}, evaluation: {every_steps: 100000}}
+  # BipedalWalker-v3's at 15M on normalised observations (the running mean and std of what the policy saw, as ARS's
+  # V2): its observations range from joint speeds of about 1 to lidar fractions that barely move, and a linear policy
+  # from zero weighs them all with one sigma. On seeds 2 and 4, where the 15M run falls most (4 and 2 of 100 held-out
+  # episodes below 0; means 285.6 and 267.4, medians 307.4 and 306.7)
+  BipedalWalker-v3.pgpe.15M-normalized: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000,
+                                         seeds: [2, 4],
+                                         hyperparams: {evaluator: envpool,
+                                                       policy_kwargs: {bias: false, normalize_obs: true,
+                                                                       zero_output: true}},
+                                         evaluation: {every_steps: 250000}}
+  # BipedalWalker-v3's at 15M with common random numbers at the preset's constant learning rate: with the decaying
+  # rate they fell in at most 2 of 100 held-out episodes a seed but walked slower (medians 240.9-304.2)
+  BipedalWalker-v3.pgpe.15M-crn: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000,
+                                  seeds: [2, 4], hyperparams: {evaluator: envpool, common_random_numbers: true},
+                                  evaluation: {every_steps: 250000}}
   # Swimmer-v5's ZerothOrder at the zoo's 2M with twice its search's directions (8, the best 2 of them in the step):
   # with 4 its final iterates end within 349.0-360.8 on seeds 0-4 and swing by 8.5-18.5 between periodic checks after
   # 1M, a step that follows one direction of four (8 directions: 5.3-12.6). It ends at 358.9 +/- 1.5 (all five above the zoo's 355.3), and on the search
