@@ -20,7 +20,6 @@ from benchmarks.harness.protocol import evaluate, lockstep_returns
 from benchmarks.harness.records import read_record, record_files, write_record
 from benchmarks.harness.settings import load_config, run_key, torch_threads
 from benchmarks.harness.summary import threshold_cell
-from benchmarks.report.evidence import mark
 from benchmarks.report.statistics import load, planned_seeds
 from benchmarks.report.suite import suite_lines
 from benchmarks.studies import mujoco_cost
@@ -197,11 +196,18 @@ def test_suite_runs_the_env_presets_and_reports_beside_the_zoo(tmp_path):
     assert pgpe["env"] == "CartPole-v1" and len(pgpe["final_returns"]) == 3
     assert pgpe["preset_hyperparams"] == load_preset("pgpe", "CartPole-v1")  # what ran, not only "preset: auto"
     zoo = yaml.safe_load((REPO_ROOT / "benchmarks" / "configs" / "zoo_ars.yml").read_text())
-    lines = suite_lines(load(tmp_path), config, zoo, planned_seeds(config))
-    rows = [line for line in lines if line.startswith("| CartPole-v1 |")]
+
+    def cartpole_rows():
+        lines = suite_lines(load(tmp_path), config, zoo, planned_seeds(config))
+        return [line for line in lines if line.startswith("| CartPole-v1 |")]
+
     # the recommended algorithm first, marked only where its records are not from a clean commit of this history
-    dirty = mark([read_record(tmp_path / "CartPole-v1.zeroth_order__seed0.json.gz")])
-    assert rows[0].startswith(f"| CartPole-v1 | zeroth_order (recommended){dirty} | 1 |")
+    recommended = tmp_path / "CartPole-v1.zeroth_order__seed0.json.gz"
+    head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True).stdout.strip()
+    for dirty, expected in ((False, ""), (True, " †")):
+        write_record(recommended, {**read_record(recommended), "git_commit": head, "git_dirty": dirty})
+        rows = cartpole_rows()
+        assert rows[0].startswith(f"| CartPole-v1 | zeroth_order (recommended){expected} | 1 |")
     assert "ARS, the zoo's settings (run here)" in rows[2] and "the zoo's published run" in rows[3]
     assert all(("met:" in row) for row in rows[:2]) and "CPU share" in rows[0]
     write_record(tmp_path / "CartPole-v1.pgpe__seed0.json.gz", {**pgpe, "run_key": "of a preset since changed"})
