@@ -18,7 +18,7 @@ import yaml
 from benchmarks.harness.models import make_env
 from benchmarks.harness.protocol import evaluate, lockstep_returns
 from benchmarks.harness.records import read_record, record_files, write_record
-from benchmarks.harness.settings import load_config, run_key, torch_threads
+from benchmarks.harness.settings import load_config, planned_runs, run_key, torch_threads
 from benchmarks.harness.summary import threshold_cell
 from benchmarks.report.statistics import load, planned_seeds
 from benchmarks.report.suite import suite_lines
@@ -217,6 +217,15 @@ def test_suite_runs_the_env_presets_and_reports_beside_the_zoo(tmp_path):
 
 def test_a_summary_gives_a_threshold_as_it_is():
     assert [threshold_cell(value) for value in (-3.75, 3580, 325, -100, None)] == ["-3.75", "3,580", "325", "-100", "-"]
+
+
+def test_seeds_given_run_in_their_order_among_a_runs_own():
+    config = load_config(SUITE, quick=False)
+    name = "Hopper-v5.cem.zoo-budget-2-episodes"  # its own seeds: [0, 1]
+    assert planned_runs(config, [name], None) == [(name, 0), (name, 1)]
+    assert planned_runs(config, [name], [1, 7, 0, 1]) == [(name, 1), (name, 0)]
+    with pytest.raises(SystemExit, match="--only: unknown runs"):
+        planned_runs(config, ["Hopper-v5.no-such-run"], None)
 
 
 def test_a_run_keeps_its_key_when_seeds_are_added():

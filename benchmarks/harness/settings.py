@@ -106,9 +106,11 @@ def planned_runs(config: dict, only: list[str] | None, seeds: list[int] | None) 
     unknown = sorted(set(names) - set(config["runs"]))
     if unknown:
         raise SystemExit(f"--only: unknown runs {unknown}; accepted: {', '.join(config['runs'])}")
-    # a run may have its own seeds (e.g. ablations on fewer seeds than the main runs); --seeds picks among them
+    # a run may have its own seeds (e.g. ablations on fewer seeds than the main runs); --seeds picks among them, in
+    # its order
     planned = []
     for name in names:
         own = config["runs"][name].get("seeds", config["seeds"])
-        planned += [(name, seed) for seed in own if seeds is None or seed in seeds]
+        picked = own if seeds is None else [seed for seed in dict.fromkeys(seeds) if seed in own]
+        planned += [(name, seed) for seed in picked]
     return planned
