@@ -226,10 +226,18 @@ runs:
   # Hopper-v5's CEM preset at the zoo's 7M with its variance floor (extra_noise) decaying linearly to 0 over the run:
   # the refitted variance settles where the floor holds it (a search spread of about 0.078 on every seed from 0.3M to
   # 7M), so the last iterations search as widely as the first; with the floor decaying, the spread narrows and the
-  # last iterate settles. On seeds 0 and 4, the preset's two lowest (3225.1 and 3012.2 at 7M)
+  # last iterate settles. On seed 4, the preset's lowest (3012.2 at 7M), it ends at 2319.9, 45 of 100 held-out
+  # episodes below 2500 (the preset's 5): its periodic evaluations rise to 3212 at 4M (spread 0.051) and fall back as
+  # the spread narrows (0.024 at 6.4M), so it ran on one seed
   Hopper-v5.cem.zoo-budget-noise-decay: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000,
-                                        seeds: [0, 4], hyperparams: {extra_noise: lin_0.00127},
+                                        seeds: [4], hyperparams: {extra_noise: lin_0.00127},
                                         evaluation: {every_steps: 100000}}
+  # the other way: twice the floor (extra_noise 0.00254), a wider settled spread, so that the iterate the spread
+  # selects scores well over a wider neighbourhood of its parameters. On seeds 4 and 0, the preset's two lowest
+  # (3012.2 and 3225.1 at 7M)
+  Hopper-v5.cem.zoo-budget-noise-2x: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000,
+                                     seeds: [0, 4], hyperparams: {extra_noise: 0.00254},
+                                     evaluation: {every_steps: 100000}}
   # the same preset with twice the candidates an iteration (32, the best 13): half the iterations, each a mean of twice
   # the elites, so that a step follows the returns more and the sampling noise less
   Hopper-v5.cem.zoo-budget-32: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: [0, 4],
