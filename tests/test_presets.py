@@ -146,7 +146,7 @@ STUDIED = {
 }
 #: presets that no search chose, each the hyperparams and budget of a committed run that names no preset (the zoo's
 #: settings): (algorithm, env) -> (the run's config in benchmarks/configs, the run)
-FROM_RUNS = {("zeroth_order", "Ant-v5"): ("suite.yml", "Ant-v5.zeroth_order.zoo-ars")}
+FROM_RUNS = {("zeroth_order", "Ant-v5"): ("suite.yml", "Ant-v5.zeroth_order.zoo-ars-20M")}
 
 
 @pytest.mark.results

@@ -204,15 +204,17 @@ runs:
                                                          common_random_numbers: true},
                                            evaluation: {every_steps: 250000}}
   # Ant-v5 (the ARS paper's threshold 3580): ZerothOrder's Ant-v5 preset, RL Zoo's ARS settings for Ant-v4 (as
-  # configs/ant_probe.yml, which reached 3473.6 after 10M on search seed 100, still rising), for its 15M of the zoo's
-  # 75M; the recommended run. It names the settings, as the preset is made from it (tests/test_presets.py)
+  # configs/ant_probe.yml, which reached 3473.6 after 10M on search seed 100, still rising), for 15M of the zoo's 75M,
+  # the preset's budget until its 20M run below. It names the settings, as the preset is made from them
   Ant-v5.zeroth_order.zoo-ars: {env: Ant-v5, algo: zeroth_order, budget_steps: 15000000, seeds: *recommended,
                                 hyperparams: &ant-zoo-ars {policy: LinearPolicy, n_directions: 60, top_k: 20, learning_rate: 1.2,
                                               sigma: 0.025, normalize_step: true, fitness_shaping: none,
                                               n_eval_episodes: 1, reward_offset: -1.0,
                                               policy_kwargs: {bias: false, normalize_obs: true, zero_output: true}},
                                 evaluation: {every_steps: 250000}}
-  # the same at 20M (of the zoo's 75M): at 15M seeds 0 and 4 (3569.5 and 3366.5) still rise
+  # the same at 20M (of the zoo's 75M): at 15M seeds 0 and 4 (3569.5 and 3366.5) still rise. It ends at 3809.5 +/-
+  # 570.2, 4 of 5 seeds at 3580 (at 15M 3540.1 +/- 542.7, 2 of 5): the preset's budget since, this its run
+  # (tests/test_presets.py)
   Ant-v5.zeroth_order.zoo-ars-20M: {env: Ant-v5, algo: zeroth_order, budget_steps: 20000000, seeds: *recommended,
                                     hyperparams: *ant-zoo-ars, evaluation: {every_steps: 250000}}
   # Hopper-v5's CEM preset at the zoo's 7M with each candidate scored on 2 episodes instead of 1: its 7M runs end at
@@ -226,11 +228,11 @@ runs:
   # Hopper-v5's CEM preset at the zoo's 7M with its variance floor (extra_noise) decaying linearly to 0 over the run:
   # the refitted variance settles where the floor holds it (a search spread of about 0.078 on every seed from 0.3M to
   # 7M), so the last iterations search as widely as the first; with the floor decaying, the spread narrows and the
-  # last iterate settles. On seed 4, the preset's lowest (3012.2 at 7M), it ends at 2319.9, 45 of 100 held-out
-  # episodes below 2500 (the preset's 5): its periodic evaluations rise to 3212 at 4M (spread 0.051) and fall back as
-  # the spread narrows (0.024 at 6.4M), so it ran on one seed
+  # last iterate settles. On seeds 0 and 4, the preset's two lowest (3225.1 and 3012.2 at 7M). On seed 4 it ends at
+  # 2319.9, 45 of 100 held-out episodes below 2500 (the preset's 5): its periodic evaluations rise to 3212 at 4M
+  # (spread 0.051) and fall back as the spread narrows (0.024 at 6.4M)
   Hopper-v5.cem.zoo-budget-noise-decay: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000,
-                                        seeds: [4], hyperparams: {extra_noise: lin_0.00127},
+                                        seeds: [0, 4], hyperparams: {extra_noise: lin_0.00127},
                                         evaluation: {every_steps: 100000}}
   # the other way: twice the floor (extra_noise 0.00254), a wider settled spread, so that the iterate the spread
   # selects scores well over a wider neighbourhood of its parameters. On seeds 4 and 0, the preset's two lowest
