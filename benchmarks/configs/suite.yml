@@ -246,10 +246,10 @@ runs:
                                 hyperparams: {n_perturbations: 32, top_k: 13}, evaluation: {every_steps: 100000}}
   # BipedalWalker-v3's at 15M on normalised observations (the running mean and std of what the policy saw, as ARS's
   # V2): its observations range from joint speeds of about 1 to lidar fractions that barely move, and a linear policy
-  # from zero weighs them all with one sigma. On seeds 2 and 4, where the 15M run falls most (4 and 2 of 100 held-out
-  # episodes below 0; means 285.6 and 267.4, medians 307.4 and 306.7)
+  # from zero weighs them all with one sigma. First on seeds 2 and 4, where the 15M run falls most (4 and 2 of 100
+  # held-out episodes below 0; means 285.6 and 267.4, medians 307.4 and 306.7): 280.5 and 307.1, so on all five
   BipedalWalker-v3.pgpe.15M-normalized: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000,
-                                         seeds: [2, 4],
+                                         seeds: *recommended,
                                          hyperparams: {evaluator: envpool,
                                                        policy_kwargs: {bias: false, normalize_obs: true,
                                                                        zero_output: true}},
