@@ -344,6 +344,9 @@ def test_a_run_that_names_no_preset_is_its_envs_preset_where_its_hyperparameters
     assert not at_preset_budget(explicit(spelled, 2 * budget))  # the preset at a longer budget: not a candidate
     other = explicit({**spelled, "sigma": 0.5})
     assert not as_shipped(other) and variant(other) == ", with sigma 0.5"
+    flipped = not spelled["policy_kwargs"]["normalize_obs"]
+    other_policy = explicit({**spelled, "policy_kwargs": {**spelled["policy_kwargs"], "normalize_obs": flipped}})
+    assert variant(other_policy) == f", with policy_kwargs.normalize_obs {flipped}"  # the entry that differs
     missing = {key: value for key, value in spelled.items() if key != "policy_kwargs"}
     assert not as_shipped(explicit(missing))  # the constructor's default policy where the preset sets its own
     nowhere = explicit(spelled, env="Reacher-v5")  # an env the algorithm ships no preset for

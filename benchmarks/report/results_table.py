@@ -102,10 +102,22 @@ def changes(records: list[dict]) -> dict:
     if shipped is None:
         return overrides
     current = registered()[records[0]["algo"]].with_current_names  # presets may spell a renamed parameter either way
-    made = json.loads(json.dumps({**current(records[0].get("preset_hyperparams", {})), **current(overrides)}))  # lists
-    shipped = json.loads(json.dumps(current(shipped)))
+    made = flat(json.loads(json.dumps({**current(records[0].get("preset_hyperparams", {})), **current(overrides)})))
+    shipped = flat(json.loads(json.dumps(current(shipped))))  # through JSON: tuples as lists
     keys = sorted((set(made) | set(shipped)) - {"n_timesteps"})
     return {key: made.get(key) for key in keys if made.get(key) != shipped.get(key)}
+
+
+def flat(hyperparams: dict, prefix: str = "") -> dict:
+    """A preset's values with those of a nested dict (``policy_kwargs``) under dotted names, so that a change names
+    the entries that differ."""
+    entries: dict = {}
+    for key, value in hyperparams.items():
+        if isinstance(value, dict):
+            entries.update(flat(value, f"{prefix}{key}."))
+        else:
+            entries[f"{prefix}{key}"] = value
+    return entries
 
 
 def as_shipped(records: list[dict]) -> bool:
