@@ -236,13 +236,15 @@ runs:
                                         evaluation: {every_steps: 100000}}
   # the other way: twice the floor (extra_noise 0.00254), a wider settled spread, so that the iterate the spread
   # selects scores well over a wider neighbourhood of its parameters. On seeds 4 and 0, the preset's two lowest
-  # (3012.2 and 3225.1 at 7M). Seed 4: 3273.1 +/- 9.6, no held-out episode below 3000 (the preset's 9)
+  # (3012.2 and 3225.1 at 7M). Seed 4: 3273.1 +/- 9.6, no held-out episode below 3000 (the preset's 9); seed 0: 1837.2,
+  # 67 of 100 below 2500, its last periodic evaluations falling
   Hopper-v5.cem.zoo-budget-noise-2x: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000,
                                      seeds: [0, 4], hyperparams: {extra_noise: 0.00254},
                                      evaluation: {every_steps: 100000}}
   # the same preset with twice the candidates an iteration (32, the best 13): half the iterations, each a mean of twice
   # the elites, so that a step follows the returns more and the sampling noise less. Seed 4: 3276.8 +/- 9.9, none
-  # below 3000; its spread settles at about 0.11, as with twice the floor
+  # below 3000; its spread settles at about 0.11, as with twice the floor. Seed 0: 2880.4, 27 of 100 below 2500 (the
+  # preset's 4)
   Hopper-v5.cem.zoo-budget-32: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: [0, 4],
                                 hyperparams: {n_perturbations: 32, top_k: 13}, evaluation: {every_steps: 100000}}
   # BipedalWalker-v3's at 15M on normalised observations (the running mean and std of what the policy saw, as ARS's
