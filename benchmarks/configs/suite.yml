@@ -247,6 +247,12 @@ runs:
   # preset's 4)
   Hopper-v5.cem.zoo-budget-32: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: [0, 4],
                                 hyperparams: {n_perturbations: 32, top_k: 13}, evaluation: {every_steps: 100000}}
+  # the same preset with a hidden layer of 64 units instead of 32: the preset's 7M seeds that stay up hop at 3287-3422
+  # on average (seed 4 at 3073), so the lever is a faster gait, not fewer falls, and the wider spreads above found
+  # none. On seeds 4 and 0, the preset's two lowest (3012.2 and 3225.1 at 7M)
+  Hopper-v5.cem.zoo-budget-64: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: [4, 0],
+                                hyperparams: {policy_kwargs: {net_arch: [64], normalize_obs: true}},
+                                evaluation: {every_steps: 100000}}
   # BipedalWalker-v3's at 15M on normalised observations (the running mean and std of what the policy saw, as ARS's
   # V2): its observations range from joint speeds of about 1 to lidar fractions that barely move, and a linear policy
   # from zero weighs them all with one sigma. First on seeds 2 and 4, where the 15M run falls most (4 and 2 of 100
