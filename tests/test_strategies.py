@@ -13,6 +13,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from sb3_gradfree import ALGORITHMS, CEM, CMAES, PGPE, PopulationES, SigmaAnnealingCallback, ZerothOrder
 from sb3_gradfree.cli import main
 from sb3_gradfree.cmaes.cmaes import SeededNormal
+from sb3_gradfree.common.fitness import elite_weights
 from sb3_gradfree.engine import ExplicitCandidates, GaussianCandidates
 from sb3_gradfree.pgpe.pgpe import clipup_velocity
 from tests.conftest import ALGOS, ENV_ID, make_model
@@ -56,6 +57,26 @@ def test_cem_refits_to_the_elites():
     np.testing.assert_allclose(update.theta, [1.0, 0.5, 0.5])
     np.testing.assert_allclose(model.search_std, np.sqrt(np.array([0.0, 0.25, 0.25]) + 0.25))
     assert update.reward == 6.0 and update.logs["extra_noise"] == 0.25
+
+
+def test_cem_log_weights_pull_the_refit_toward_the_best_elite():
+    model = CEM("MlpPolicy", ENV_ID, n_perturbations=4, top_k=2, extra_noise=0.25, sigma=1.0, elite_weights="log")
+    center, noise = np.zeros(3, dtype=np.float32), np.array([[1, 0, 0], [0, 2, 0], [0, 0, 3], [1, 1, 1]], dtype=float)
+    candidates = gaussian(center, noise, np.ones(3), [0, 1, 2, 3], [1, 1, 1, 1])
+    update = model._tell(candidates, np.array([5.0, -1.0, 0.0, 7.0]))  # elites: candidate 3, then candidate 0
+    best, second = np.log(2.5), np.log(2.5) - np.log(2.0)
+    w = best / (best + second)  # the best elite's weight, 0.80
+    np.testing.assert_allclose(update.theta, [1.0, w, w], rtol=1e-6)
+    np.testing.assert_allclose(model.search_std, np.sqrt(np.array([0.0, w * (1 - w), w * (1 - w)]) + 0.25))
+    assert update.reward == 6.0  # the iteration reward stays the elites' plain mean
+
+
+def test_elite_weights_sum_to_one_and_fall_with_rank():
+    np.testing.assert_array_equal(elite_weights(4, "equal"), [0.25] * 4)
+    weights = elite_weights(6, "log")
+    assert weights.sum() == pytest.approx(1.0) and (np.diff(weights) < 0).all() and weights[-1] > 0
+    with pytest.raises(ValueError, match="elite_weights must be one of 'equal', 'log', got 'ranks'"):
+        CEM("MlpPolicy", ENV_ID, elite_weights="ranks")
 
 
 def test_cem_needs_two_elites():

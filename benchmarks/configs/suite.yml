@@ -253,6 +253,10 @@ runs:
   Hopper-v5.cem.zoo-budget-64: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: [4, 0],
                                 hyperparams: {policy_kwargs: {net_arch: [64], normalize_obs: true}},
                                 evaluation: {every_steps: 100000}}
+  # the same preset with CMA-ES's rank weights on its 6 elites (elite_weights log: the best elite weighs 0.40, the
+  # sixth 0.02): the mean moves further toward the best candidates each iteration, for a faster gait. Seeds 4 and 0
+  Hopper-v5.cem.zoo-budget-log-weights: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: [4, 0],
+                                         hyperparams: {elite_weights: log}, evaluation: {every_steps: 100000}}
   # BipedalWalker-v3's at 15M on normalised observations (the running mean and std of what the policy saw, as ARS's
   # V2): its observations range from joint speeds of about 1 to lidar fractions that barely move, and a linear policy
   # from zero weighs them all with one sigma. First on seeds 2 and 4, where the 15M run falls most (4 and 2 of 100

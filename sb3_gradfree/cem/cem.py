@@ -9,8 +9,8 @@ import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 from stable_baselines3.common.utils import FloatSchedule
 
-from sb3_gradfree.checks import check_constant_positive_float, check_finite_state, check_positive_int
-from sb3_gradfree.common.fitness import best_indices
+from sb3_gradfree.checks import check_choice, check_constant_positive_float, check_finite_state, check_positive_int
+from sb3_gradfree.common.fitness import ELITE_WEIGHTS, best_indices, elite_weights
 from sb3_gradfree.common.gaussian import GaussianAlgorithm
 from sb3_gradfree.common.policies import MlpPolicy
 from sb3_gradfree.common.population import Update
@@ -28,7 +28,9 @@ class CEM(GaussianAlgorithm):
 
     The search distribution is a diagonal Gaussian N(theta, diag(s^2)). Each iteration samples ``n_perturbations``
     candidates theta + s * eps_j, evaluates them on ``n_eval_episodes`` episodes each, and refits the distribution to
-    ``top_k`` best (the elites): theta <- the elites' mean, s^2 <- the elites' variance + ``extra_noise``. The extra
+    ``top_k`` best (the elites): theta <- the elites' mean, s^2 <- the elites' variance + ``extra_noise``; with
+    ``elite_weights="log"`` both are weighted by rank, CMA-ES's recombination weights, so theta moves further toward the
+    best elites (the variance is taken about the new theta, as CEM refits). The extra
     noise keeps the distribution from collapsing early, the paper's "noisy" CEM; it may be a Schedule of the progress
     remaining (the paper decreases it linearly, e.g. ``stable_baselines3.common.utils.get_linear_fn``). This is the
     method that sb3-contrib's long-open "Noisy Cross Entropy Method" pull request proposes.
@@ -47,6 +49,8 @@ class CEM(GaussianAlgorithm):
     :param top_k: the number of elites, the best candidates the distribution is refitted to (at least 2; formerly
         ``elite_fraction``, a fraction of ``n_perturbations``, still accepted with a DeprecationWarning)
     :param extra_noise: variance added to every parameter's refitted variance (float or Schedule, >= 0)
+    :param elite_weights: how the elites weigh in the refit: ``"equal"`` (their mean and variance) or ``"log"``
+        (weights proportional to ln(top_k + 1/2) - ln(rank), best first: CMA-ES's)
     :param n_eval_episodes: m, episodes per candidate
     """
 
@@ -64,6 +68,7 @@ class CEM(GaussianAlgorithm):
         sigma: float = 0.5,
         top_k: int = 16,
         extra_noise: float | Schedule = 0.01,
+        elite_weights: str = "equal",
         n_eval_episodes: int = 1,
         n_center_episodes: int = 0,
         common_random_numbers: bool = True,
@@ -86,7 +91,9 @@ class CEM(GaussianAlgorithm):
         if top_k > n_perturbations:
             raise ValueError(f"top_k must be <= n_perturbations={n_perturbations}, got {top_k}")
         check_extra_noise(extra_noise)
+        check_choice("elite_weights", elite_weights, ELITE_WEIGHTS)
         self.n_perturbations, self.top_k, self.extra_noise = n_perturbations, top_k, extra_noise
+        self.elite_weights = elite_weights
         #: the per-parameter standard deviation s of the search distribution, saved with the model
         self.search_std: np.ndarray | None = None
         super().__init__(
@@ -130,7 +137,13 @@ class CEM(GaussianAlgorithm):
         params = candidates.params(elites).astype(np.float64)
         extra_noise = self.extra_noise_schedule(self._current_progress_remaining)
         check_extra_noise(extra_noise, "extra_noise (schedule value at this progress)")
-        search_std, theta = np.sqrt(params.var(axis=0) + extra_noise), params.mean(axis=0).astype(np.float32)
+        if self.elite_weights == "equal":
+            mean, var = params.mean(axis=0), params.var(axis=0)
+        else:
+            weights = elite_weights(self.top_k, self.elite_weights)
+            mean = weights @ params
+            var = weights @ (params - mean) ** 2
+        search_std, theta = np.sqrt(var + extra_noise), mean.astype(np.float32)
         check_finite_state("CEM's search distribution", np.append(search_std, theta))
         self.search_std = search_std
         logs = {"sigma": float(search_std.mean()), "extra_noise": extra_noise}

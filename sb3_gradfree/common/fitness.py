@@ -47,3 +47,18 @@ def check_fitness_shaping(shaping: str | Callable[[np.ndarray], np.ndarray]) -> 
 def best_indices(returns: np.ndarray, count: int) -> np.ndarray:
     """The indices of the ``count`` largest returns, best first; ties go to the lower index (stable), as np.argmax."""
     return np.argsort(-returns, kind="stable")[:count]
+
+
+#: how the elites' ranks weigh in a refit: "equal" (the mean of the elites) or "log" (CMA-ES's recombination weights)
+ELITE_WEIGHTS = ("equal", "log")
+
+
+def elite_weights(count: int, kind: str) -> np.ndarray:
+    """Weights of ``count`` elites, best first, summing to 1: ``"equal"`` 1/count each; ``"log"`` proportional to
+    ln(count + 1/2) - ln(i) for rank i = 1..count, CMA-ES's default recombination weights (Hansen, 2016,
+    https://arxiv.org/abs/1604.00772, eq. 49), which put more weight on the best."""
+    check_choice("elite_weights", kind, ELITE_WEIGHTS)
+    if kind == "equal":
+        return np.full(count, 1.0 / count)
+    weights = np.log(count + 0.5) - np.log(np.arange(1, count + 1))
+    return weights / weights.sum()
