@@ -180,6 +180,77 @@ def test_cmaes_options_are_checked():
     assert CMAES("MlpPolicy", ENV_ID, cma_options={"CMA_elitist": True}).strategy.opts["CMA_elitist"] is True
 
 
+def tell_bests(model, bests):
+    """One iteration per best return: candidate returns up to it, told for what the model asked."""
+    for best in bests:
+        candidates = model._ask(model.policy.parameters_vector())
+        returns = best - np.linspace(2.0, 0.0, candidates.n_candidates)
+        update = model._tell(candidates, returns)
+        model.policy.load_parameters_vector(update.theta)
+    return update
+
+
+def test_cmaes_restarts_a_stalled_run_with_more_candidates_and_keeps_the_better_run():
+    model = make_model(CMAES, seed=0, n_perturbations=6, restarts=1, restart_patience=2, restart_popsize_factor=2.0)
+    x0 = model.policy.parameters_vector()
+    update = tell_bests(model, [5.0, 3.0])
+    assert model.restarts_done == 0 and update.logs["restarts"] == 0
+    stalled = model.strategy
+    update = tell_bests(model, [4.0])  # two iterations without a reward above 5: a new run, 12 candidates
+    stalled_mean = np.asarray(stalled.mean, dtype=np.float32)
+    assert model.strategy is not stalled and model.incumbent[0] == 5.0
+    assert model.restarts_done == 1 and model.n_candidates == 12 and update.logs["restarts"] == 1
+    np.testing.assert_array_equal(update.theta, stalled_mean)  # the stalled run is ahead of the new one
+    candidates = model._ask(model.policy.parameters_vector())
+    assert candidates.matrix.shape == (12, len(x0)) and model.incumbent is not None  # not taken as theta set from outside
+    assert np.abs(candidates.matrix.mean(axis=0) - x0).max() < np.abs(candidates.matrix.mean(axis=0) - stalled_mean).max()
+    model._tell(candidates, np.full(12, 4.5))  # below the stalled run's best reward: theta stays its mean
+    np.testing.assert_array_equal(model._theta(), stalled_mean)
+    update = tell_bests(model, [6.0])  # the new run passes it: theta is the new run's mean
+    np.testing.assert_array_equal(update.theta, np.asarray(model.strategy.mean, dtype=np.float32))
+    tell_bests(model, [1.0, 1.0, 1.0])  # no restart left
+    assert model.restarts_done == 1 and model.n_candidates == 12
+
+
+def test_cmaes_restarts_survive_save_and_load(tmp_path):
+    model = make_model(CMAES, seed=0, n_perturbations=6, restarts=2, restart_patience=1, restart_popsize_factor=1.0)
+    model.learn(3_000)
+    assert model.restarts_done >= 1 and model.n_candidates == 6
+    model.save(tmp_path / "cmaes.zip")
+    loaded = CMAES.load(tmp_path / "cmaes.zip", env=model.get_env())
+    assert (loaded.restarts_done, loaded.run_best, loaded.stalled_iterations) == (
+        model.restarts_done,
+        model.run_best,
+        model.stalled_iterations,
+    )
+    np.testing.assert_array_equal(loaded.policy.parameters_vector(), model.policy.parameters_vector())
+    if model.incumbent is not None:
+        np.testing.assert_array_equal(loaded.incumbent[1], model.incumbent[1])
+    loaded.learn(1_000, reset_num_timesteps=False)  # the loaded strategy goes on
+
+
+def test_cmaes_theta_set_from_outside_drops_the_kept_run():
+    model = make_model(CMAES, seed=0, n_perturbations=6, restarts=1, restart_patience=1)
+    tell_bests(model, [5.0, 4.0])
+    assert model.restarts_done == 1 and model.incumbent is not None
+    model.policy.load_parameters_vector(np.full(model.policy.n_params, 5.0, dtype=np.float32))
+    candidates = model._ask(model.policy.parameters_vector())
+    assert model.incumbent is None and abs(candidates.matrix.mean() - 5.0) < 0.5
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"restarts": -1}, "restarts must be an int >= 0, got -1"),
+        ({"restart_patience": 0}, "restart_patience must be an int >= 1, got 0"),
+        ({"restart_popsize_factor": 0.5}, "restart_popsize_factor must be >= 1, got 0.5"),
+    ],
+)
+def test_cmaes_restart_settings_are_checked(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        CMAES("MlpPolicy", ENV_ID, **kwargs)
+
+
 # ------------------------------------------------------------------------------------------------ adaptive sigma
 @pytest.mark.parametrize("algo", [algo for algo in ALGOS if not algo.supports_sigma_annealing], ids=lambda algo: algo.__name__)
 def test_sigma_annealing_is_refused_where_the_algorithm_adapts_sigma(algo):

@@ -54,8 +54,17 @@ class CMAES(PopulationBasedAlgorithm):
     full CMA-ES on a linear policy (18 parameters), lambda = 24 (twice pycma's default), sigma0 0.5, eight episodes per
     candidate (with two, noisy ranks left 3 of 10 benchmark seeds below 200).
 
-    The iteration reward (``train/iteration_reward``) is the best candidate's return; ``train/sigma`` is CMA's sigma.
-    The step size is CMA's own, so SigmaAnnealingCallback does not apply.
+    With ``restarts`` CMA-ES starts again from the initial theta and sigma0 when a run stalls, with
+    ``restart_popsize_factor`` times the candidates (IPOP-CMA-ES, Auger & Hansen, 2005,
+    https://doi.org/10.1109/CEC.2005.1554902; pycma's ``fmin`` restarts this way). A run stalls when pycma's own
+    termination criteria hold, or when the iteration reward (the best candidate's return) has not passed the run's
+    best for ``restart_patience`` iterations (a return plateau that pycma's criteria, made for noiseless functions,
+    take thousands of iterations to see). Theta stays the best stalled run's mean until the new run's iteration reward
+    passes that run's best, so a restart does not hand back a worse policy by the measure that chose it.
+
+    The iteration reward (``train/iteration_reward``) is the best candidate's return; ``train/sigma`` is CMA's sigma
+    (``train/restarts`` counts the restarts where they are allowed). The step size is CMA's own, so
+    SigmaAnnealingCallback does not apply.
 
     The other parameters are those of ``PopulationBasedAlgorithm``.
 
@@ -63,6 +72,10 @@ class CMAES(PopulationBasedAlgorithm):
     :param sigma: sigma0, the initial step size (a float)
     :param separable: keep C diagonal (sep-CMA-ES)
     :param cma_options: more pycma options (``cma.CMAOptions()`` lists them), e.g. ``{"CMA_elitist": True}``
+    :param restarts: how many times a stalled run may start again (0: never)
+    :param restart_patience: iterations without a new best iteration reward that stall a run (None: pycma's
+        termination criteria only)
+    :param restart_popsize_factor: lambda's factor at each restart (IPOP's 2, pycma's ``incpopsize``; 1 keeps lambda)
     :param n_eval_episodes: m, episodes per candidate
     """
 
@@ -78,6 +91,9 @@ class CMAES(PopulationBasedAlgorithm):
         sigma: float = 0.5,
         separable: bool = False,
         cma_options: dict[str, Any] | None = None,
+        restarts: int = 0,
+        restart_patience: int | None = None,
+        restart_popsize_factor: float = 2.0,
         n_eval_episodes: int = 8,
         n_center_episodes: int = 0,
         common_random_numbers: bool = True,
@@ -106,7 +122,18 @@ class CMAES(PopulationBasedAlgorithm):
                 f"cma_options {reserved} are set by CMAES itself: use n_perturbations, seed (set_random_seed), separable"
             )
         self.n_perturbations, self.separable, self.cma_options = n_perturbations, bool(separable), dict(cma_options or {})
+        check_positive_int("restarts", restarts, minimum=0)
+        if restart_patience is not None:
+            check_positive_int("restart_patience", restart_patience)
+        check_constant_positive_float("restart_popsize_factor", restart_popsize_factor)
+        if restart_popsize_factor < 1:
+            raise ValueError(f"restart_popsize_factor must be >= 1, got {restart_popsize_factor!r}")
         self.sigma = sigma
+        self.restarts, self.restart_patience, self.restart_popsize_factor = restarts, restart_patience, restart_popsize_factor
+        #: the restarts so far, the current run's best iteration reward and the iterations since it, and the best
+        #: stalled run as (its best iteration reward, its mean), saved with the model
+        self.restarts_done, self.run_best, self.stalled_iterations = 0, -math.inf, 0
+        self.incumbent: tuple[float, np.ndarray] | None = None
         #: pycma's strategy (with its RNG) and the solutions it sent that were not told yet, saved with the model
         self.strategy: Any = None
         self.asked: list[np.ndarray] | None = None
@@ -130,6 +157,8 @@ class CMAES(PopulationBasedAlgorithm):
 
     @property
     def n_candidates(self) -> int:
+        if self.strategy is not None:  # lambda of the current run (a restart may have raised it)
+            return int(self.strategy.popsize)
         if self.n_perturbations is not None:
             return self.n_perturbations
         return 4 + int(3 * math.log(self.policy.n_params))  # pycma's default popsize
@@ -137,15 +166,19 @@ class CMAES(PopulationBasedAlgorithm):
     def _setup_model(self) -> None:
         super()._setup_model()
         if self.strategy is None:  # not loaded: a new strategy around the initial policy
-            options = {
-                **self.cma_options,
-                "popsize": self.n_candidates,
-                "CMA_diagonal": self.separable,
-                "verbose": -9,
-                "seed": math.nan,
-                "randn": SeededNormal(self.noise_seed),
-            }
-            self.strategy = import_cma().CMAEvolutionStrategy(self.policy.parameters_vector(), self.sigma, options)
+            randn = SeededNormal(self.noise_seed)
+            self.strategy = self._new_strategy(self.policy.parameters_vector(), self.n_candidates, randn)
+
+    def _new_strategy(self, x0: np.ndarray, popsize: int, randn: SeededNormal) -> Any:
+        options = {
+            **self.cma_options,
+            "popsize": popsize,
+            "CMA_diagonal": self.separable,
+            "verbose": -9,
+            "seed": math.nan,
+            "randn": randn,
+        }
+        return import_cma().CMAEvolutionStrategy(x0, self.sigma, options)
 
     @property
     def current_sigma(self) -> float:
@@ -160,8 +193,8 @@ class CMAES(PopulationBasedAlgorithm):
 
     def _ask(self, theta: np.ndarray) -> ExplicitCandidates:
         if self.asked is None:  # else an abandoned iteration (a callback stopped it, Ctrl-C): run its candidates again
-            if not np.array_equal(theta, np.asarray(self.strategy.mean, dtype=np.float32)):
-                self.strategy.mean = theta.astype(np.float64)  # the policy's parameters were set from outside
+            if not np.array_equal(theta, self._theta()):  # the policy's parameters were set from outside: go on from there
+                self.strategy.mean, self.incumbent = theta.astype(np.float64), None
             self.asked = self.strategy.ask()
         return ExplicitCandidates(theta, np.asarray(self.asked, dtype=np.float32))
 
@@ -169,5 +202,32 @@ class CMAES(PopulationBasedAlgorithm):
         assert self.asked is not None and len(self.asked) == len(candidate_returns)
         self.strategy.tell(self.asked, list(-candidate_returns))  # pycma minimises
         self.asked = None
-        theta = np.asarray(self.strategy.mean, dtype=np.float32)
-        return Update(theta, float(candidate_returns.max()), {"sigma": float(self.strategy.sigma)})
+        reward = float(candidate_returns.max())
+        if reward > self.run_best:
+            self.run_best, self.stalled_iterations = reward, 0
+        else:
+            self.stalled_iterations += 1
+        logs = {"sigma": float(self.strategy.sigma)}
+        if self.restarts > 0:
+            if self.restarts_done < self.restarts and self._stalled():
+                self._restart()
+            logs["restarts"] = self.restarts_done
+        return Update(self._theta(), reward, logs)
+
+    def _theta(self) -> np.ndarray:
+        """The policy's theta: the current run's mean, or the best stalled run's while that run is ahead."""
+        if self.incumbent is not None and self.incumbent[0] > self.run_best:
+            return self.incumbent[1]
+        return np.asarray(self.strategy.mean, dtype=np.float32)
+
+    def _stalled(self) -> bool:
+        patience = self.restart_patience
+        return (patience is not None and self.stalled_iterations >= patience) or bool(self.strategy.stop())
+
+    def _restart(self) -> None:
+        """A new run from the initial theta and sigma0 with more candidates; the stalled run is kept if it is the best."""
+        if self.incumbent is None or self.run_best > self.incumbent[0]:
+            self.incumbent = (self.run_best, np.asarray(self.strategy.mean, dtype=np.float32))
+        popsize = round(self.strategy.popsize * self.restart_popsize_factor)
+        self.strategy = self._new_strategy(self.strategy.x0, popsize, self.strategy.opts["randn"])
+        self.restarts_done, self.run_best, self.stalled_iterations = self.restarts_done + 1, -math.inf, 0
