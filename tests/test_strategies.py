@@ -12,7 +12,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 from sb3_gradfree import ALGORITHMS, CEM, CMAES, PGPE, PopulationES, SigmaAnnealingCallback, ZerothOrder
 from sb3_gradfree.cli import main
-from sb3_gradfree.cmaes.cmaes import SeededNormal
+from sb3_gradfree.cmaes.cmaes import SCORE_WINDOW, SeededNormal
 from sb3_gradfree.common.fitness import elite_weights
 from sb3_gradfree.engine import ExplicitCandidates, GaussianCandidates
 from sb3_gradfree.pgpe.pgpe import clipup_velocity
@@ -191,51 +191,66 @@ def tell_bests(model, bests):
 
 
 def test_cmaes_restarts_a_stalled_run_with_more_candidates_and_keeps_the_better_run():
-    model = make_model(CMAES, seed=0, n_perturbations=6, restarts=1, restart_patience=2, restart_popsize_factor=2.0)
+    model = make_model(CMAES, seed=0, n_perturbations=6, restarts=2, restart_patience=2, restart_popsize_factor=2.0)
     x0 = model.policy.parameters_vector()
     update = tell_bests(model, [5.0, 3.0])
     assert model.restarts_done == 0 and update.logs["restarts"] == 0
     stalled = model.strategy
     update = tell_bests(model, [4.0])  # two iterations without a reward above 5: a new run, 12 candidates
     stalled_mean = np.asarray(stalled.mean, dtype=np.float32)
-    assert model.strategy is not stalled and model.incumbent[0] == 5.0
-    assert model.restarts_done == 1 and model.n_candidates == 12 and update.logs["restarts"] == 1
-    np.testing.assert_array_equal(update.theta, stalled_mean)  # the stalled run is ahead of the new one
+    assert model.strategy is not stalled and model.restarts_done == 1 and update.logs["restarts"] == 1
+    assert model.n_candidates == 12 and model.incumbent[0] == 4.0  # scored by its mean reward, (5 + 3 + 4) / 3
+    np.testing.assert_array_equal(update.theta, stalled_mean)  # the new run has no score yet
     candidates = model._ask(model.policy.parameters_vector())
     assert candidates.matrix.shape == (12, len(x0)) and model.incumbent is not None  # not taken as theta set from outside
     assert np.abs(candidates.matrix.mean(axis=0) - x0).max() < np.abs(candidates.matrix.mean(axis=0) - stalled_mean).max()
-    model._tell(candidates, np.full(12, 4.5))  # below the stalled run's best reward: theta stays its mean
-    np.testing.assert_array_equal(model._theta(), stalled_mean)
-    update = tell_bests(model, [6.0])  # the new run passes it: theta is the new run's mean
+    model._tell(candidates, np.full(12, 9.0))
+    update = tell_bests(model, [9.0 + i for i in range(1, SCORE_WINDOW - 1)])
+    np.testing.assert_array_equal(update.theta, stalled_mean)  # 19 iterations: still no score
+    update = tell_bests(model, [3.0])  # 20 iterations, a mean reward above 4: theta is the new run's mean
     np.testing.assert_array_equal(update.theta, np.asarray(model.strategy.mean, dtype=np.float32))
-    tell_bests(model, [1.0, 1.0, 1.0])  # no restart left
-    assert model.restarts_done == 1 and model.n_candidates == 12
+    update = tell_bests(model, [0.0])  # its second stall: it is kept, with 24 candidates (6 * 2 ** 2), not 12 * 2
+    assert model.restarts_done == 2 and model.n_candidates == 24 and model.incumbent[0] > 4.0
+    tell_bests(model, [100.0, 1.0, 1.0, 1.0])  # no restart left
+    assert model.restarts_done == 2 and model.n_candidates == 24
+
+
+def test_cmaes_restarts_on_pycmas_criteria_but_not_at_a_return_cap():
+    capped = make_model(CMAES, seed=0, n_perturbations=8, restarts=1)
+    for _ in range(5):
+        candidates = capped._ask(capped.policy.parameters_vector())
+        capped._tell(candidates, np.array([500.0] * 7 + [480.0]))  # pycma's tolflatfitness holds: not a stall
+    assert capped.restarts_done == 0
+    tolx = make_model(CMAES, seed=0, n_perturbations=8, restarts=1, cma_options={"tolx": 1e9})
+    tell_bests(tolx, [1.0])  # pycma's tolx holds at once
+    assert tolx.restarts_done == 1 and tolx.n_candidates == 16
 
 
 def test_cmaes_restarts_survive_save_and_load(tmp_path):
-    model = make_model(CMAES, seed=0, n_perturbations=6, restarts=2, restart_patience=1, restart_popsize_factor=1.0)
+    model = make_model(CMAES, seed=0, n_perturbations=6, restarts=2, restart_patience=1)
     model.learn(3_000)
-    assert model.restarts_done >= 1 and model.n_candidates == 6
+    assert model.restarts_done >= 1 and model.incumbent is not None
     model.save(tmp_path / "cmaes.zip")
     loaded = CMAES.load(tmp_path / "cmaes.zip", env=model.get_env())
-    assert (loaded.restarts_done, loaded.run_best, loaded.stalled_iterations) == (
-        model.restarts_done,
-        model.run_best,
-        model.stalled_iterations,
-    )
+    for name in ("restarts_done", "run_best", "stalled_iterations", "recent_rewards", "n_candidates"):
+        assert getattr(loaded, name) == getattr(model, name), name
+    np.testing.assert_array_equal(loaded.incumbent[1], model.incumbent[1])
+    np.testing.assert_array_equal(loaded.start_theta, model.start_theta)
+    for trained in (model, loaded):
+        trained.learn(1_000, reset_num_timesteps=False)
     np.testing.assert_array_equal(loaded.policy.parameters_vector(), model.policy.parameters_vector())
-    if model.incumbent is not None:
-        np.testing.assert_array_equal(loaded.incumbent[1], model.incumbent[1])
-    loaded.learn(1_000, reset_num_timesteps=False)  # the loaded strategy goes on
 
 
-def test_cmaes_theta_set_from_outside_drops_the_kept_run():
-    model = make_model(CMAES, seed=0, n_perturbations=6, restarts=1, restart_patience=1)
+def test_cmaes_restarts_from_theta_set_from_outside():
+    model = make_model(CMAES, seed=0, n_perturbations=6, restarts=2, restart_patience=1)
     tell_bests(model, [5.0, 4.0])
     assert model.restarts_done == 1 and model.incumbent is not None
     model.policy.load_parameters_vector(np.full(model.policy.n_params, 5.0, dtype=np.float32))
     candidates = model._ask(model.policy.parameters_vector())
     assert model.incumbent is None and abs(candidates.matrix.mean() - 5.0) < 0.5
+    model.policy.load_parameters_vector(model._tell(candidates, np.arange(12.0)).theta)
+    tell_bests(model, [1.0])  # a stall: the new run starts where theta was set
+    assert model.restarts_done == 2 and abs(model._ask(model.policy.parameters_vector()).matrix.mean() - 5.0) < 0.5
 
 
 @pytest.mark.parametrize(
@@ -243,7 +258,8 @@ def test_cmaes_theta_set_from_outside_drops_the_kept_run():
     [
         ({"restarts": -1}, "restarts must be an int >= 0, got -1"),
         ({"restart_patience": 0}, "restart_patience must be an int >= 1, got 0"),
-        ({"restart_popsize_factor": 0.5}, "restart_popsize_factor must be >= 1, got 0.5"),
+        ({"restart_popsize_factor": 0.5}, "restart_popsize_factor must be a finite number >= 1, got 0.5"),
+        ({"restart_popsize_factor": True}, "restart_popsize_factor must be a finite number >= 1, got True"),
     ],
 )
 def test_cmaes_restart_settings_are_checked(kwargs, message):

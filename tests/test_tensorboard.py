@@ -41,8 +41,8 @@ def test_the_docs_list_every_algorithm_and_the_keys_an_iteration_logs():
 def test_tensorboard_tags(algo, tmp_path):
     """The event file holds every key docs/tensorboard.md lists for the algorithm, and logs no train/ or engine/ key
     that the page leaves out."""
-    elitism = {"elitism": True} if algo.__name__ == "PopulationES" else {}  # its train/kept_theta
-    model = make_model(algo, seed=0, tensorboard_log=str(tmp_path), n_center_episodes=1, **elitism)
+    optional = {"PopulationES": {"elitism": True}, "CMAES": {"restarts": 1}}.get(algo.__name__, {})  # their own keys
+    model = make_model(algo, seed=0, tensorboard_log=str(tmp_path), n_center_episodes=1, **optional)
     callback = SigmaAnnealingCallback() if algo.supports_sigma_annealing else None
     model.learn(2_000, tb_log_name="run", callback=callback)
     (event_file,) = glob.glob(str(tmp_path / "run_1" / "events.out.tfevents.*"))

@@ -181,7 +181,7 @@ runs:
                              hyperparams: {n_perturbations: 96}, evaluation: {every_steps: 250000}}
   # the preset with restarts: a run whose iteration reward (its best candidate's training return) has not passed its
   # best for 150 iterations starts again from theta 0 and sigma0 with the same 48 candidates, at most 4 times, and the
-  # policy stays the best stalled run's mean until a new run's reward passes that run's best. On the preset's 20M
+  # policy stays the best stalled run's mean until a new run's mean reward over 20 iterations is higher. On the 20M
   # records the rule stalls seeds 0, 2 and 4 (at 4.3M, 4.3M and 1.6M env steps, best training returns 2010, 1898 and
   # 270) and neither seed 1 nor 3 (pycma's own criteria aside). First on the stuck seeds
   Walker2d-v5.cmaes.20M-restarts: {env: Walker2d-v5, algo: cmaes, preset: auto, budget_steps: 20000000, seeds: [2, 4, 0],
