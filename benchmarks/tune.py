@@ -54,6 +54,7 @@ import yaml
 from benchmarks.harness.provenance import provenance
 from benchmarks.harness.records import write_atomically
 from benchmarks.harness.run import run_one
+from benchmarks.harness.settings import with_defaults_of
 from benchmarks.report.ranking import search_markdown
 from sb3_gradfree import ALGORITHMS
 from sb3_gradfree.hyperparams.search_spaces import SEARCH_SPACES, trial_kwargs, with_added_params
@@ -589,6 +590,7 @@ def shipped_line(record: dict, presets: Path) -> str:
         return f"{where} ships no `{env}` preset."
     current = ALGORITHMS[algo].with_current_names  # a preset may spell a renamed parameter by its old name
     shipped, chosen = current(shipped), current(record["chosen"]["preset"])
+    chosen = with_defaults_of(algo, chosen, shipped)
     changed = {key: shipped.get(key) for key in sorted(set(shipped) | set(chosen)) if shipped.get(key) != chosen.get(key)}
     if not changed:
         return f"This is the `{env}` preset that {where} ships."

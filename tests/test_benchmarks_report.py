@@ -327,6 +327,23 @@ def test_a_preset_that_spells_a_renamed_parameter_by_its_old_name_is_the_same_pr
     assert not as_shipped(other) and variant(other) == ", with top_k 1"
 
 
+def test_a_record_made_before_a_parameter_existed_trained_its_default():
+    """A parameter added to an algorithm since a record was made (CEM's elite_weights) is not in the record's preset:
+    the run trained what the parameter's default does, so it is the preset as shipped where the shipped preset spells
+    that default, and a variant where the run set another value."""
+    from benchmarks.report.results_table import as_shipped
+    from benchmarks.report.suite import variant
+
+    records = suite_records("cem", 1_000_000, [350.0] * 5)
+    assert records[0]["preset_hyperparams"]["elite_weights"] == "equal"
+    before = [{**record, "preset_hyperparams": {**record["preset_hyperparams"]}} for record in records]
+    for record in before:
+        del record["preset_hyperparams"]["elite_weights"]
+    assert as_shipped(before)
+    weighted = [{**record, "settings": {**record["settings"], "hyperparams": {"elite_weights": "log"}}} for record in before]
+    assert not as_shipped(weighted) and variant(weighted) == ", with elite_weights log"
+
+
 def test_a_run_that_names_no_preset_is_its_envs_preset_where_its_hyperparameters_are_the_presets():
     from benchmarks.report.results_table import as_shipped, at_preset_budget, recommended_by_records
     from benchmarks.report.suite import variant

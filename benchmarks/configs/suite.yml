@@ -268,9 +268,11 @@ runs:
   # BipedalWalker-v3's at 15M on normalised observations (the running mean and std of what the policy saw, as ARS's
   # V2): its observations range from joint speeds of about 1 to lidar fractions that barely move, and a linear policy
   # from zero weighs them all with one sigma. First on seeds 2 and 4, where the 15M run falls most (4 and 2 of 100
-  # held-out episodes below 0; means 285.6 and 267.4, medians 307.4 and 306.7): 280.5 and 307.1, so on all five
+  # held-out episodes below 0; means 285.6 and 267.4, medians 307.4 and 306.7): 280.5 and 307.1, so on seeds 0 and 1
+  # as well: 230.5 and 198.6 (the preset's 289.6 and 278.9), none of their held-out episodes at 300, 7 and 9 below 0.
+  # Below the preset on three seeds of four, so seed 3 did not run
   BipedalWalker-v3.pgpe.15M-normalized: {env: BipedalWalker-v3, algo: pgpe, preset: auto, budget_steps: 15000000,
-                                         seeds: *recommended,
+                                         seeds: [2, 4, 0, 1],
                                          hyperparams: {evaluator: envpool,
                                                        policy_kwargs: {bias: false, normalize_obs: true,
                                                                        zero_output: true}},

@@ -4,6 +4,7 @@ seeds, and the key that names its settings (records and checkpoints of another k
 from __future__ import annotations
 
 import hashlib
+import inspect
 import json
 from pathlib import Path
 
@@ -27,6 +28,14 @@ OFF_POLICY = ("ddpg", "sac")
 
 
 OURS = tuple(ALGORITHMS)
+
+
+def with_defaults_of(algo: str, made: dict, reference: dict) -> dict:
+    """``made`` (the settings a run or a search trained) with the constructor default of each parameter that
+    ``reference`` spells and ``made`` leaves out: a parameter added to the algorithm since trained what its default
+    does."""
+    defaults = {name: p.default for name, p in inspect.signature(ALGORITHMS[algo].__init__).parameters.items()}
+    return {**{key: defaults[key] for key in reference if key not in made and key in defaults}, **made}
 
 
 #: other libraries' implementations (benchmarks/harness/peers.py), run under the same protocol; without checkpoints

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from benchmarks.harness.settings import with_defaults_of
 from benchmarks.report.evidence import FOOTNOTE, MARK, mark
 from benchmarks.report.statistics import threshold
 
@@ -104,6 +105,7 @@ def changes(records: list[dict]) -> dict:
     current = registered()[records[0]["algo"]].with_current_names  # presets may spell a renamed parameter either way
     made = flat(json.loads(json.dumps({**current(records[0].get("preset_hyperparams", {})), **current(overrides)})))
     shipped = flat(json.loads(json.dumps(current(shipped))))  # through JSON: tuples as lists
+    made = with_defaults_of(records[0]["algo"], made, shipped)
     keys = sorted((set(made) | set(shipped)) - {"n_timesteps"})
     return {key: made.get(key) for key in keys if made.get(key) != shipped.get(key)}
 

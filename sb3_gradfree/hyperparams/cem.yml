@@ -8,6 +8,7 @@ LunarLanderContinuous-v3:
   sigma: 0.5
   elite_fraction: 0.25
   extra_noise: 0.01
+  elite_weights: equal
   n_eval_episodes: 1
   common_random_numbers: true
   policy_kwargs: {net_arch: [], normalize_obs: true}
@@ -22,6 +23,7 @@ CartPole-v1:
   sigma: 0.542
   elite_fraction: 0.269
   extra_noise: 0.0075
+  elite_weights: equal
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: false
@@ -40,6 +42,7 @@ Acrobot-v1:
   sigma: 0.0806
   elite_fraction: 0.207
   extra_noise: 0.00896
+  elite_weights: equal
   n_eval_episodes: 2
   n_center_episodes: 0
   common_random_numbers: true
@@ -60,6 +63,7 @@ Pendulum-v1:
   sigma: 0.201
   elite_fraction: 0.338
   extra_noise: 0.00233
+  elite_weights: equal
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: false
@@ -81,6 +85,7 @@ MountainCarContinuous-v0:
   sigma: 0.189
   elite_fraction: 0.188
   extra_noise: 0.00108
+  elite_weights: equal
   n_eval_episodes: 2
   n_center_episodes: 0
   common_random_numbers: false
@@ -101,6 +106,7 @@ LunarLander-v3:
   sigma: 0.5
   elite_fraction: 0.25
   extra_noise: 0.01
+  elite_weights: equal
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: true
@@ -120,6 +126,7 @@ Swimmer-v5:
   sigma: 0.542
   elite_fraction: 0.269
   extra_noise: 0.0075
+  elite_weights: equal
   n_eval_episodes: 3
   n_center_episodes: 0
   common_random_numbers: false
@@ -139,6 +146,7 @@ BipedalWalker-v3:
   sigma: 0.202
   elite_fraction: 0.25
   extra_noise: 0.01
+  elite_weights: equal
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: false
@@ -158,6 +166,7 @@ HalfCheetah-v5:
   sigma: 0.542
   elite_fraction: 0.269
   extra_noise: 0.0075
+  elite_weights: equal
   n_eval_episodes: 3
   n_center_episodes: 0
   common_random_numbers: false
@@ -177,6 +186,7 @@ Hopper-v5:
   sigma: 0.165
   elite_fraction: 0.396
   extra_noise: 0.00127
+  elite_weights: equal
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: true
@@ -198,6 +208,7 @@ Walker2d-v5:
   sigma: 0.165
   elite_fraction: 0.396
   extra_noise: 0.00127
+  elite_weights: equal
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: true

@@ -9,6 +9,9 @@ LunarLanderContinuous-v3:
   n_perturbations: 24
   sigma: 0.5
   separable: false
+  restarts: 0
+  restart_patience: null
+  restart_popsize_factor: 2.0
   n_eval_episodes: 8
   common_random_numbers: true
   policy_kwargs: {net_arch: [], normalize_obs: true}
@@ -22,6 +25,9 @@ CartPole-v1:
   n_perturbations: 16
   sigma: 0.195
   separable: false
+  restarts: 0
+  restart_patience: null
+  restart_popsize_factor: 2.0
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: true
@@ -39,6 +45,9 @@ Acrobot-v1:
   n_perturbations: 16
   sigma: 0.195
   separable: false
+  restarts: 0
+  restart_patience: null
+  restart_popsize_factor: 2.0
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: true
@@ -56,6 +65,9 @@ Pendulum-v1:
   n_perturbations: 8
   sigma: 0.53
   separable: true
+  restarts: 0
+  restart_patience: null
+  restart_popsize_factor: 2.0
   n_eval_episodes: 2
   n_center_episodes: 0
   common_random_numbers: true
@@ -75,6 +87,9 @@ MountainCarContinuous-v0:
   n_perturbations: 24
   sigma: 0.0503
   separable: false
+  restarts: 0
+  restart_patience: null
+  restart_popsize_factor: 2.0
   n_eval_episodes: 2
   n_center_episodes: 0
   common_random_numbers: false
@@ -93,6 +108,9 @@ LunarLander-v3:
   n_perturbations: 24
   sigma: 1.95
   separable: false
+  restarts: 0
+  restart_patience: null
+  restart_popsize_factor: 2.0
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: true
@@ -109,6 +127,9 @@ Swimmer-v5:
   n_perturbations: 8
   sigma: 0.05
   separable: false
+  restarts: 0
+  restart_patience: null
+  restart_popsize_factor: 2.0
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: false
@@ -125,6 +146,9 @@ BipedalWalker-v3:
   n_perturbations: 8
   sigma: 0.202
   separable: false
+  restarts: 0
+  restart_patience: null
+  restart_popsize_factor: 2.0
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: false
@@ -141,6 +165,9 @@ HalfCheetah-v5:
   n_perturbations: 48
   sigma: 0.05
   separable: false
+  restarts: 0
+  restart_patience: null
+  restart_popsize_factor: 2.0
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: false
@@ -157,6 +184,9 @@ Hopper-v5:
   n_perturbations: 8
   sigma: 0.17
   separable: false
+  restarts: 0
+  restart_patience: null
+  restart_popsize_factor: 2.0
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: false
@@ -176,6 +206,9 @@ Walker2d-v5:
   n_perturbations: 48
   sigma: 0.05
   separable: false
+  restarts: 0
+  restart_patience: null
+  restart_popsize_factor: 2.0
   n_eval_episodes: 1
   n_center_episodes: 0
   common_random_numbers: false
