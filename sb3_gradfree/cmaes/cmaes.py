@@ -80,7 +80,8 @@ class CMAES(PopulationBasedAlgorithm):
 
     The other parameters are those of ``PopulationBasedAlgorithm``.
 
-    :param n_perturbations: lambda, candidates per iteration (None: pycma's default 4 + 3 ln(n_params))
+    :param n_perturbations: lambda, candidates per iteration of the first run (None: pycma's default 4 + 3
+        ln(n_params))
     :param sigma: sigma0, the initial step size (a float)
     :param separable: keep C diagonal (sep-CMA-ES)
     :param cma_options: more pycma options (``cma.CMAOptions()`` lists them), e.g. ``{"CMA_elitist": True}``
@@ -254,10 +255,6 @@ class CMAES(PopulationBasedAlgorithm):
         score = float(np.mean(self.recent_rewards))  # over fewer iterations where a run stalls sooner
         if self.incumbent is None or score > self.incumbent[0]:
             self.incumbent = (score, np.asarray(self.strategy.mean, dtype=np.float32))
-        self.restarts_done, self.run_best, self.stalled_iterations, self.recent_rewards = (
-            self.restarts_done + 1,
-            -math.inf,
-            0,
-            [],
-        )
+        self.restarts_done += 1
+        self.run_best, self.stalled_iterations, self.recent_rewards = -math.inf, 0, []
         self.strategy = self._new_strategy(self.strategy.opts["randn"])
