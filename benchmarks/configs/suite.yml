@@ -183,8 +183,10 @@ runs:
   # best for 150 iterations starts again from theta 0 and sigma0 with the same 48 candidates, at most 4 times, and the
   # policy stays the best stalled run's mean until a new run's mean reward over 20 iterations is higher. On the 20M
   # records the rule stalls seeds 0, 2 and 4 (at 4.3M, 4.3M and 1.6M env steps, best training returns 2010, 1898 and
-  # 270) and neither seed 1 nor 3 (pycma's own criteria aside). First on the stuck seeds
-  Walker2d-v5.cmaes.20M-restarts: {env: Walker2d-v5, algo: cmaes, preset: auto, budget_steps: 20000000, seeds: [2, 4, 0],
+  # 270) and neither seed 1 nor 3 (pycma's own criteria aside). First on the stuck seeds: seed 2 3725.4, seed 4 4294.1
+  # (the preset's 817.4 and 1273.4), each after one restart, so on all five
+  Walker2d-v5.cmaes.20M-restarts: {env: Walker2d-v5, algo: cmaes, preset: auto, budget_steps: 20000000,
+                                   seeds: [2, 4, 0, 1, 3],
                                    hyperparams: {restarts: 4, restart_patience: 150, restart_popsize_factor: 1.0},
                                    evaluation: {every_steps: 250000}}
   # Swimmer-v5's CMAES preset at the zoo's budget: at 1M its two seeds were the steadiest (352.2 +/- 0.3)
