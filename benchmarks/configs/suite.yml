@@ -260,13 +260,13 @@ runs:
   # the same preset with a hidden layer of 64 units instead of 32: the preset's 7M seeds that stay up hop at 3287-3422
   # on average (seed 4 at 3073), so the lever is a faster gait, not fewer falls, and the wider spreads above found
   # none. On seeds 4 and 0, the preset's two lowest (3012.2 and 3225.1 at 7M). Seed 4: 3040.2, median 3258.0 (the
-  # preset's 3072.4), 7 of 100 below 2500 (the preset's 5)
+  # preset's 3072.4), 7 of 100 below 2500 (the preset's 5); seed 0: 2877.8 (the preset's 3225.1)
   Hopper-v5.cem.zoo-budget-64: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: [4, 0],
                                 hyperparams: {policy_kwargs: {net_arch: [64], normalize_obs: true}},
                                 evaluation: {every_steps: 100000}}
   # the same preset with CMA-ES's rank weights on its 6 elites (elite_weights log: the best elite weighs 0.40, the
   # sixth 0.02): the mean moves further toward the best candidates each iteration, for a faster gait. Seeds 4 and 0.
-  # Seed 4: 2914.5, median 3339.3 (the preset's 3072.4), 19 of 100 below 2500 (the preset's 5)
+  # Seed 4: 2914.5, median 3339.3 (the preset's 3072.4), 19 of 100 below 2500 (the preset's 5); seed 0: 2922.5
   Hopper-v5.cem.zoo-budget-log-weights: {env: Hopper-v5, algo: cem, preset: auto, budget_steps: 7000000, seeds: [4, 0],
                                          hyperparams: {elite_weights: log}, evaluation: {every_steps: 100000}}
   # BipedalWalker-v3's at 15M on normalised observations (the running mean and std of what the policy saw, as ARS's
